@@ -1,0 +1,13 @@
+# Parameters of orientation_node at their defaults (see README, "Parameters").
+# Use: ros2 run orientation_node orientation_node --ros-args --params-file <this file>
+/**:
+  ros__parameters:
+    frame_id: world               # header.frame_id of the published pose
+    composition: fixed            # fixed | moving
+    euler_sequence: xyz           # default Euler sequence (xyz = roll-pitch-yaw)
+    initial_pose:
+      position: [0.0, 0.0, 0.0]           # [m]
+      orientation: [0.0, 0.0, 0.0, 1.0]   # x y z w
+    normalize_tolerance: 1.0e-6   # |norm - 1| above this: normalized and reported
+    strict: false                 # true: refuse such inputs instead
+    qos_depth: 10                 # history depth of topics

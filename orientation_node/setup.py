@@ -1,0 +1,32 @@
+"""Install the orientation_node ament_python package."""
+
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'orientation_node'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+        ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='orientation_node developers',
+    maintainer_email='dev@orientation-node.invalid',
+    description='Rotation conversions and composition as a ROS 2 node, '
+                'with a plain-Python rotation library.',
+    license='Apache-2.0',
+    tests_require=['pytest'],
+    entry_points={
+        'console_scripts': [
+            'orientation_node = orientation_node.node:main',
+        ],
+    },
+)
