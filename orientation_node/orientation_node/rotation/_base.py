@@ -1,0 +1,206 @@
+"""
+Shared pieces of :mod:`orientation_node.rotation`: the error, tolerances and checks.
+
+The error type, the named tolerances and the input checks every public
+function uses live here.
+
+The checks are written for speed: a value is validated through the arithmetic the
+function needs anyway (a norm that is ``0 < n < inf`` proves the components are
+finite and not all zero), and only when that fast test fails does the slow path
+work out which value was wrong and say so.
+"""
+
+import math
+
+__all__ = [
+    'RotationError',
+    'ORTHONORMAL_TOLERANCE',
+    'GIMBAL_LOCK_TOLERANCE',
+    'ANTIPARALLEL_TOLERANCE',
+    'UNIT_TOLERANCE',
+    'IDENTITY_AXIS',
+]
+
+#: Largest accepted Frobenius norm of ``R Rᵀ - I`` for a rotation matrix.
+ORTHONORMAL_TOLERANCE = 1e-6
+#: Distance [rad] of the middle Euler angle from its singular value (Tait-Bryan
+#: ±π/2, proper Euler 0 or π) within which the angles are reported as gimbal-locked.
+GIMBAL_LOCK_TOLERANCE = 1e-9
+#: Below this value of ``|a/|a| + b/|b||`` two vectors count as antiparallel in
+#: :func:`rotation_between`.
+ANTIPARALLEL_TOLERANCE = 1e-12
+#: Default tolerance of :func:`is_unit` on ``| |q| - 1 |``.
+UNIT_TOLERANCE = 1e-9
+#: The axis reported for the identity rotation (angle 0), where any axis is valid.
+IDENTITY_AXIS = (1.0, 0.0, 0.0)
+
+_INF = math.inf
+_hypot = math.hypot
+_isfinite = math.isfinite
+# 2**600 and 2**-600: exact power-of-two scalings used to bring huge or tiny
+# vectors into range before normalizing them.
+_UP = 2.0 ** 600
+_DOWN = 2.0 ** -600
+
+
+class RotationError(ValueError):
+    """
+    A value is not a valid input for a rotation operation.
+
+    ``field`` names the argument that was wrong (``'axis'``, ``'angle'``,
+    ``'quaternion'``, ``'matrix'``, ``'sequence'``, ...) and ``detail`` says what
+    was wrong with which value; ``str(error)`` is ``'<field> <detail>'``.
+    """
+
+    def __init__(self, field, detail):
+        """Build the error from the argument name and what was wrong with it."""
+        super().__init__(f'{field} {detail}')
+        self.field = field
+        self.detail = detail
+
+
+def _fmt(values):
+    """Format a short sequence of numbers for an error message."""
+    try:
+        return '(' + ', '.join(repr(float(v)) for v in values) + ')'
+    except (TypeError, ValueError):
+        return repr(values)
+
+
+def _length_error(field, value, length):
+    """Return the RotationError for a value that is not `length` numbers."""
+    try:
+        n = len(value)
+    except TypeError:
+        return RotationError(field, f'must be a sequence of {length} numbers, got {value!r}')
+    if n != length:
+        return RotationError(field, f'must have {length} elements, got {n}')
+    return RotationError(field, f'must hold numbers only, got {value!r}')
+
+
+def _norm_error(field, values):
+    """Return the RotationError for a vector whose norm is zero or not finite."""
+    for v in values:
+        if not _isfinite(v):
+            return RotationError(field, f'{_fmt(values)} is not finite')
+    return RotationError(field, f'{_fmt(values)} is zero')
+
+
+def _scaled_norm(field, values):
+    """
+    Return ``(scale, norm)`` for a vector whose plain norm under- or overflowed.
+
+    The components times ``scale`` (an exact power of two) have the norm ``norm``,
+    which is finite and non-zero. Raise RotationError for zero or non-finite input.
+    """
+    for v in values:
+        if not _isfinite(v):
+            raise _norm_error(field, values)
+    n = _hypot(*values)
+    if n == 0.0:
+        raise _norm_error(field, values)
+    scale = _UP if n < 1.0 else _DOWN
+    n = _hypot(*[v * scale for v in values])
+    if n == 0.0:  # pragma: no cover - below 2**-600 only subnormals remain, and those scale up
+        raise _norm_error(field, values)
+    return scale, n
+
+
+def unit3(v, field='vector'):
+    """
+    Return the unit vector of a non-zero finite 3-vector.
+
+    Never overflows or underflows: ``(1e-320, 0, 0)`` and ``(1e308, 1e308, 0)``
+    have unit results.
+
+    >>> unit3((0.0, 3.0, 4.0))
+    (0.0, 0.6, 0.8)
+
+    :param v: three finite numbers, not all zero
+    :param field: name of the argument for error messages
+    :returns: ``(x, y, z)`` with norm 1
+    :raises RotationError: if ``v`` is not three numbers, is zero or is not finite
+    """
+    try:
+        x, y, z = v
+        n = _hypot(x, y, z)
+    except (TypeError, ValueError):
+        raise _length_error(field, v, 3) from None
+    if 1e-150 < n < 1e150:
+        return (x / n, y / n, z / n)
+    scale, n = _scaled_norm(field, (x, y, z))
+    return (x * scale / n, y * scale / n, z * scale / n)
+
+
+def unit4(q, field='quaternion'):
+    """
+    Return ``q / |q|`` for a non-zero finite 4-sequence, without overflow or underflow.
+
+    :param q: four finite numbers, not all zero
+    :param field: name of the argument for error messages
+    :returns: ``(w, x, y, z)`` with norm 1 (the sign is kept)
+    :raises RotationError: if ``q`` is not four numbers, is zero or is not finite
+    """
+    try:
+        w, x, y, z = q
+        n = _hypot(w, x, y, z)
+    except (TypeError, ValueError):
+        raise _length_error(field, q, 4) from None
+    if 1e-150 < n < 1e150:
+        return (w / n, x / n, y / n, z / n)
+    scale, n = _scaled_norm(field, (w, x, y, z))
+    return (w * scale / n, x * scale / n, y * scale / n, z * scale / n)
+
+
+def finite3(v, field='vector'):
+    """
+    Return a finite 3-vector as a tuple of floats.
+
+    :raises RotationError: if ``v`` is not three finite numbers
+    """
+    try:
+        x, y, z = v
+        s = x + y + z
+        s = s - s
+    except (TypeError, ValueError):
+        raise _length_error(field, v, 3) from None
+    if s == 0.0:
+        return (x, y, z)
+    # inf - inf or nan: some component is not finite (or the sum overflowed).
+    for c in (x, y, z):
+        if not _isfinite(c):
+            raise RotationError(field, f'{_fmt((x, y, z))} is not finite')
+    return (x, y, z)
+
+
+def finite_number(a, field):
+    """
+    Return ``a`` if it is a finite real number.
+
+    :raises RotationError: if ``a`` is not a finite number
+    """
+    try:
+        ok = a - a == 0.0
+    except TypeError:
+        raise RotationError(field, f'must be a number, got {a!r}') from None
+    if not ok:
+        raise RotationError(field, f'{a!r} is not finite')
+    return a
+
+
+def canonical(q):
+    """
+    Return the one of ``q`` and ``-q`` with ``w > 0``.
+
+    Tie-break at ``w == 0`` (rotations by exactly π): the first non-zero of
+    ``x, y, z`` is made positive. ``-0.0`` components become ``0.0``.
+
+    >>> canonical((-0.5, 0.5, -0.5, 0.5))
+    (0.5, -0.5, 0.5, -0.5)
+    >>> canonical((0.0, 0.0, -1.0, 0.0))
+    (0.0, 0.0, 1.0, 0.0)
+    """
+    w, x, y, z = q
+    if w < 0.0 or (w == 0.0 and (x < 0.0 or (x == 0.0 and (y < 0.0 or (y == 0.0 and z < 0.0))))):
+        return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
+    return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)

@@ -1,0 +1,241 @@
+"""
+Axis-angle and rotation-vector representations.
+
+A rotation by the angle ``φ`` [rad] about the unit axis ``û`` (right-handed) has,
+in the seed text's notation, the matrix::
+
+    R = I cos φ + û ûᵀ vers φ + ũ sin φ,    vers φ = 1 - cos φ
+
+where ``ũ`` is the skew-symmetric cross-product matrix of ``û``, and the Euler
+parameters (unit quaternion, scalar first)::
+
+    e0 = cos(φ/2),   (e1, e2, e3) = û sin(φ/2)
+
+The seed's inverse, ``cos φ = (tr R - 1)/2`` and ``ũ = (R - Rᵀ) / (2 sin φ)``,
+loses all accuracy near ``φ = 0`` and fails at ``φ = π``; here matrices go
+through the Shepperd quaternion instead and the angle is ``2 atan2(|v|, w)``,
+exact over the whole range.
+
+Canonical outputs: a unit axis and an angle in ``[0, π]``; at exactly ``π`` the
+axis's first non-zero component is positive; the identity is angle ``0`` about
+:data:`IDENTITY_AXIS` ``(1, 0, 0)``. A rotation vector is ``axis * angle``.
+"""
+
+import math
+
+from ._base import (_length_error, _norm_error, _scaled_norm, finite_number,
+                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE)
+from .matrix import matrix_to_quaternion
+
+__all__ = [
+    'axis_angle_to_matrix', 'matrix_to_axis_angle',
+    'axis_angle_to_quaternion', 'quaternion_to_axis_angle',
+    'rotation_vector_to_quaternion', 'quaternion_to_rotation_vector',
+]
+
+_hypot = math.hypot
+_sin = math.sin
+_cos = math.cos
+_atan2 = math.atan2
+_PI = math.pi
+
+
+def _axis(axis):
+    """Return the unit axis; the fast path of _base.unit3, inlined for speed."""
+    try:
+        x, y, z = axis
+        n = _hypot(x, y, z)
+    except (TypeError, ValueError):
+        raise _length_error('axis', axis, 3) from None
+    if 1e-150 < n < 1e150:
+        return x / n, y / n, z / n
+    scale, n = _scaled_norm('axis', (x, y, z))
+    return x * scale / n, y * scale / n, z * scale / n
+
+
+def _angle(angle):
+    try:
+        if angle - angle == 0.0:
+            return angle
+    except TypeError:
+        pass
+    return finite_number(angle, 'angle')
+
+
+def axis_angle_to_matrix(axis, angle):
+    """
+    Return ``R = I cos φ + û ûᵀ vers φ + ũ sin φ`` for the axis ``û`` and angle ``φ``.
+
+    Seed Example 1, the cube turned by π/4 about its diagonal (1, 1, 1):
+
+    >>> import math
+    >>> R = axis_angle_to_matrix((1, 1, 1), math.pi / 4)
+    >>> [[round(v, 6) for v in row] for row in R]
+    [[0.804738, -0.310617, 0.505879], [0.505879, 0.804738, -0.310617], [-0.310617, 0.505879, 0.804738]]
+
+    :param axis: rotation axis, any non-zero finite length
+    :param angle: rotation angle [rad], finite
+    :returns: 3×3 rotation matrix, rows as tuples
+    :raises RotationError: if the axis is zero or not finite, or the angle not finite
+    """
+    x, y, z = _axis(axis)
+    angle = _angle(angle)
+    c = _cos(angle)
+    s = _sin(angle)
+    v = 1.0 - c
+    xv = x * v
+    yv = y * v
+    zv = z * v
+    xy = xv * y
+    xz = xv * z
+    yz = yv * z
+    xs = x * s
+    ys = y * s
+    zs = z * s
+    return ((c + xv * x, xy - zs, xz + ys),
+            (xy + zs, c + yv * y, yz - xs),
+            (xz - ys, yz + xs, c + zv * z))
+
+
+def axis_angle_to_quaternion(axis, angle):
+    """
+    Return the unit quaternion ``(cos(φ/2), û sin(φ/2))``, made canonical (``w >= 0``).
+
+    >>> import math
+    >>> q = axis_angle_to_quaternion((0, 0, 2), math.pi / 2)
+    >>> tuple(round(c, 12) for c in q)
+    (0.707106781187, 0.0, 0.0, 0.707106781187)
+
+    :param axis: rotation axis, any non-zero finite length
+    :param angle: rotation angle [rad], finite
+    :returns: unit quaternion ``(w, x, y, z)`` with ``w >= 0``
+    :raises RotationError: if the axis is zero or not finite, or the angle not finite
+    """
+    x, y, z = _axis(axis)
+    angle = _angle(angle)
+    h = 0.5 * angle
+    w = _cos(h)
+    s = _sin(h)
+    if w < 0.0:
+        w = -w
+        s = -s
+    elif w == 0.0:  # pragma: no cover - cos never returns exactly 0 for a float
+        from ._base import canonical
+        return canonical((w, x * s, y * s, z * s))
+    return (w, x * s, y * s, z * s)
+
+
+def quaternion_to_axis_angle(q):
+    """
+    Return ``(axis, angle)``: unit axis and angle [rad] in ``[0, π]`` of ``q``.
+
+    ``angle = 2 atan2(|v|, |w|)`` for ``q = (w, v)``, accurate near 0 and π;
+    ``q`` and ``-q`` give the same result. The identity gives ``IDENTITY_AXIS``
+    and 0; at exactly π the axis's first non-zero component is positive.
+
+    >>> quaternion_to_axis_angle((0.0, 0.0, -1.0, 0.0))
+    ((0.0, 1.0, 0.0), 3.141592653589793)
+
+    :param q: quaternion ``(w, x, y, z)``, non-zero
+    :raises RotationError: if ``q`` is zero, not finite or not four numbers
+    """
+    try:
+        w, x, y, z = q
+        n = _hypot(x, y, z)
+        t = w + n
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if not (t - t == 0.0):
+        raise _norm_error('quaternion', (w, x, y, z))
+    if 1e-150 < n < 1e150:
+        if w < 0.0:
+            w = -w
+            n = -n
+        elif w == 0.0 and (x < 0.0 or (x == 0.0 and (y < 0.0 or (y == 0.0 and z < 0.0)))):
+            n = -n
+        return (x / n + 0.0, y / n + 0.0, z / n + 0.0), 2.0 * _atan2(abs(n), w)
+    if n == 0.0:
+        if w == 0.0:
+            raise _norm_error('quaternion', (w, x, y, z))
+        return IDENTITY_AXIS, 0.0
+    if n < 1.0 and abs(w) > 1e-150:
+        # Tiny vector part of a near-identity rotation: atan2 keeps the tiny
+        # angle, and the axis is the direction of the vector part.
+        x, y, z = _axis((x, y, z))
+        if w < 0.0:
+            x, y, z = -x, -y, -z
+        return (x + 0.0, y + 0.0, z + 0.0), 2.0 * _atan2(n, abs(w))
+    # All of q tiny, or a huge component: rescale the whole quaternion exactly.
+    scale, _ = _scaled_norm('quaternion', (w, x, y, z))
+    return quaternion_to_axis_angle((w * scale, x * scale, y * scale, z * scale))
+
+
+def matrix_to_axis_angle(m, tol=ORTHONORMAL_TOLERANCE):
+    """
+    Return ``(axis, angle)`` of a rotation matrix, robust near ``φ = 0`` and ``φ = π``.
+
+    Goes through :func:`matrix_to_quaternion` (Shepperd) and
+    :func:`quaternion_to_axis_angle`, so the angle is in ``[0, π]`` and the axis
+    sign at exactly π is deterministic (first non-zero component positive).
+
+    >>> axis, angle = matrix_to_axis_angle(((1, 0, 0), (0, -1, 0), (0, 0, -1)))
+    >>> axis, round(angle, 12)
+    ((1.0, 0.0, 0.0), 3.14159265359)
+
+    :param m: 3×3 rotation matrix, rows as sequences
+    :param tol: accepted ``|R Rᵀ - I|_F``
+    :raises RotationError: if ``m`` is not a rotation within ``tol``
+    """
+    return quaternion_to_axis_angle(matrix_to_quaternion(m, tol))
+
+
+def rotation_vector_to_quaternion(v):
+    """
+    Return the unit quaternion (``w >= 0``) of the rotation vector ``v = axis * angle``.
+
+    The zero vector is the identity rotation ``(1, 0, 0, 0)``.
+
+    >>> import math
+    >>> q = rotation_vector_to_quaternion((math.pi, 0.0, 0.0))
+    >>> tuple(round(c, 12) for c in q)
+    (0.0, 1.0, 0.0, 0.0)
+
+    :param v: rotation vector [rad], finite
+    :raises RotationError: if ``v`` is not three finite numbers
+    """
+    try:
+        x, y, z = v
+        angle = _hypot(x, y, z)
+    except (TypeError, ValueError):
+        raise _length_error('rotation_vector', v, 3) from None
+    if 1e-150 < angle < 1e150:
+        h = 0.5 * angle
+        w = _cos(h)
+        s = _sin(h) / angle
+        if w < 0.0:
+            w = -w
+            s = -s
+        return (w, x * s, y * s, z * s)
+    if angle == 0.0:
+        return (1.0, 0.0, 0.0, 0.0)
+    if not angle < math.inf:
+        raise _norm_error('rotation_vector', (x, y, z))
+    if angle < 1.0:
+        # |v| < 1e-150: sin(|v|/2) = |v|/2 exactly in floating point.
+        return (1.0, 0.5 * x, 0.5 * y, 0.5 * z)
+    return axis_angle_to_quaternion((x, y, z), angle)
+
+
+def quaternion_to_rotation_vector(q):
+    """
+    Return the rotation vector ``axis * angle`` [rad] of ``q``, with ``|v|`` in ``[0, π]``.
+
+    >>> quaternion_to_rotation_vector((1.0, 0.0, 0.0, 0.0))
+    (0.0, 0.0, 0.0)
+
+    :raises RotationError: if ``q`` is zero, not finite or not four numbers
+    """
+    (x, y, z), angle = quaternion_to_axis_angle(q)
+    return (x * angle, y * angle, z * angle)
+
+

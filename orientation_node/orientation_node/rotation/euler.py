@@ -1,0 +1,246 @@
+"""
+Euler angles in all 12 sequences, to and from unit quaternions.
+
+A sequence is three letters from ``xyz``:
+
+* lower case, e.g. ``'xyz'``: **extrinsic**, rotations about the fixed axes, in
+  order: first about fixed x by ``angles[0]``, then fixed y, then fixed z, so
+  ``q = q_z(a2) q_y(a1) q_x(a0)``. ``'xyz'`` is ROS roll-pitch-yaw.
+* upper case, e.g. ``'ZYX'``: **intrinsic**, each rotation about the axes moved by
+  the ones before: ``q = q_Z(a0) q_Y(a1) q_X(a2)``. Intrinsic ``'ZYX'`` with
+  ``(yaw, pitch, roll)`` is the same rotation as extrinsic ``'xyz'`` with
+  ``(roll, pitch, yaw)``.
+
+Tait-Bryan sequences (all three axes differ: xyz xzy yxz yzx zxy zyx) return the
+middle angle in ``[-π/2, π/2]``; proper Euler sequences (first axis repeated:
+xyx xzx yxy yzy zxz zyz) return it in ``[0, π]``; the first and third angles are
+in ``(-π, π]``. At a singularity (middle angle within
+:data:`GIMBAL_LOCK_TOLERANCE` of ±π/2, resp. 0 or π) only the sum or the
+difference of the first and third angles is defined: the third angle is set to
+0, the first carries the rotation, and ``gimbal_lock`` is True.
+
+Both directions use one closed form for every sequence, driven by a table of
+axis indices (no per-call loops or matrices). With the intrinsic axes
+``(i, j, k)`` of parity ``ε`` and half-angle sines and cosines ``s, c``::
+
+    Tait-Bryan:  w   = c0 c1 c2 - ε s0 s1 s2     v_i = s0 c1 c2 + ε c0 s1 s2
+                 v_j = c0 s1 c2 - ε s0 c1 s2     v_k = ε s0 s1 c2 + c0 c1 s2
+    proper:      w   = c1 cos(θ+)    v_i = c1 sin(θ+)
+                 v_j = s1 cos(θ-)    v_m = ε s1 sin(θ-),   θ± = (a0 ± a2)/2
+
+and the inverse reads ``θ±`` back with ``atan2`` from the same combinations.
+"""
+
+import math
+
+from ._base import _length_error, _norm_error, GIMBAL_LOCK_TOLERANCE, RotationError
+
+__all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'SEQUENCES']
+
+_sin = math.sin
+_cos = math.cos
+_atan2 = math.atan2
+_hypot = math.hypot
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+_HALF_PI = 0.5 * math.pi
+_INF = math.inf
+
+_AXIS = {'x': 1, 'y': 2, 'z': 3}
+
+
+def _table():
+    """Build {sequence: (i, j, k, eps, proper, extrinsic)} with intrinsic axis order."""
+    table = {}
+    for first in 'xyz':
+        for second in 'xyz':
+            if second == first:
+                continue
+            for third in 'xyz':
+                if third == second:
+                    continue
+                for extrinsic in (True, False):
+                    seq = first + second + third
+                    if not extrinsic:
+                        seq = seq.upper()
+                    # Extrinsic (a, b, c) about (i, j, k) = intrinsic (c, b, a) about (k, j, i).
+                    axes = (third, second, first) if extrinsic else (first, second, third)
+                    i, j, k = (_AXIS[a] for a in axes)
+                    proper = i == k
+                    m = 6 - i - j  # the axis not used by i and j
+                    eps = 1 if (i, j, m) in ((1, 2, 3), (2, 3, 1), (3, 1, 2)) else -1
+                    table[seq] = (i, j, k if not proper else m, eps, proper, extrinsic)
+    return table
+
+
+_SEQ = _table()
+#: The 12 extrinsic and 12 intrinsic sequence names.
+SEQUENCES = tuple(sorted(_SEQ))
+
+
+def _lookup(sequence):
+    try:
+        return _SEQ[sequence]
+    except (KeyError, TypeError):
+        pass
+    text = repr(sequence)
+    if len(text) > 40:
+        text = text[:37] + '...'
+    raise RotationError(
+        'sequence', f'{text} is not one of the 24 Euler sequences: three letters from '
+        "'xyz', no letter twice in a row, all lower case (extrinsic) or all upper "
+        "case (intrinsic), e.g. 'xyz', 'ZYX', 'zxz'")
+
+
+def euler_to_quaternion(angles, sequence='xyz'):
+    """
+    Return the unit quaternion ``(w, x, y, z)``, ``w >= 0``, of three Euler angles.
+
+    >>> import math
+    >>> q = euler_to_quaternion((0.0, 0.0, math.pi / 2), 'xyz')   # yaw 90°
+    >>> tuple(round(c, 12) for c in q)
+    (0.707106781187, 0.0, 0.0, 0.707106781187)
+    >>> q2 = euler_to_quaternion((math.pi / 2, 0.0, 0.0), 'ZYX')
+    >>> tuple(round(c, 12) for c in q2)
+    (0.707106781187, 0.0, 0.0, 0.707106781187)
+
+    :param angles: three finite angles [rad], in sequence order
+    :param sequence: e.g. ``'xyz'`` (extrinsic) or ``'ZYX'`` (intrinsic)
+    :raises RotationError: for an unknown sequence or angles that are not three
+        finite numbers
+    """
+    i, j, k, eps, proper, extrinsic = _lookup(sequence)
+    try:
+        if extrinsic:
+            a2, a1, a0 = angles
+        else:
+            a0, a1, a2 = angles
+        t = a0 + a1 + a2
+    except (TypeError, ValueError):
+        raise _length_error('angles', angles, 3) from None
+    if not t - t == 0.0:
+        raise _norm_error('angles', tuple(angles))
+    if proper:
+        h1 = 0.5 * a1
+        c1 = _cos(h1)
+        s1 = _sin(h1)
+        hp = 0.5 * (a0 + a2)
+        hm = 0.5 * (a0 - a2)
+        w = c1 * _cos(hp)
+        vi = c1 * _sin(hp)
+        vj = s1 * _cos(hm)
+        vk = eps * s1 * _sin(hm)
+    else:
+        h = 0.5 * a0
+        c0 = _cos(h)
+        s0 = _sin(h)
+        h = 0.5 * a1
+        c1 = _cos(h)
+        s1 = _sin(h)
+        h = 0.5 * a2
+        c2 = _cos(h)
+        s2 = _sin(h)
+        c0c1 = c0 * c1
+        s0s1 = s0 * s1
+        c0s1 = c0 * s1
+        s0c1 = s0 * c1
+        if eps > 0:
+            w = c0c1 * c2 - s0s1 * s2
+            vi = s0c1 * c2 + c0s1 * s2
+            vj = c0s1 * c2 - s0c1 * s2
+            vk = s0s1 * c2 + c0c1 * s2
+        else:
+            w = c0c1 * c2 + s0s1 * s2
+            vi = s0c1 * c2 - c0s1 * s2
+            vj = c0s1 * c2 + s0c1 * s2
+            vk = c0c1 * s2 - s0s1 * c2
+    q = [w, 0.0, 0.0, 0.0]
+    q[i] = vi
+    q[j] = vj
+    q[k] = vk
+    if w < 0.0:
+        return (-w, -q[1], -q[2], -q[3])
+    if w == 0.0:
+        from ._base import canonical
+        return canonical(q)
+    return (w, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
+
+
+def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
+    """
+    Return ``(angles, gimbal_lock)`` for the rotation ``q`` in the given sequence.
+
+    ``angles`` are in sequence order [rad]. At a singularity the third angle is
+    0 and ``gimbal_lock`` is True; the angles still reconstruct the rotation.
+
+    >>> import math
+    >>> angles, lock = quaternion_to_euler((math.sqrt(0.5), 0.0, math.sqrt(0.5), 0.0), 'xyz')
+    >>> [round(a, 9) + 0.0 for a in angles], lock   # pitch +90°: gimbal lock
+    ([0.0, 1.570796327, 0.0], True)
+
+    :param q: rotation ``(w, x, y, z)``, non-zero (any norm; ``q`` ≡ ``-q``)
+    :param sequence: e.g. ``'xyz'`` (extrinsic) or ``'ZYX'`` (intrinsic)
+    :param tol: gimbal-lock threshold [rad] on the middle angle
+    :raises RotationError: for an unknown sequence or a zero or non-finite ``q``
+    """
+    i, j, k, eps, proper, extrinsic = _lookup(sequence)
+    try:
+        w, x, y, z = q
+        t = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if not 0.0 < t < _INF:
+        from ._base import unit4
+        w, x, y, z = unit4(q)
+    qq = (w, x, y, z)
+    vi = qq[i]
+    vj = qq[j]
+    vk = qq[k]
+    if proper:
+        a = w
+        b = vi
+        c = vj
+        d = eps * vk
+    else:
+        ek = eps * vk
+        a = w - vj
+        b = vi - ek
+        c = w + vj
+        d = vi + ek
+    mag_ab = _hypot(a, b)
+    mag_cd = _hypot(c, d)
+    middle = 2.0 * _atan2(mag_cd, mag_ab)   # in [0, π]
+    lock = False
+    if middle <= tol:
+        lock = True
+        first = 2.0 * _atan2(b, a)
+        third = 0.0
+    elif middle >= _PI - tol:
+        lock = True
+        first = 2.0 * _atan2(d, c)
+        third = 0.0
+    else:
+        tp = _atan2(b, a)
+        tm = _atan2(d, c)
+        first = tp + tm
+        third = tp - tm
+    if lock and extrinsic:
+        # The intrinsic first angle is the extrinsic third: keep it 0 instead.
+        if middle <= tol:
+            first, third = 0.0, first
+        else:
+            first, third = 0.0, -first
+    if not proper:
+        middle -= _HALF_PI
+        third = -eps * third
+    if first > _PI:
+        first -= _TWO_PI
+    elif first <= -_PI:
+        first += _TWO_PI
+    if third > _PI:
+        third -= _TWO_PI
+    elif third <= -_PI:
+        third += _TWO_PI
+    if extrinsic:
+        return (third + 0.0, middle, first + 0.0), lock
+    return (first + 0.0, middle, third + 0.0), lock

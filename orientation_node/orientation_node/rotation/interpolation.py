@@ -1,0 +1,67 @@
+"""
+Spherical linear interpolation of rotations.
+
+``slerp(q1, q2, t)`` walks the shortest great arc from ``q1`` to ``q2`` (or to
+``-q2``, the same rotation, whichever is nearer) at constant angular speed::
+
+    θ = 2 atan2(|u1 - u2|, |u1 + u2|)          (the 4-D angle, in [0, π/2])
+    slerp = sin((1 - t) θ)/sin θ · u1 + sin(t θ)/sin θ · u2
+
+with unit ``u1``, ``u2``. The ``atan2`` form of ``θ`` stays accurate for nearly
+equal inputs, where ``acos(u1 · u2)`` loses half the digits; nearly opposite
+rotations (3-D angle near π) are at ``θ`` near π/2, far from any division by
+zero. ``t`` must be in ``[0, 1]``.
+"""
+
+import math
+
+from ._base import finite_number, RotationError, unit4
+
+__all__ = ['slerp']
+
+_sin = math.sin
+_atan2 = math.atan2
+_hypot = math.hypot
+
+
+def slerp(q1, q2, t):
+    """
+    Return the unit quaternion a fraction ``t`` of the shortest way from ``q1`` to ``q2``.
+
+    >>> import math
+    >>> s = math.sqrt(0.5)
+    >>> q = slerp((1.0, 0.0, 0.0, 0.0), (s, 0.0, 0.0, s), 0.5)   # half of 90° about z
+    >>> tuple(round(c, 12) for c in q)
+    (0.923879532511, 0.0, 0.0, 0.382683432365)
+
+    :param q1: start rotation ``(w, x, y, z)``, non-zero
+    :param q2: end rotation ``(w, x, y, z)``, non-zero
+    :param t: fraction in ``[0, 1]``; 0 gives ``q1``, 1 gives ``q2`` or ``-q2``
+    :returns: unit quaternion
+    :raises RotationError: if ``t`` is outside ``[0, 1]`` or an input is invalid
+    """
+    if not 0.0 <= t <= 1.0:
+        finite_number(t, 't')
+        raise RotationError('t', f'{t!r} is outside [0, 1]')
+    w1, x1, y1, z1 = unit4(q1, 'q1')
+    w2, x2, y2, z2 = unit4(q2, 'q2')
+    if w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2 < 0.0:
+        w2 = -w2
+        x2 = -x2
+        y2 = -y2
+        z2 = -z2
+    theta = 2.0 * _atan2(_hypot(w1 - w2, x1 - x2, y1 - y2, z1 - z2),
+                         _hypot(w1 + w2, x1 + x2, y1 + y2, z1 + z2))
+    s = _sin(theta)
+    if s > 1e-300:
+        a = _sin((1.0 - t) * theta) / s
+        b = _sin(t * theta) / s
+    else:
+        a = 1.0 - t
+        b = t
+    w = a * w1 + b * w2
+    x = a * x1 + b * x2
+    y = a * y1 + b * y2
+    z = a * z1 + b * z2
+    n = _hypot(w, x, y, z)
+    return (w / n, x / n, y / n, z / n)

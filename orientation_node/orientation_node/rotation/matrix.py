@@ -1,0 +1,178 @@
+"""
+Rotation matrices: 3×3 tuples of row tuples acting on column vectors, ``p' = R p``.
+
+From the Euler parameters ``(e0, e1, e2, e3)`` (the unit quaternion ``(w, x, y, z)``)
+the seed text's matrix is::
+
+    R = [[e0²+e1²-e2²-e3²,  2(e1e2 - e0e3),    2(e1e3 + e0e2)  ],
+         [2(e1e2 + e0e3),    e0²-e1²+e2²-e3²,  2(e2e3 - e0e1)  ],
+         [2(e1e3 - e0e2),    2(e2e3 + e0e1),    e0²-e1²-e2²+e3²]]
+
+The inverse, :func:`matrix_to_quaternion`, uses the largest pivot among
+``tr R, R00, R11, R22`` (Shepperd's method), so it is stable for every rotation,
+including those by π. A matrix is accepted when its rows are orthonormal
+(``|R Rᵀ - I|_F <= tol``, :data:`ORTHONORMAL_TOLERANCE` by default) and
+``det R > 0``; a reflection or a skewed matrix is refused with the measured error
+and determinant.
+"""
+
+import math
+
+from ._base import _length_error, canonical, ORTHONORMAL_TOLERANCE, RotationError
+
+__all__ = ['quaternion_to_matrix', 'matrix_to_quaternion', 'check_matrix', 'IDENTITY_MATRIX']
+
+#: The 3×3 identity.
+IDENTITY_MATRIX = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+
+_sqrt = math.sqrt
+_isfinite = math.isfinite
+
+
+def quaternion_to_matrix(q):
+    """
+    Return the rotation matrix of the quaternion ``q = (w, x, y, z)``.
+
+    Any non-zero ``q`` is used as its unit direction (the entries are scaled
+    by ``2 / |q|²``), so ``q`` and ``-q`` give the same matrix.
+
+    >>> quaternion_to_matrix((0.0, 0.0, 0.0, 1.0))   # π about z
+    ((-1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0))
+
+    :param q: quaternion ``(w, x, y, z)``, non-zero
+    :returns: 3×3 rotation matrix, rows as tuples
+    :raises RotationError: if ``q`` is zero, not finite or not four numbers
+    """
+    try:
+        w, x, y, z = q
+        n2 = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if not 1e-290 < n2 < 1e290:
+        from ._base import unit4
+        w, x, y, z = unit4(q)
+        n2 = 1.0
+    s = 2.0 / n2
+    xs = x * s
+    ys = y * s
+    zs = z * s
+    wx = w * xs
+    wy = w * ys
+    wz = w * zs
+    xx = x * xs
+    xy = x * ys
+    xz = x * zs
+    yy = y * ys
+    yz = y * zs
+    zz = z * zs
+    return ((1.0 - (yy + zz), xy - wz, xz + wy),
+            (xy + wz, 1.0 - (xx + zz), yz - wx),
+            (xz - wy, yz + wx, 1.0 - (xx + yy)))
+
+
+def _unpack(m):
+    try:
+        r0, r1, r2 = m
+        a, b, c = r0
+        d, e, f = r1
+        g, h, i = r2
+        a + b + c + d + e + f + g + h + i
+    except (TypeError, ValueError):
+        raise RotationError(
+            'matrix', f'must be 3 rows of 3 numbers, got {m!r}') from None
+    return a, b, c, d, e, f, g, h, i
+
+
+def _measure(a, b, c, d, e, f, g, h, i):
+    """Return (|R Rᵀ - I|_F, det R)."""
+    e00 = a * a + b * b + c * c - 1.0
+    e11 = d * d + e * e + f * f - 1.0
+    e22 = g * g + h * h + i * i - 1.0
+    e01 = a * d + b * e + c * f
+    e02 = a * g + b * h + c * i
+    e12 = d * g + e * h + f * i
+    err = _sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * (e01 * e01 + e02 * e02 + e12 * e12))
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    return err, det
+
+
+def _matrix_error(values, err, det, tol):
+    for v in values:
+        if not _isfinite(v):
+            return RotationError('matrix', f'has a non-finite entry {v!r}')
+    if err <= tol and det < 0.0:
+        return RotationError(
+            'matrix', f'is a reflection, not a rotation: det = {det:.6g} '
+            f'(|R Rᵀ - I| = {err:.3g})')
+    return RotationError(
+        'matrix', f'is not orthonormal: |R Rᵀ - I| = {err:.3g} > tolerance {tol:g} '
+        f'(det = {det:.6g})')
+
+
+def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
+    """
+    Return ``(error, det)`` of a 3×3 matrix after checking it is a rotation.
+
+    ``error`` is the Frobenius norm ``|R Rᵀ - I|``.
+
+    >>> check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, 1)))
+    (0.0, 1)
+
+    :param m: 3×3 matrix, rows as sequences
+    :param tol: largest accepted ``error``
+    :raises RotationError: if ``error > tol``, ``det <= 0`` or an entry is not finite
+    """
+    values = _unpack(m)
+    err, det = _measure(*values)
+    if err <= tol and det > 0.0:
+        return err, det
+    raise _matrix_error(values, err, det, tol)
+
+
+def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
+    """
+    Return the unit quaternion ``(w, x, y, z)`` with ``w >= 0`` of a rotation matrix.
+
+    Shepperd's method: the largest of ``tr R, R00, R11, R22`` picks the component
+    computed from a square root; the others follow from sums and differences of
+    off-diagonal pairs. The result is normalized (so a matrix that is
+    orthonormal only within ``tol`` still gives a unit quaternion) and made
+    canonical (see :func:`canonical`).
+
+    >>> q = matrix_to_quaternion(((0, -1, 0), (1, 0, 0), (0, 0, 1)))  # 90° about z
+    >>> tuple(round(c, 12) for c in q)
+    (0.707106781187, 0.0, 0.0, 0.707106781187)
+
+    :param m: 3×3 matrix, rows as sequences
+    :param tol: accepted ``|R Rᵀ - I|_F``
+    :raises RotationError: for a non-orthonormal matrix, a reflection, or a
+        non-finite entry, with the measured error and determinant
+    """
+    values = _unpack(m)
+    a, b, c, d, e, f, g, h, i = values
+    err, det = _measure(a, b, c, d, e, f, g, h, i)
+    if not (err <= tol and det > 0.0):
+        raise _matrix_error(values, err, det, tol)
+    tr = a + e + i
+    if tr >= a and tr >= e and tr >= i:
+        t = 1.0 + tr
+        w, x, y, z = t, h - f, c - g, d - b
+    elif a >= e and a >= i:
+        t = 1.0 + a - e - i
+        w, x, y, z = h - f, t, b + d, c + g
+    elif e >= i:
+        t = 1.0 - a + e - i
+        w, x, y, z = c - g, b + d, t, f + h
+    else:
+        t = 1.0 - a - e + i
+        w, x, y, z = d - b, c + g, f + h, t
+    n = _sqrt(w * w + x * x + y * y + z * z)
+    if w < 0.0:
+        n = -n
+    w /= n
+    x /= n
+    y /= n
+    z /= n
+    if w == 0.0:
+        return canonical((w, x, y, z))
+    return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)

@@ -1,0 +1,92 @@
+"""
+Poses: a rotation with a translation, ``((px, py, pz), (w, x, y, z))``.
+
+A pose is the homogeneous transform ``T = [[R, p], [0, 1]]``, mapping a point
+``r`` to ``R r + p``. Composing a first pose ``T1`` with a second ``T2`` follows
+the same rule as rotations:
+
+* ``'fixed'``: both act in the fixed (world) frame, ``T = T2 T1``:
+  ``p = R2 p1 + p2``, ``q = q2 q1``
+* ``'moving'``: ``T2`` is expressed in the frame of ``T1`` (tf-style chaining,
+  ``world→a`` then ``a→b`` gives ``world→b``), ``T = T1 T2``:
+  ``p = R1 p2 + p1``, ``q = q1 q2``
+"""
+
+from ._base import finite3, RotationError
+from .quaternion import compose, conjugate, FRAMES, rotate
+from ._base import unit4
+
+__all__ = ['compose_poses', 'compose_pose_list', 'invert_pose', 'IDENTITY_POSE']
+
+#: The identity pose: no translation, no rotation.
+IDENTITY_POSE = ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+
+
+def _unpack(pose, field):
+    try:
+        p, q = pose
+    except (TypeError, ValueError):
+        raise RotationError(field, f'must be (position, quaternion), got {pose!r}') from None
+    return finite3(p, field + '.position'), unit4(q, field + '.orientation')
+
+
+def compose_poses(pose1, pose2, frame='fixed'):
+    """
+    Return the pose ``pose1`` followed by ``pose2``, with a unit orientation.
+
+    >>> import math
+    >>> s = math.sqrt(0.5)
+    >>> p1 = ((1.0, 0.0, 0.0), (s, 0.0, 0.0, s))   # 1 m along x, then 90° about z
+    >>> p2 = ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    >>> [round(c, 12) + 0.0 for c in compose_poses(p1, p2, 'moving')[0]]
+    [1.0, 1.0, 0.0]
+    >>> [round(c, 12) + 0.0 for c in compose_poses(p1, p2, 'fixed')[0]]
+    [2.0, 0.0, 0.0]
+
+    :param pose1: first pose ``(position, (w, x, y, z))``
+    :param pose2: second pose
+    :param frame: ``'fixed'`` (``T2 T1``) or ``'moving'`` (``T1 T2``)
+    :raises RotationError: for an unknown frame or an invalid pose
+    """
+    if frame not in FRAMES:
+        raise RotationError('frame', f'{frame!r} is not one of {FRAMES}')
+    p1, q1 = _unpack(pose1, 'pose1')
+    p2, q2 = _unpack(pose2, 'pose2')
+    if frame == 'fixed':
+        r = rotate(q2, p1)
+        return (r[0] + p2[0], r[1] + p2[1], r[2] + p2[2]), compose(q1, q2, 'fixed')
+    r = rotate(q1, p2)
+    return (r[0] + p1[0], r[1] + p1[1], r[2] + p1[2]), compose(q1, q2, 'moving')
+
+
+def compose_pose_list(poses, frame='fixed'):
+    """
+    Return the composition of the poses in order (``IDENTITY_POSE`` for none).
+
+    :raises RotationError: naming the index of the first invalid pose
+    """
+    result = IDENTITY_POSE
+    for index, pose in enumerate(poses):
+        try:
+            result = compose_poses(result, pose, frame)
+        except RotationError as error:
+            if error.field == 'frame':
+                raise
+            field = error.field.replace('pose2', f'poses[{index}]')
+            raise RotationError(field, error.detail) from None
+    return result
+
+
+def invert_pose(pose):
+    """
+    Return the inverse pose: ``q⁻¹`` and ``-R⁻¹ p``, so that composing gives the identity.
+
+    >>> s = 0.5 ** 0.5
+    >>> p, q = invert_pose(((1.0, 0.0, 0.0), (s, 0.0, 0.0, s)))
+    >>> [round(c, 12) + 0.0 for c in p]
+    [0.0, 1.0, 0.0]
+    """
+    p, q = _unpack(pose, 'pose')
+    qi = conjugate(q)
+    r = rotate(qi, p)
+    return (-r[0], -r[1], -r[2]), qi

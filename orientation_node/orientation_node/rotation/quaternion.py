@@ -1,0 +1,295 @@
+"""
+Quaternion algebra (Hamilton convention), scalar first: ``q = (w, x, y, z)``.
+
+The seed text's Euler parameters are the same numbers: ``(e0, e1, e2, e3)``.
+The Hamilton product of ``p = (p0, p)`` and ``q = (q0, q)`` is::
+
+    p q = (p0 q0 - p . q,  p0 q + q0 p + p x q)
+
+so ``i j = k``, ``j i = -k``, ``i i = j j = k k = -1``. The conjugate is
+``q* = (w, -x, -y, -z)``, the norm ``|q| = sqrt(w² + x² + y² + z²)`` and the
+inverse ``q⁻¹ = q* / |q|²``. A unit quaternion rotates a point as
+``p' = q p q*``. Composing a first rotation ``q1`` with a second ``q2``:
+
+* about the fixed axes:  ``q = q2 q1``
+* about the moving axes (``q2`` expressed in the frame already moved by ``q1``):
+  ``q = q1 q2``
+
+Functions that treat a quaternion as a rotation (``rotate``, ``compose``,
+``angular_distance``) accept any non-zero finite quaternion and use its unit
+direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
+"""
+
+import math
+
+from ._base import _fmt, _length_error, RotationError, UNIT_TOLERANCE, unit4
+
+__all__ = [
+    'multiply', 'conjugate', 'inverse', 'norm', 'normalize', 'is_unit',
+    'rotate', 'compose', 'angular_distance', 'FRAMES',
+]
+
+#: The accepted values of the ``frame`` argument of :func:`compose`.
+FRAMES = ('fixed', 'moving')
+
+_hypot = math.hypot
+_atan2 = math.atan2
+_sqrt = math.sqrt
+_isfinite = math.isfinite
+_INF = math.inf
+
+
+def _nonfinite_error(field, values):
+    for v in values:
+        if not _isfinite(v):
+            return RotationError(field, f'{_fmt(values)} is not finite')
+    return RotationError(field, f'{_fmt(values)} overflows: the result is not finite')
+
+
+def multiply(q1, q2):
+    """
+    Return the Hamilton product ``q1 q2``.
+
+    ::
+
+        (w1 w2 - x1 x2 - y1 y2 - z1 z2,
+         w1 x2 + x1 w2 + y1 z2 - z1 y2,
+         w1 y2 - x1 z2 + y1 w2 + z1 x2,
+         w1 z2 + x1 y2 - y1 x2 + z1 w2)
+
+    >>> multiply((0, 1, 0, 0), (0, 0, 1, 0))   # i j = k
+    (0, 0, 0, 1)
+
+    :param q1: quaternion ``(w, x, y, z)``, finite
+    :param q2: quaternion ``(w, x, y, z)``, finite
+    :returns: the product, not normalized
+    :raises RotationError: if an input is not four finite numbers
+    """
+    try:
+        w1, x1, y1, z1 = q1
+        w2, x2, y2, z2 = q2
+        w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
+        x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
+        y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
+        z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+        s = w + x + y + z
+    except (TypeError, ValueError):
+        try:
+            w1, x1, y1, z1 = q1
+            w1 + x1 + y1 + z1
+        except (TypeError, ValueError):
+            raise _length_error('q1', q1, 4) from None
+        raise _length_error('q2', q2, 4) from None
+    if s - s == 0:
+        return (w, x, y, z)
+    for name, q in (('q1', q1), ('q2', q2)):
+        if not all(_isfinite(c) for c in q):
+            raise RotationError(name, f'{_fmt(q)} is not finite')
+    raise RotationError('q1', f'{_fmt(q1)} times {_fmt(q2)} overflows')
+
+
+def conjugate(q):
+    """
+    Return the conjugate ``q* = (w, -x, -y, -z)``.
+
+    >>> conjugate((0.5, 0.5, -0.5, 0.5))
+    (0.5, -0.5, 0.5, -0.5)
+
+    :raises RotationError: if ``q`` is not four finite numbers
+    """
+    try:
+        w, x, y, z = q
+        s = w + x + y + z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if s - s != 0:
+        raise _nonfinite_error('quaternion', (w, x, y, z))
+    return (w, -x, -y, -z)
+
+
+def norm(q):
+    """
+    Return ``|q| = sqrt(w² + x² + y² + z²)`` without intermediate overflow.
+
+    >>> norm((1, 1, 1, 1))
+    2.0
+
+    :raises RotationError: if ``q`` is not four numbers or is not finite
+    """
+    try:
+        w, x, y, z = q
+        n = _hypot(w, x, y, z)
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if n < _INF:
+        return n
+    raise _nonfinite_error('quaternion', (w, x, y, z))
+
+
+def normalize(q):
+    """
+    Return the unit quaternion ``q / |q|`` (the sign is kept).
+
+    Exact for every finite non-zero input, however large or small its components.
+
+    >>> normalize((0, 0, 0, 2))
+    (0.0, 0.0, 0.0, 1.0)
+
+    :raises RotationError: if ``q`` is zero, not finite, or not four numbers
+    """
+    return unit4(q)
+
+
+def is_unit(q, tol=UNIT_TOLERANCE):
+    """
+    Return True if ``| |q| - 1 | <= tol``.
+
+    >>> is_unit((1.0, 0.0, 0.0, 1e-6))
+    True
+    >>> is_unit((1.0, 0.0, 0.0, 1e-4))
+    False
+
+    :raises RotationError: if ``q`` is not four finite numbers
+    """
+    return abs(norm(q) - 1.0) <= tol
+
+
+def inverse(q):
+    """
+    Return the inverse ``q⁻¹ = q* / |q|²``, so that ``q q⁻¹ = (1, 0, 0, 0)``.
+
+    >>> inverse((0.0, 0.0, 2.0, 0.0))
+    (0.0, -0.0, -0.5, -0.0)
+
+    :raises RotationError: if ``q`` is zero, not finite, or not four numbers
+    """
+    try:
+        w, x, y, z = q
+        n2 = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if 1e-290 < n2 < 1e290:
+        return (w / n2, -x / n2, -y / n2, -z / n2)
+    w, x, y, z = unit4(q)
+    n = norm(q)
+    return (w / n, -x / n, -y / n, -z / n)
+
+
+def rotate(q, p):
+    """
+    Rotate the 3-vector ``p`` by the rotation ``q``: ``p' = q p q*``.
+
+    Computed as ``t = 2 v x p``, ``p' = p + w t + v x t`` with ``q = (w, v)``
+    scaled by ``1 / |q|²``, so any non-zero ``q`` is used as its unit direction.
+
+    >>> h = 0.5
+    >>> tuple(round(c, 12) + 0.0 for c in rotate((h, h, h, h), (1.0, 0.0, 0.0)))
+    (0.0, 1.0, 0.0)
+
+    :param q: rotation ``(w, x, y, z)``, non-zero
+    :param p: point ``(x, y, z)``
+    :returns: the rotated point
+    :raises RotationError: if ``q`` is zero or not finite, or ``p`` is not finite
+    """
+    try:
+        w, x, y, z = q
+        n2 = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if not 1e-290 < n2 < 1e290:
+        w, x, y, z = unit4(q)
+        n2 = 1.0
+    try:
+        px, py, pz = p
+        s = 2.0 / n2
+        tx = s * (y * pz - z * py)
+        ty = s * (z * px - x * pz)
+        tz = s * (x * py - y * px)
+        rx = px + w * tx + y * tz - z * ty
+        ry = py + w * ty + z * tx - x * tz
+        rz = pz + w * tz + x * ty - y * tx
+        t = rx + ry + rz
+    except (TypeError, ValueError):
+        raise _length_error('point', p, 3) from None
+    if t - t == 0.0:
+        return (rx, ry, rz)
+    raise _nonfinite_error('point', tuple(p))
+
+
+def compose(q1, q2, frame='fixed'):
+    """
+    Return the rotation ``q1`` followed by ``q2``, as a unit quaternion.
+
+    ::
+
+        frame 'fixed':   q = q2 q1   (both rotations about the fixed axes)
+        frame 'moving':  q = q1 q2   (q2 about the axes already moved by q1)
+
+    The product is renormalized, so long chains of compositions stay unit.
+
+    >>> import math
+    >>> s = math.sqrt(0.5)
+    >>> qx, qz = (s, s, 0.0, 0.0), (s, 0.0, 0.0, s)   # 90° about x, 90° about z
+    >>> tuple(round(c, 12) for c in compose(qx, qz, 'fixed'))
+    (0.5, 0.5, 0.5, 0.5)
+    >>> tuple(round(c, 12) for c in compose(qx, qz, 'moving'))
+    (0.5, 0.5, -0.5, 0.5)
+
+    :param q1: first rotation ``(w, x, y, z)``, non-zero
+    :param q2: second rotation ``(w, x, y, z)``, non-zero
+    :param frame: ``'fixed'`` or ``'moving'``
+    :returns: the composed unit quaternion
+    :raises RotationError: for an unknown frame or a zero or non-finite input
+    """
+    if frame == 'fixed':
+        a, b = q2, q1
+    elif frame == 'moving':
+        a, b = q1, q2
+    else:
+        raise RotationError('frame', f'{frame!r} is not one of {FRAMES}')
+    try:
+        w1, x1, y1, z1 = a
+        w2, x2, y2, z2 = b
+        w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
+        x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
+        y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
+        z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+        n2 = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        multiply(q1, q2)  # raises the error that names the bad argument
+        raise
+    d = n2 - 1.0
+    if -1e-6 < d < 1e-6:
+        # One Newton step for 1/sqrt(n2) about 1: error O(d²) < 1e-12 relative,
+        # and exact to rounding for the d ~ 1e-16 of unit inputs.
+        s = 1.0 - 0.5 * d + 0.375 * d * d
+        return (w * s, x * s, y * s, z * s)
+    if 1e-290 < n2 < 1e290:
+        s = 1.0 / _sqrt(n2)
+        return (w * s, x * s, y * s, z * s)
+    ua = unit4(q1, 'q1')
+    ub = unit4(q2, 'q2')
+    return compose(ua, ub, frame)
+
+
+def angular_distance(q1, q2):
+    """
+    Return the angle [rad] in [0, π] of the rotation that takes ``q1`` to ``q2``.
+
+    Equal to the angle of ``q1⁻¹ q2``; ``q`` and ``-q`` are the same rotation.
+    Computed as ``4 atan2(min(a, b), max(a, b))`` with ``a = |u1 - u2|``,
+    ``b = |u1 + u2|`` of the unit quaternions, accurate for tiny and near-π angles.
+
+    >>> import math
+    >>> round(angular_distance((1, 0, 0, 0), (0, 0, 0, 1)), 12) == round(math.pi, 12)
+    True
+
+    :raises RotationError: if an input is zero, not finite or not four numbers
+    """
+    w1, x1, y1, z1 = unit4(q1, 'q1')
+    w2, x2, y2, z2 = unit4(q2, 'q2')
+    a = _hypot(w1 - w2, x1 - x2, y1 - y2, z1 - z2)
+    b = _hypot(w1 + w2, x1 + x2, y1 + y2, z1 + z2)
+    if a > b:
+        a, b = b, a
+    return 4.0 * _atan2(a, b)

@@ -1,0 +1,577 @@
+"""Tests of orientation_node.rotation: known values, identities, round trips, edges, errors."""
+
+import itertools
+import math
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import orientation_node.rotation as rot
+from orientation_node.rotation import RotationError
+
+PI = math.pi
+S = math.sqrt(0.5)
+RNG_SEED = 20261213
+
+
+# ----------------------------------------------------------------------------- helpers
+
+def close(a, b, tol=1e-12):
+    return all(abs(x - y) <= tol for x, y in zip(a, b)) and len(a) == len(b)
+
+
+def same_rotation(q1, q2, tol=1e-12):
+    """q and -q are the same rotation."""
+    return close(q1, q2, tol) or close(q1, tuple(-c for c in q2), tol)
+
+
+def mat_close(m1, m2, tol=1e-12):
+    return all(close(r1, r2, tol) for r1, r2 in zip(m1, m2))
+
+
+def matmul(a, b):
+    return tuple(tuple(sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3))
+                 for i in range(3))
+
+
+def matvec(m, v):
+    return tuple(sum(m[i][k] * v[k] for k in range(3)) for i in range(3))
+
+
+def elementary(axis, angle):
+    """Independent derivation: the elementary rotation matrix about a coordinate axis."""
+    c, s = math.cos(angle), math.sin(angle)
+    if axis == 'x':
+        return ((1, 0, 0), (0, c, -s), (0, s, c))
+    if axis == 'y':
+        return ((c, 0, s), (0, 1, 0), (-s, 0, c))
+    return ((c, -s, 0), (s, c, 0), (0, 0, 1))
+
+
+def euler_matrix(angles, seq):
+    """Independent derivation of an Euler sequence as a product of matrices."""
+    ms = [elementary(a.lower(), ang) for a, ang in zip(seq, angles)]
+    if seq.islower():            # extrinsic: R = R3 R2 R1
+        return matmul(ms[2], matmul(ms[1], ms[0]))
+    return matmul(ms[0], matmul(ms[1], ms[2]))   # intrinsic: R = R1 R2 R3
+
+
+def random_unit_quaternions(n, seed=RNG_SEED):
+    rng = random.Random(seed)
+    out = []
+    for _ in range(n):
+        q = [rng.gauss(0, 1) for _ in range(4)]
+        norm = math.sqrt(sum(c * c for c in q))
+        out.append(tuple(c / norm for c in q))
+    return out
+
+
+AXES = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (-1, 2, 0.5), (0, -1, 1), (3, -4, 12),
+        (1e-300, 0, 0), (0, 1e300, 1e300)]
+ANGLES = [0.0, 1e-300, 1e-12, 1e-6, 0.1, 1.0, PI / 2, 2.0, PI - 1e-6, PI - 1e-12, PI,
+          -0.5, -PI, 4.0, 7.0, -10.0]
+
+
+# ----------------------------------------------------------------------------- seed examples
+
+def test_seed_example_1_cube_about_diagonal():
+    m = rot.axis_angle_to_matrix((1, 1, 1), PI / 4)
+    expected = [[0.804738, -0.310617, 0.505879],
+                [0.505879, 0.804738, -0.310617],
+                [-0.310617, 0.505879, 0.804738]]
+    assert [[round(v, 6) for v in row] for row in m] == expected
+    assert close(matvec(m, (1, 1, 1)), (1, 1, 1))                    # G stays put
+    f = matvec(m, (1, 0, 1))
+    assert [round(v, 6) for v in f] == [1.310617, 0.195262, 0.494121]
+    q = rot.axis_angle_to_quaternion((1, 1, 1), PI / 4)
+    assert [round(v, 6) for v in rot.rotate(q, (1, 0, 1))] == [1.310617, 0.195262, 0.494121]
+    assert mat_close(rot.quaternion_to_matrix(q), m)
+
+
+def test_seed_example_2_point_about_diagonal():
+    q = rot.axis_angle_to_quaternion((1, 1, 1), 2 * PI / 3)
+    assert close(q, (0.5, 0.5, 0.5, 0.5))
+    assert close(rot.rotate(q, (1, 0, 0)), (0, 1, 0))
+    # p' = q p q* written out with the Hamilton product
+    p = rot.multiply(rot.multiply(q, (0, 1, 0, 0)), rot.conjugate(q))
+    assert close(p, (0, 0, 1, 0))
+
+
+# ----------------------------------------------------------------------------- algebra
+
+def test_hamilton_rules():
+    one, i, j, k = (1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1)
+    neg = lambda q: tuple(-c for c in q)  # noqa: E731
+    assert rot.multiply(i, j) == k
+    assert rot.multiply(j, k) == i
+    assert rot.multiply(k, i) == j
+    assert rot.multiply(j, i) == neg(k)
+    assert rot.multiply(k, j) == neg(i)
+    assert rot.multiply(i, k) == neg(j)
+    for u in (i, j, k):
+        assert rot.multiply(u, u) == neg(one)
+    assert rot.multiply(rot.multiply(i, j), k) == neg(one)      # ijk = -1
+    assert rot.multiply(one, (0.3, -1, 2, 5)) == (0.3, -1, 2, 5)
+
+
+def test_conjugate_norm_inverse():
+    q = (1.0, -2.0, 3.0, 0.5)
+    assert rot.conjugate(q) == (1.0, 2.0, -3.0, -0.5)
+    assert rot.norm(q) == pytest.approx(math.sqrt(14.25))
+    assert close(rot.multiply(q, rot.inverse(q)), (1, 0, 0, 0))
+    assert close(rot.multiply(rot.inverse(q), q), (1, 0, 0, 0))
+    p, r = (0.2, 1, 0, -1), (2, 0.5, 0.5, 3)
+    # (pq)* = q* p*, |pq| = |p||q|
+    assert close(rot.conjugate(rot.multiply(p, r)),
+                 rot.multiply(rot.conjugate(r), rot.conjugate(p)))
+    assert rot.norm(rot.multiply(p, r)) == pytest.approx(rot.norm(p) * rot.norm(r))
+    assert rot.norm((1e200, 1e200, 0, 0)) == pytest.approx(math.sqrt(2) * 1e200)
+    assert close(rot.inverse((1e-200, 0, 0, 0)), (1e200, 0, 0, 0), 1e188)
+    assert rot.inverse((1e-200, 0, 0, 0))[0] == pytest.approx(1e200)
+
+
+def test_normalize_never_overflows_or_underflows():
+    for q in [(1e-320, 0, 0, 0), (0, 1e308, 1e308, 0), (1e308, 1e308, 1e308, 1e308),
+              (5e-324, 5e-324, 0, 0), (2, 0, 0, 0)]:
+        u = rot.normalize(q)
+        assert rot.norm(u) == pytest.approx(1.0, abs=1e-15)
+    assert rot.normalize((0, 0, 0, -3)) == (0.0, 0.0, 0.0, -1.0)   # sign kept
+    for v in [(1e-320, 0, 0), (1e308, 1e308, 0), (1.7e308, 1.7e308, 1.7e308)]:
+        u = rot.unit3(v)
+        assert math.hypot(*u) == pytest.approx(1.0, abs=1e-15)
+    assert close(rot.unit3((1e308, 1e308, 0)), (S, S, 0), 1e-15)
+
+
+def test_is_unit_both_sides_of_tolerance():
+    assert rot.is_unit((1 + 0.9e-9, 0, 0, 0))
+    assert not rot.is_unit((1 + 1.1e-9, 0, 0, 0))
+    assert rot.is_unit((1 + 1e-4, 0, 0, 0), tol=2e-4)
+
+
+# ----------------------------------------------------------------------------- axis-angle
+
+def test_axis_angle_matrix_formula_matches_quaternion_matrix():
+    for axis, angle in itertools.product(AXES, ANGLES):
+        m = rot.axis_angle_to_matrix(axis, angle)
+        q = rot.axis_angle_to_quaternion(axis, angle)
+        assert mat_close(m, rot.quaternion_to_matrix(q), 1e-12), (axis, angle)
+        assert q[0] >= 0.0
+        assert rot.norm(q) == pytest.approx(1.0, abs=1e-15)
+
+
+def test_axis_angle_round_trip_canonical():
+    for axis, angle in itertools.product(AXES, ANGLES):
+        q = rot.axis_angle_to_quaternion(axis, angle)
+        back_axis, back_angle = rot.quaternion_to_axis_angle(q)
+        assert 0.0 <= back_angle <= PI
+        assert math.hypot(*back_axis) == pytest.approx(1.0, abs=1e-15)
+        assert same_rotation(rot.axis_angle_to_quaternion(back_axis, back_angle), q, 1e-12)
+        m_axis, m_angle = rot.matrix_to_axis_angle(rot.axis_angle_to_matrix(axis, angle))
+        assert same_rotation(rot.axis_angle_to_quaternion(m_axis, m_angle), q, 1e-9)
+        assert 0.0 <= m_angle <= PI
+
+
+def test_matrix_to_axis_angle_near_zero_and_pi_is_exact():
+    u = rot.unit3((1, 2, 3))
+    for angle in (1e-10, 1e-7, 1e-4):
+        axis, got = rot.matrix_to_axis_angle(rot.axis_angle_to_matrix(u, angle))
+        assert got == pytest.approx(angle, rel=1e-6)
+        assert close(axis, u, 1e-5)
+    for delta in (0.0, 1e-12, 1e-8, 1e-5):
+        axis, got = rot.matrix_to_axis_angle(rot.axis_angle_to_matrix(u, PI - delta))
+        assert got == pytest.approx(PI - delta, abs=1e-12)
+        assert close(axis, u, 1e-7)
+
+
+def test_axis_sign_at_exactly_pi_is_deterministic():
+    for m, axis in [(((1, 0, 0), (0, -1, 0), (0, 0, -1)), (1.0, 0.0, 0.0)),
+                    (((-1, 0, 0), (0, 1, 0), (0, 0, -1)), (0.0, 1.0, 0.0)),
+                    (((-1, 0, 0), (0, -1, 0), (0, 0, 1)), (0.0, 0.0, 1.0)),
+                    (((0, 1, 0), (1, 0, 0), (0, 0, -1)), (S, S, 0.0)),
+                    (((0, -1, 0), (-1, 0, 0), (0, 0, -1)), (S, -S, 0.0))]:
+        got_axis, angle = rot.matrix_to_axis_angle(m)
+        assert angle == pytest.approx(PI)
+        assert close(got_axis, axis, 1e-15), (m, got_axis)
+    assert rot.quaternion_to_axis_angle((0.0, 0.0, -1.0, 0.0)) == ((0.0, 1.0, 0.0), PI)
+    assert rot.quaternion_to_axis_angle((0.0, -0.0, 0.0, -2.0)) == ((0.0, 0.0, 1.0), PI)
+
+
+def test_identity_axis_and_angle():
+    assert rot.quaternion_to_axis_angle((1, 0, 0, 0)) == (rot.IDENTITY_AXIS, 0.0)
+    assert rot.quaternion_to_axis_angle((-1, 0, 0, 0)) == (rot.IDENTITY_AXIS, 0.0)
+    assert rot.matrix_to_axis_angle(rot.IDENTITY_MATRIX) == (rot.IDENTITY_AXIS, 0.0)
+    assert rot.axis_angle_to_quaternion((0, 0, 1), 0.0) == (1.0, 0.0, 0.0, 0.0)
+    assert rot.IDENTITY_AXIS == (1.0, 0.0, 0.0)
+
+
+def test_tiny_vector_part_keeps_axis():
+    axis, angle = rot.quaternion_to_axis_angle((1.0, 0.0, 1e-300, 0.0))
+    assert axis == (0.0, 1.0, 0.0) and angle == pytest.approx(2e-300)
+    axis, angle = rot.quaternion_to_axis_angle((1e-320, 0.0, 0.0, 3e-320))
+    assert close(axis, (0, 0, 1)) and angle == pytest.approx(2 * math.atan(3.0), abs=1e-9)
+
+
+def test_seed_inverse_formula_agrees_in_its_good_range():
+    """Cross-check against the seed's cos φ = (tr R - 1)/2, ũ from R - Rᵀ."""
+    for q in random_unit_quaternions(200):
+        m = rot.quaternion_to_matrix(q)
+        phi = math.acos((m[0][0] + m[1][1] + m[2][2] - 1) / 2)
+        if not 0.1 < phi < PI - 0.1:
+            continue
+        s = 2 * math.sin(phi)
+        u = ((m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s)
+        axis, angle = rot.matrix_to_axis_angle(m)
+        assert angle == pytest.approx(phi, abs=1e-9)
+        assert close(axis, u, 1e-9)
+
+
+def test_rotation_vector_round_trip():
+    assert rot.rotation_vector_to_quaternion((0, 0, 0)) == (1.0, 0.0, 0.0, 0.0)
+    assert rot.quaternion_to_rotation_vector((1, 0, 0, 0)) == (0.0, 0.0, 0.0)
+    for axis, angle in itertools.product(AXES, ANGLES):
+        u = rot.unit3(axis)
+        v = tuple(c * angle for c in u)
+        q = rot.rotation_vector_to_quaternion(v)
+        assert q[0] >= 0.0
+        assert same_rotation(q, rot.axis_angle_to_quaternion(u, angle), 1e-12)
+        back = rot.quaternion_to_rotation_vector(q)
+        assert math.hypot(*back) <= PI + 1e-15
+        assert same_rotation(rot.rotation_vector_to_quaternion(back), q, 1e-12)
+    q = rot.rotation_vector_to_quaternion((1e-320, 0, 0))
+    assert q == (1.0, 5e-321, 0.0, 0.0)
+
+
+# ----------------------------------------------------------------------------- matrices
+
+def test_matrix_quaternion_round_trip_all_pivots():
+    qs = random_unit_quaternions(300) + [
+        (1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1), (0, S, S, 0), (0, 0, S, -S),
+        (S, S, 0, 0), (1e-9, 1, 0, 0), (0.5, -0.5, 0.5, -0.5)]
+    for q in qs:
+        q = rot.normalize(q)
+        back = rot.matrix_to_quaternion(rot.quaternion_to_matrix(q))
+        assert same_rotation(back, q, 2e-15 * 8)
+        assert back[0] >= 0.0
+        assert rot.norm(back) == pytest.approx(1.0, abs=1e-15)
+    assert rot.matrix_to_quaternion(((1, 0, 0), (0, -1, 0), (0, 0, -1))) == (0.0, 1.0, 0.0, 0.0)
+
+
+def test_matrix_tolerance_both_sides():
+    tol = rot.ORTHONORMAL_TOLERANCE
+    base = rot.axis_angle_to_matrix((1, 2, 3), 0.7)
+    # scaling one entry's row by (1 + e) gives |R Rᵀ - I|_F ≈ 2e
+    inside = (tuple(v * (1 + 0.4 * tol) for v in base[0]), base[1], base[2])
+    outside = (tuple(v * (1 + 0.6 * tol) for v in base[0]), base[1], base[2])
+    assert rot.check_matrix(inside)[0] < tol
+    q = rot.matrix_to_quaternion(inside)
+    assert rot.norm(q) == pytest.approx(1.0, abs=1e-15)
+    with pytest.raises(RotationError, match='not orthonormal'):
+        rot.matrix_to_quaternion(outside)
+    assert rot.matrix_to_quaternion(outside, tol=10 * tol)
+
+
+def test_matrix_errors_name_error_and_det():
+    with pytest.raises(RotationError, match=r'reflection.*det = -1') as info:
+        rot.matrix_to_quaternion(((1, 0, 0), (0, 1, 0), (0, 0, -1)))
+    assert info.value.field == 'matrix'
+    with pytest.raises(RotationError, match=r'not orthonormal: \|R Rᵀ - I\| = .*det = '):
+        rot.matrix_to_quaternion(((1, 0.5, 0), (0, 1, 0), (0, 0, 1)))
+    with pytest.raises(RotationError, match='not orthonormal'):
+        rot.matrix_to_quaternion(((0, 0, 0), (0, 0, 0), (0, 0, 0)))
+    with pytest.raises(RotationError, match='non-finite entry nan'):
+        rot.matrix_to_quaternion(((1, 0, 0), (0, math.nan, 0), (0, 0, 1)))
+    with pytest.raises(RotationError, match='non-finite entry inf'):
+        rot.matrix_to_axis_angle(((math.inf, 0, 0), (0, 1, 0), (0, 0, 1)))
+    with pytest.raises(RotationError, match='3 rows of 3 numbers'):
+        rot.matrix_to_quaternion(((1, 0, 0), (0, 1, 0)))
+    with pytest.raises(RotationError, match='3 rows of 3 numbers'):
+        rot.check_matrix([1, 0, 0, 0, 1, 0, 0, 0, 1])
+
+
+# ----------------------------------------------------------------------------- Euler angles
+
+EULER_GRID = [-PI, -2.5, -PI / 2, -1.0, -1e-7, 0.0, 1e-7, 0.3, 1.0, PI / 2, 2.0, 3.0, PI]
+
+
+@pytest.mark.parametrize('seq', rot.SEQUENCES)
+def test_euler_matches_independent_matrix_product(seq):
+    for angles in itertools.product(EULER_GRID[::2], repeat=3):
+        q = rot.euler_to_quaternion(angles, seq)
+        assert q[0] >= 0.0
+        assert mat_close(rot.quaternion_to_matrix(q), euler_matrix(angles, seq), 1e-12), angles
+
+
+@pytest.mark.parametrize('seq', rot.SEQUENCES)
+def test_euler_round_trip_and_ranges(seq):
+    proper = seq[0].lower() == seq[2].lower()
+    for angles in itertools.product(EULER_GRID, repeat=3):
+        q = rot.euler_to_quaternion(angles, seq)
+        back, lock = rot.quaternion_to_euler(q, seq)
+        assert same_rotation(rot.euler_to_quaternion(back, seq), q, 1e-12), (angles, back)
+        assert -PI < back[0] <= PI and -PI < back[2] <= PI
+        if proper:
+            assert 0.0 <= back[1] <= PI
+        else:
+            assert -PI / 2 <= back[1] <= PI / 2
+        if lock:
+            assert back[2] == 0.0
+    for q in random_unit_quaternions(100):
+        back, lock = rot.quaternion_to_euler(q, seq)
+        assert not lock
+        assert same_rotation(rot.euler_to_quaternion(back, seq), q, 1e-12)
+        neg = rot.quaternion_to_euler(tuple(-c for c in q), seq)[0]
+        assert close(neg, back, 1e-12)                                   # q ≡ -q
+
+
+@pytest.mark.parametrize('seq', rot.SEQUENCES)
+def test_gimbal_lock_both_sides_of_tolerance(seq):
+    tol = rot.GIMBAL_LOCK_TOLERANCE
+    proper = seq[0].lower() == seq[2].lower()
+    singular = (0.0, PI) if proper else (-PI / 2, PI / 2)
+    for middle in singular:
+        inward = 1.0 if middle <= 0.0 else -1.0
+        for offset, locked in ((0.0, True), (0.5 * tol, True), (5 * tol, False)):
+            angles = (0.4, middle + inward * offset, -0.9)
+            q = rot.euler_to_quaternion(angles, seq)
+            back, lock = rot.quaternion_to_euler(q, seq)
+            assert lock is locked, (middle, offset)
+            if locked:
+                assert back[2] == 0.0
+            # forcing the third angle to 0 within the tolerance costs at most ~tol
+            err = 1e-12 if offset == 0.0 else 2 * tol
+            assert same_rotation(rot.euler_to_quaternion(back, seq), q, err)
+
+
+def test_roll_pitch_yaw_conventions():
+    roll, pitch, yaw = 0.1, -0.4, 2.5
+    q = rot.euler_to_quaternion((roll, pitch, yaw), 'xyz')
+    assert same_rotation(q, rot.euler_to_quaternion((yaw, pitch, roll), 'ZYX'))
+    expected = rot.compose(rot.compose(rot.axis_angle_to_quaternion((1, 0, 0), roll),
+                                       rot.axis_angle_to_quaternion((0, 1, 0), pitch)),
+                           rot.axis_angle_to_quaternion((0, 0, 1), yaw))
+    assert same_rotation(q, expected)
+    assert close(rot.quaternion_to_euler(q, 'xyz')[0], (roll, pitch, yaw))
+    assert close(rot.quaternion_to_euler(q, 'ZYX')[0], (yaw, pitch, roll))
+
+
+def test_euler_sequences_are_24():
+    assert len(rot.SEQUENCES) == 24
+    assert {s.lower() for s in rot.SEQUENCES} == {
+        'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'}
+
+
+@pytest.mark.parametrize('bad', ['xxy', 'xYz', 'abc', '', 'xy', 'xyzx', None, 3, 'x' * 1000])
+def test_unknown_sequence(bad):
+    with pytest.raises(RotationError, match='is not one of the 24 Euler sequences') as info:
+        rot.euler_to_quaternion((0, 0, 0), bad)
+    assert info.value.field == 'sequence'
+    assert len(str(info.value)) < 300
+    with pytest.raises(RotationError):
+        rot.quaternion_to_euler((1, 0, 0, 0), bad)
+
+
+# ----------------------------------------------------------------------------- composition
+
+def test_compose_fixed_and_moving_90x_then_90z():
+    qx = rot.axis_angle_to_quaternion((1, 0, 0), PI / 2)
+    qz = rot.axis_angle_to_quaternion((0, 0, 1), PI / 2)
+    fixed = rot.compose(qx, qz, 'fixed')
+    moving = rot.compose(qx, qz, 'moving')
+    assert close(fixed, (0.5, 0.5, 0.5, 0.5))      # 120° about (1, 1, 1)
+    assert close(moving, (0.5, 0.5, -0.5, 0.5))    # 120° about (1, -1, 1)
+    # fixed: x-axis goes to y-axis (x unchanged by qx, then z turns it to y)
+    assert close(rot.rotate(fixed, (1, 0, 0)), (0, 1, 0))
+    # moving: x-axis goes to the moved z... = -? check against matrices
+    m = matmul(rot.quaternion_to_matrix(qx), rot.quaternion_to_matrix(qz))
+    assert mat_close(rot.quaternion_to_matrix(moving), m)
+    with pytest.raises(RotationError, match="frame 'diagonal' is not one of"):
+        rot.compose(qx, qz, 'diagonal')
+
+
+def test_compose_stays_unit_over_long_chains():
+    q = rot.IDENTITY
+    step = rot.axis_angle_to_quaternion((0.3, -1.0, 0.7), 0.123456789)
+    for _ in range(200_000):
+        q = rot.compose(q, step, 'moving')
+    assert abs(rot.norm(q) - 1.0) < 1e-12
+    q2 = rot.compose((2.0, 0, 0, 0), (0, 0, 0, 3.0), 'fixed')
+    assert close(q2, (0, 0, 0, 1))
+    q3 = rot.compose((1e-200, 0, 0, 0), (0, 1e-200, 0, 0), 'fixed')
+    assert close(q3, (0, 1, 0, 0))
+
+
+def test_rotate_uses_unit_direction_and_checks_point():
+    assert close(rot.rotate((0, 0, 0, 5.0), (1, 2, 3)), (-1, -2, 3))
+    assert close(rot.rotate((1e-200, 0, 0, 1e-200), (1, 0, 0)), (0, 1, 0))
+    with pytest.raises(RotationError, match='point .* is not finite'):
+        rot.rotate((1, 0, 0, 0), (math.nan, 0, 0))
+    with pytest.raises(RotationError, match='point must have 3 elements'):
+        rot.rotate((1, 0, 0, 0), (1, 0))
+
+
+def test_angular_distance():
+    q = rot.axis_angle_to_quaternion((1, 2, 3), 0.5)
+    for angle in (0.0, 1e-9, 0.25, 3.0, PI):
+        r = rot.compose(q, rot.axis_angle_to_quaternion((0, 1, 0), angle), 'moving')
+        assert rot.angular_distance(q, r) == pytest.approx(angle, abs=1e-15, rel=1e-7)
+        assert rot.angular_distance(q, tuple(-c for c in r)) == pytest.approx(
+            angle, abs=1e-15, rel=1e-7)
+
+
+# ----------------------------------------------------------------------------- slerp
+
+def test_slerp_endpoints_midpoint_and_sign():
+    a = rot.axis_angle_to_quaternion((0, 0, 1), 0.2)
+    b = rot.axis_angle_to_quaternion((0, 0, 1), 1.4)
+    assert close(rot.slerp(a, b, 0.0), a)
+    assert close(rot.slerp(a, b, 1.0), b)
+    assert same_rotation(rot.slerp(a, b, 0.5), rot.axis_angle_to_quaternion((0, 0, 1), 0.8))
+    neg_b = tuple(-c for c in b)
+    for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+        assert same_rotation(rot.slerp(a, b, t), rot.slerp(a, neg_b, t))
+        assert rot.angular_distance(a, rot.slerp(a, neg_b, t)) == pytest.approx(1.2 * t)
+
+
+def test_slerp_nearly_equal_and_nearly_opposite():
+    a = rot.axis_angle_to_quaternion((1, 1, 0), 0.7)
+    b = rot.compose(a, rot.axis_angle_to_quaternion((0, 0, 1), 1e-10), 'moving')
+    mid = rot.slerp(a, b, 0.5)
+    assert rot.angular_distance(a, mid) == pytest.approx(0.5e-10, rel=1e-5)
+    assert rot.slerp(a, a, 0.3) == pytest.approx(a)
+    far = rot.compose(a, rot.axis_angle_to_quaternion((0, 0, 1), PI - 1e-9), 'moving')
+    for t in (0.1, 0.5, 0.9):
+        got = rot.slerp(a, far, t)
+        assert rot.angular_distance(a, got) == pytest.approx(t * (PI - 1e-9), rel=1e-9)
+        assert rot.norm(got) == pytest.approx(1.0, abs=1e-15)
+
+
+@pytest.mark.parametrize('t', [-1e-12, 1.0000001, math.nan, math.inf, -math.inf])
+def test_slerp_t_outside_range(t):
+    with pytest.raises(RotationError) as info:
+        rot.slerp((1, 0, 0, 0), (0, 1, 0, 0), t)
+    assert info.value.field == 't'
+
+
+# ----------------------------------------------------------------------------- poses, vectors
+
+def test_pose_composition_and_inverse():
+    s = S
+    p1 = ((1.0, 0.0, 0.0), (s, 0.0, 0.0, s))
+    p2 = ((1.0, 0.0, 0.0), (s, s, 0.0, 0.0))
+    pos, q = rot.compose_poses(p1, p2, 'moving')
+    assert close(pos, (1, 1, 0)) and close(q, rot.compose(p1[1], p2[1], 'moving'))
+    pos, q = rot.compose_poses(p1, p2, 'fixed')
+    assert close(pos, (2, 0, 0)) and close(q, rot.compose(p1[1], p2[1], 'fixed'))
+    for frame in rot.FRAMES:
+        pos, q = rot.compose_poses(p1, rot.invert_pose(p1), frame)
+        assert close(pos, (0, 0, 0)) and same_rotation(q, rot.IDENTITY)
+    assert rot.compose_pose_list([], 'fixed') == rot.IDENTITY_POSE
+    chain = rot.compose_pose_list([p1, p2, p1], 'moving')
+    assert close(chain[0], rot.compose_poses(rot.compose_poses(p1, p2, 'moving'),
+                                             p1, 'moving')[0])
+    with pytest.raises(RotationError, match=r'poses\[1\].orientation .* is zero'):
+        rot.compose_pose_list([p1, ((0, 0, 0), (0, 0, 0, 0))], 'fixed')
+    with pytest.raises(RotationError, match=r'poses\[0\].position .* is not finite'):
+        rot.compose_pose_list([((math.inf, 0, 0), (1, 0, 0, 0))], 'fixed')
+
+
+def test_rotation_between():
+    rng = random.Random(RNG_SEED)
+    for _ in range(300):
+        a = [rng.uniform(-3, 3) for _ in range(3)]
+        b = [rng.uniform(-3, 3) for _ in range(3)]
+        q = rot.rotation_between(a, b)
+        assert close(rot.rotate(q, rot.unit3(a)), rot.unit3(b), 1e-12)
+        axis, angle = rot.quaternion_to_axis_angle(q)
+        cosang = sum(x * y for x, y in zip(rot.unit3(a), rot.unit3(b)))
+        assert angle == pytest.approx(math.acos(max(-1.0, min(1.0, cosang))), abs=1e-7)
+    for a in [(1, 0, 0), (0, 0, 2), (1, 2, 3), (-1e-300, 0, 1e-300)]:
+        b = tuple(-c for c in a)
+        q = rot.rotation_between(a, b)
+        axis, angle = rot.quaternion_to_axis_angle(q)
+        assert angle == pytest.approx(PI)
+        assert abs(sum(x * y for x, y in zip(axis, rot.unit3(a)))) < 1e-15
+        assert close(rot.rotate(q, rot.unit3(a)), rot.unit3(b), 1e-12)
+    # just outside the antiparallel tolerance the general formula still maps a to b
+    b = rot.unit3((-1, 1e-9, 0))
+    q = rot.rotation_between((1, 0, 0), b)
+    assert close(rot.rotate(q, (1, 0, 0)), b, 1e-7)
+    assert rot.rotation_between((1, 0, 0), (5, 0, 0)) == (1.0, 0.0, 0.0, 0.0)
+
+
+# ----------------------------------------------------------------------------- errors
+
+@pytest.mark.parametrize('func,args,field,text', [
+    (rot.axis_angle_to_quaternion, ((0, 0, 0), 1.0), 'axis', 'is zero'),
+    (rot.axis_angle_to_quaternion, ((0.0, -0.0, 0.0), 1.0), 'axis', 'is zero'),
+    (rot.axis_angle_to_matrix, ((math.nan, 0, 1), 1.0), 'axis', 'is not finite'),
+    (rot.axis_angle_to_matrix, ((1, math.inf, 1), 1.0), 'axis', 'is not finite'),
+    (rot.axis_angle_to_quaternion, ((1, 0, 0), math.inf), 'angle', 'inf is not finite'),
+    (rot.axis_angle_to_quaternion, ((1, 0, 0), math.nan), 'angle', 'nan is not finite'),
+    (rot.axis_angle_to_quaternion, ((1, 0, 0), 'a'), 'angle', 'must be a number'),
+    (rot.axis_angle_to_quaternion, ((1, 0), 1.0), 'axis', 'must have 3 elements, got 2'),
+    (rot.axis_angle_to_quaternion, (5, 1.0), 'axis', 'must be a sequence of 3'),
+    (rot.axis_angle_to_quaternion, (('a', 0, 0), 1.0), 'axis', 'must hold numbers'),
+    (rot.quaternion_to_axis_angle, ((0, 0, 0, 0),), 'quaternion', 'is zero'),
+    (rot.quaternion_to_axis_angle, ((1, 0, math.nan, 0),), 'quaternion', 'is not finite'),
+    (rot.quaternion_to_matrix, ((0, 0, 0, 0),), 'quaternion', 'is zero'),
+    (rot.quaternion_to_matrix, ((1, 0, 0),), 'quaternion', 'must have 4 elements'),
+    (rot.quaternion_to_euler, ((0, 0, 0, 0), 'xyz'), 'quaternion', 'is zero'),
+    (rot.quaternion_to_euler, ((math.inf, 0, 0, 0), 'xyz'), 'quaternion', 'is not finite'),
+    (rot.euler_to_quaternion, ((0, math.nan, 0), 'xyz'), 'angles', 'is not finite'),
+    (rot.euler_to_quaternion, ((0, 0), 'xyz'), 'angles', 'must have 3 elements'),
+    (rot.normalize, ((0, 0, 0, 0),), 'quaternion', 'is zero'),
+    (rot.normalize, ((0, 0, -math.inf, 0),), 'quaternion', 'is not finite'),
+    (rot.inverse, ((0, 0, 0, 0),), 'quaternion', 'is zero'),
+    (rot.norm, ((math.nan, 0, 0, 0),), 'quaternion', 'is not finite'),
+    (rot.conjugate, ((math.nan, 0, 0, 0),), 'quaternion', 'is not finite'),
+    (rot.multiply, ((1, 0, 0), (1, 0, 0, 0)), 'q1', 'must have 4 elements'),
+    (rot.multiply, ((1, 0, 0, 0), (1, 0, 0, math.nan)), 'q2', 'is not finite'),
+    (rot.multiply, ((1e200, 0, 0, 0), (1e200, 0, 0, 0)), 'q1', 'overflows'),
+    (rot.rotate, ((0, 0, 0, 0), (1, 0, 0)), 'quaternion', 'is zero'),
+    (rot.compose, ((0, 0, 0, 0), (1, 0, 0, 0)), 'q1', 'is zero'),
+    (rot.compose, ((1, 0, 0, 0), (0, 0, math.nan, 0)), 'q2', 'is not finite'),
+    (rot.compose, ((1, 0, 0, 0), (0, 0, 0)), 'q2', 'must have 4 elements'),
+    (rot.rotation_vector_to_quaternion, ((math.nan, 0, 0),), 'rotation_vector', 'not finite'),
+    (rot.rotation_vector_to_quaternion, ((1, 2),), 'rotation_vector', 'must have 3'),
+    (rot.slerp, ((0, 0, 0, 0), (1, 0, 0, 0), 0.5), 'q1', 'is zero'),
+    (rot.rotation_between, ((0, 0, 0), (1, 0, 0)), 'a', 'is zero'),
+    (rot.rotation_between, ((1, 0, 0), (0, math.nan, 0)), 'b', 'is not finite'),
+    (rot.angular_distance, ((1, 0, 0, 0), (0, 0, 0, 0)), 'q2', 'is zero'),
+])
+def test_errors_name_the_value(func, args, field, text):
+    with pytest.raises(RotationError) as info:
+        func(*args)
+    assert isinstance(info.value, ValueError)
+    assert info.value.field == field
+    assert text in str(info.value)
+    assert str(info.value).startswith(field)
+
+
+def test_no_silent_identity_fallbacks():
+    for func in (rot.normalize, rot.quaternion_to_matrix, rot.quaternion_to_axis_angle,
+                 rot.quaternion_to_rotation_vector, rot.inverse):
+        with pytest.raises(RotationError):
+            func((0.0, 0.0, 0.0, 0.0))
+    with pytest.raises(RotationError):
+        rot.axis_angle_to_matrix((0.0, 0.0, 0.0), 0.0)
+
+
+# ----------------------------------------------------------------------------- packaging
+
+def test_imports_without_ros_or_numpy():
+    """`import orientation_node.rotation` in a bare interpreter, outside any venv."""
+    base = getattr(sys, '_base_executable', sys.executable)
+    src = Path(__file__).resolve().parents[1]
+    code = ('import sys; import orientation_node.rotation as r; '
+            'bad = [m for m in sys.modules if m.split(".")[0] in '
+            '("rclpy", "numpy", "rosidl_runtime_py", "geometry_msgs")]; '
+            'assert not bad, bad; print(r.axis_angle_to_quaternion((0, 0, 1), 0.0))')
+    out = subprocess.run([base, '-I', '-c', f'import sys; sys.path.insert(0, {str(src)!r}); '
+                          + code], capture_output=True, text=True, timeout=60,
+                         env={'PATH': '/usr/bin:/bin', '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1'})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == '(1.0, 0.0, 0.0, 0.0)'
