@@ -4,7 +4,7 @@
 # Every target is idempotent; stamps make a second run skip finished work.
 
 SHELL := /bin/bash
-.SHELLFLAGS := -eu -o pipefail -c
+.SHELLFLAGS := -e -o pipefail -c
 .DEFAULT_GOAL := build
 
 VENV := .venv

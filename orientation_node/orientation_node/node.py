@@ -1,2 +1,392 @@
+"""
+The orientation_node ROS 2 node: rotations in, every representation out.
+
+Run it (after ``. ./env.sh`` here, or ``source install/setup.bash`` in a workspace)::
+
+    ros2 run orientation_node orientation_node --ros-args \\
+        --params-file install/orientation_node/share/orientation_node/config/orientation_node.yaml
+    ros2 topic pub --once /axis_angle orientation_interfaces/msg/AxisAngle \\
+        "{axis: {x: 1.0, y: 1.0, z: 1.0}, angle: 2.0943951}"
+    ros2 service call /orientation_node/convert_axis_angle \\
+        orientation_interfaces/srv/ConvertAxisAngle \\
+        "{axis_angle: {axis: {x: 1.0, y: 1.0, z: 1.0}, angle: 0.785398163}}"
+
+Data flows one way: message -> :mod:`.conversions` -> :mod:`.rotation` ->
+:mod:`.conversions` -> message. Callbacks are thin; parameters are validated by
+a pure function and cached, so no callback reads a parameter per message.
+"""
+
+import sys
+
+from geometry_msgs.msg import PoseStamped, Quaternion
+from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
+from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
+                                        ConvertEulerParameters, ConvertQuaternion,
+                                        ConvertRotationMatrix, ConvertRotationVector,
+                                        Interpolate, RotatePoints)
+import rclpy
+from rclpy.exceptions import ParameterException
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+
+from orientation_node import conversions as conv
+from orientation_node import rotation as rot
+from orientation_node.parameters import declare_parameters, Settings
+from orientation_node.rotation import RotationError
+
+#: Seconds between two warnings from the same place about bad topic input.
+WARN_THROTTLE_SEC = 1.0
+
+
+class InputError(ValueError):
+    """A request or message field is invalid; the text names the field and the value."""
+
+
+def _field_error(prefix, error):
+    """Turn a RotationError from the math into an InputError naming the message field."""
+    field = error.field
+    if field in ('quaternion', 'matrix', 'rotation_vector', 'point', 'angles', 'q1', 'q2'):
+        name = prefix
+    else:
+        name = f'{prefix}.{field}' if prefix else field
+    return InputError(f'{name} {error.detail}')
+
+
+class OrientationNode(Node):
+    """Convert, compose, rotate and interpolate rotations over topics and services."""
+
+    def __init__(self, **kwargs):
+        """Declare the parameters, then create the publishers, subscriptions and services."""
+        super().__init__('orientation_node', **kwargs)
+        self.settings = declare_parameters(self, self._on_settings_changed)
+        s = self.settings
+        self._composed = s.initial_pose
+
+        depth = s.qos_depth
+        topic_qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST,
+                               reliability=ReliabilityPolicy.RELIABLE)
+        latched = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.quaternion_pub = self.create_publisher(Quaternion, 'quaternion', topic_qos)
+        self.orientation_pub = self.create_publisher(Orientation, 'orientation', topic_qos)
+        self.pose_pub = self.create_publisher(PoseStamped, 'pose', latched)
+
+        self.axis_angle_sub = self.create_subscription(
+            AxisAngle, 'axis_angle', self.axis_angle_callback, topic_qos)
+        self.euler_parameters_sub = self.create_subscription(
+            EulerParameters, 'euler_parameters', self.euler_parameters_callback, topic_qos)
+        self.euler_angles_sub = self.create_subscription(
+            EulerAngles, 'euler_angles', self.euler_angles_callback, topic_qos)
+
+        self.service_handles = [
+            self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
+                                self.convert_axis_angle_callback),
+            self.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
+                                self.convert_euler_parameters_callback),
+            self.create_service(ConvertQuaternion, '~/convert_quaternion',
+                                self.convert_quaternion_callback),
+            self.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
+                                self.convert_rotation_matrix_callback),
+            self.create_service(ConvertRotationVector, '~/convert_rotation_vector',
+                                self.convert_rotation_vector_callback),
+            self.create_service(ConvertEulerAngles, '~/convert_euler_angles',
+                                self.convert_euler_angles_callback),
+            self.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback),
+            self.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback),
+            self.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
+            self.create_service(Trigger, '~/reset', self.reset_callback),
+        ]
+        self.publish_pose()
+        self.get_logger().info(
+            f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
+            f'frame_id={s.frame_id}')
+
+    # ------------------------------------------------------------------ settings
+
+    def _on_settings_changed(self, settings):
+        self.settings = settings
+
+    # ------------------------------------------------------------------ inputs
+
+    def _unit(self, q, field):
+        """
+        Return ``(canonical unit q, note)`` for a quaternion-like input.
+
+        Off unit by more than normalize_tolerance: normalized with a note, or
+        refused when strict.
+        """
+        try:
+            n = rot.norm(q)
+            u = rot.normalize(q)
+        except RotationError as error:
+            raise _field_error(field, error) from None
+        note = ''
+        s = self.settings
+        if abs(n - 1.0) > s.normalize_tolerance:
+            if s.strict:
+                raise InputError(
+                    f'{field} has norm {n:.9g}, not 1 within normalize_tolerance '
+                    f'{s.normalize_tolerance:g}, and strict is true')
+            note = f'{field} was normalized (its norm was {n:.9g})'
+        return rot.canonical(u), note
+
+    def _sequence(self, sequence, field):
+        if not sequence:
+            return self.settings.euler_sequence
+        try:
+            return rot.check_sequence(sequence)
+        except RotationError as error:
+            raise InputError(f'{field} {error.detail}') from None
+
+    def _frame(self, frame):
+        if not frame:
+            return self.settings.composition
+        if frame in rot.FRAMES:
+            return frame
+        text = repr(frame) if len(frame) <= 40 else repr(frame[:37]) + '...'
+        raise InputError(f"frame {text} is not one of 'fixed', 'moving' (or empty for "
+                         'the composition parameter)')
+
+    def _from_axis_angle(self, msg, field):
+        try:
+            return rot.canonical(rot.axis_angle_to_quaternion(
+                conv.vector3_from_msg(msg.axis), msg.angle)), ''
+        except RotationError as error:
+            raise _field_error(field, error) from None
+
+    def _from_euler_angles(self, msg, field):
+        sequence = self._sequence(msg.sequence, f'{field}.sequence')
+        try:
+            return rot.euler_to_quaternion(msg.angles.tolist(), sequence), ''
+        except RotationError as error:
+            raise _field_error(f'{field}.angles', error) from None
+
+    def _from_matrix(self, values, field):
+        if len(values) != 9:
+            raise InputError(f'{field} must have 9 elements (row-major 3x3), got {len(values)}')
+        v = values.tolist() if hasattr(values, 'tolist') else list(values)
+        try:
+            return rot.matrix_to_quaternion((v[0:3], v[3:6], v[6:9])), ''
+        except RotationError as error:
+            raise _field_error(field, error) from None
+
+    def _from_rotation_vector(self, msg, field):
+        try:
+            return rot.rotation_vector_to_quaternion(conv.vector3_from_msg(msg)), ''
+        except RotationError as error:
+            raise _field_error(field, error) from None
+
+    # ------------------------------------------------------------------ outputs
+
+    def publish_pose(self):
+        """Publish the composed pose (transient local, so late subscribers get it)."""
+        msg = PoseStamped()
+        msg.header.frame_id = self.settings.frame_id
+        msg.header.stamp = self.get_clock().now().to_msg()
+        position, q = self._composed
+        conv.pose_to_msg((position, rot.canonical(q)), msg.pose)
+        self.pose_pub.publish(msg)
+
+    def _publish_input(self, q):
+        """Publish one valid input rotation on every output topic and compose it."""
+        self.quaternion_pub.publish(conv.quaternion_to_msg(q))
+        if self.orientation_pub.get_subscription_count():
+            self.orientation_pub.publish(
+                conv.fill_orientation(Orientation(), q, self.settings.euler_sequence))
+        self._composed = rot.compose_poses(
+            self._composed, (rot.IDENTITY_POSE[0], q), self.settings.composition)
+        self.publish_pose()
+
+    def _drop(self, topic, error):
+        self.get_logger().warning(f'dropped a message on {topic}: {error}',
+                                  throttle_duration_sec=WARN_THROTTLE_SEC)
+
+    def _noted(self, topic, note):
+        if note:
+            self.get_logger().warning(f'{topic}: {note}', throttle_duration_sec=WARN_THROTTLE_SEC)
+
+    # ------------------------------------------------------------------ topics
+
+    def axis_angle_callback(self, msg):
+        """Handle an AxisAngle on ``axis_angle``."""
+        try:
+            q, _ = self._from_axis_angle(msg, 'axis_angle')
+        except InputError as error:
+            return self._drop('axis_angle', error)
+        self._publish_input(q)
+
+    def euler_parameters_callback(self, msg):
+        """Handle EulerParameters on ``euler_parameters``."""
+        try:
+            q, note = self._unit(conv.euler_parameters_from_msg(msg), 'euler_parameters')
+        except InputError as error:
+            return self._drop('euler_parameters', error)
+        self._noted('euler_parameters', note)
+        self._publish_input(q)
+
+    def euler_angles_callback(self, msg):
+        """Handle EulerAngles on ``euler_angles``."""
+        try:
+            q, _ = self._from_euler_angles(msg, 'euler_angles')
+        except InputError as error:
+            return self._drop('euler_angles', error)
+        self._publish_input(q)
+
+    # ------------------------------------------------------------------ services
+
+    def _convert(self, request, response, parse):
+        try:
+            q, note = parse()
+            sequence = self._sequence(request.euler_sequence, 'euler_sequence')
+        except InputError as error:
+            response.success = False
+            response.message = str(error)
+            return response
+        conv.fill_orientation(response.orientation, q, sequence)
+        response.success = True
+        response.message = note
+        return response
+
+    def convert_axis_angle_callback(self, request, response):
+        """Serve ``~/convert_axis_angle``."""
+        return self._convert(request, response,
+                             lambda: self._from_axis_angle(request.axis_angle, 'axis_angle'))
+
+    def convert_euler_parameters_callback(self, request, response):
+        """Serve ``~/convert_euler_parameters``."""
+        return self._convert(request, response, lambda: self._unit(
+            conv.euler_parameters_from_msg(request.euler_parameters), 'euler_parameters'))
+
+    def convert_quaternion_callback(self, request, response):
+        """Serve ``~/convert_quaternion``."""
+        return self._convert(request, response, lambda: self._unit(
+            conv.quaternion_from_msg(request.quaternion), 'quaternion'))
+
+    def convert_rotation_matrix_callback(self, request, response):
+        """Serve ``~/convert_rotation_matrix``."""
+        return self._convert(request, response, lambda: self._from_matrix(
+            request.rotation_matrix, 'rotation_matrix'))
+
+    def convert_rotation_vector_callback(self, request, response):
+        """Serve ``~/convert_rotation_vector``."""
+        return self._convert(request, response, lambda: self._from_rotation_vector(
+            request.rotation_vector, 'rotation_vector'))
+
+    def convert_euler_angles_callback(self, request, response):
+        """Serve ``~/convert_euler_angles``."""
+        return self._convert(request, response, lambda: self._from_euler_angles(
+            request.euler_angles, 'euler_angles'))
+
+    def _check_size(self, count, field):
+        limit = self.settings.max_request_elements
+        if count > limit:
+            raise InputError(f'{field} has {count} elements, more than max_request_elements '
+                             f'({limit})')
+
+    def compose_poses_callback(self, request, response):
+        """Serve ``~/compose_poses``."""
+        try:
+            frame = self._frame(request.frame)
+            self._check_size(len(request.poses), 'poses')
+            poses = []
+            notes = []
+            for index, pose in enumerate(request.poses):
+                position, q = conv.pose_from_msg(pose)
+                try:
+                    position = rot.finite3(position)
+                except RotationError as error:
+                    raise _field_error(f'poses[{index}].position', error) from None
+                q, note = self._unit(q, f'poses[{index}].orientation')
+                if note:
+                    notes.append(note)
+                poses.append((position, q))
+            position, q = rot.compose_pose_list(poses, frame)
+        except InputError as error:
+            response.success = False
+            response.message = str(error)
+            return response
+        conv.pose_to_msg((position, rot.canonical(q)), response.pose)
+        response.success = True
+        response.message = _summarize(notes)
+        return response
+
+    def rotate_points_callback(self, request, response):
+        """Serve ``~/rotate_points``."""
+        try:
+            self._check_size(len(request.points), 'points')
+            q, note = self._unit(conv.quaternion_from_msg(request.rotation), 'rotation')
+            try:
+                rotated = rot.rotate_many(q, conv.points_from_msgs(request.points))
+            except RotationError as error:
+                raise InputError(str(error)) from None
+        except InputError as error:
+            response.success = False
+            response.message = str(error)
+            return response
+        response.points = conv.points_to_msgs(rotated)
+        response.success = True
+        response.message = note
+        return response
+
+    def interpolate_callback(self, request, response):
+        """Serve ``~/interpolate``."""
+        try:
+            self._check_size(len(request.fractions), 'fractions')
+            start, note1 = self._unit(conv.quaternion_from_msg(request.start), 'start')
+            end, note2 = self._unit(conv.quaternion_from_msg(request.end), 'end')
+            out = []
+            for index, t in enumerate(request.fractions.tolist()):
+                try:
+                    q = rot.slerp(start, end, t)
+                except RotationError as error:
+                    raise InputError(f'fractions[{index}] {error.detail}') from None
+                out.append(conv.quaternion_to_msg(q))
+        except InputError as error:
+            response.success = False
+            response.message = str(error)
+            return response
+        response.quaternions = out
+        response.success = True
+        response.message = _summarize([n for n in (note1, note2) if n])
+        return response
+
+    def reset_callback(self, request, response):
+        """Serve ``~/reset``: the composed pose goes back to initial_pose."""
+        self._composed = self.settings.initial_pose
+        self.publish_pose()
+        response.success = True
+        response.message = 'composed pose reset to initial_pose'
+        return response
+
+
+def _summarize(notes, limit=3):
+    if len(notes) <= limit:
+        return '; '.join(notes)
+    return '; '.join(notes[:limit]) + f'; and {len(notes) - limit} more normalized'
+
+
 def main(args=None):
-    pass
+    """Run the node until Ctrl-C or SIGTERM; exit 1 with a clear message on bad parameters."""
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = OrientationNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except ParameterException as error:
+        print(f'[orientation_node] invalid parameter: {error}', file=sys.stderr)
+        code = 1
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == '__main__':
+    sys.exit(main())

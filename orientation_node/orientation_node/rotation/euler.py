@@ -35,7 +35,7 @@ import math
 
 from ._base import _length_error, _norm_error, GIMBAL_LOCK_TOLERANCE, RotationError
 
-__all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'SEQUENCES']
+__all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'check_sequence', 'SEQUENCES']
 
 _sin = math.sin
 _cos = math.cos
@@ -90,6 +90,19 @@ def _lookup(sequence):
         'sequence', f'{text} is not one of the 24 Euler sequences: three letters from '
         "'xyz', no letter twice in a row, all lower case (extrinsic) or all upper "
         "case (intrinsic), e.g. 'xyz', 'ZYX', 'zxz'")
+
+
+def check_sequence(sequence):
+    """
+    Return ``sequence`` if it names one of the 24 Euler sequences.
+
+    >>> check_sequence('ZYX')
+    'ZYX'
+
+    :raises RotationError: naming the sequence otherwise
+    """
+    _lookup(sequence)
+    return sequence
 
 
 def euler_to_quaternion(angles, sequence='xyz'):

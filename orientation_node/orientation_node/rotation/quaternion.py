@@ -26,7 +26,7 @@ from ._base import _fmt, _length_error, RotationError, UNIT_TOLERANCE, unit4
 
 __all__ = [
     'multiply', 'conjugate', 'inverse', 'norm', 'normalize', 'is_unit',
-    'rotate', 'compose', 'angular_distance', 'FRAMES',
+    'rotate', 'rotate_many', 'compose', 'angular_distance', 'FRAMES',
 ]
 
 #: The accepted values of the ``frame`` argument of :func:`compose`.
@@ -214,6 +214,40 @@ def rotate(q, p):
     if t - t == 0.0:
         return (rx, ry, rz)
     raise _nonfinite_error('point', tuple(p))
+
+
+def rotate_many(q, points):
+    """
+    Rotate every point of ``points`` by ``q``; return a list of ``(x, y, z)`` tuples.
+
+    The rotation matrix is formed once, so each point costs nine multiplications.
+
+    >>> [tuple(round(c, 12) + 0.0 for c in p) for p in rotate_many((0, 0, 0, 1), [(1, 2, 3)])]
+    [(-1.0, -2.0, 3.0)]
+
+    :param q: rotation ``(w, x, y, z)``, non-zero
+    :param points: iterable of 3-sequences
+    :raises RotationError: naming ``points[i]`` for the first invalid point
+    """
+    from .matrix import quaternion_to_matrix
+    (a, b, c), (d, e, f), (g, h, i) = quaternion_to_matrix(q)
+    out = []
+    append = out.append
+    index = 0
+    try:
+        for index, (x, y, z) in enumerate(points):
+            append((a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z))
+    except (TypeError, ValueError):
+        raise _length_error(f'points[{index}]', points[index], 3) from None
+    total = 0.0
+    for p in out:
+        total += p[0] + p[1] + p[2]
+    if total - total != 0.0:
+        for index, p in enumerate(out):
+            s = p[0] + p[1] + p[2]
+            if s - s != 0.0:
+                raise _nonfinite_error(f'points[{index}]', tuple(points[index]))
+    return out
 
 
 def compose(q1, q2, frame='fixed'):

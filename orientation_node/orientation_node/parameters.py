@@ -1,0 +1,197 @@
+"""
+The node's parameters: declarations with descriptions, a pure validation function
+and the cached :class:`Settings` the callbacks read instead of the parameter server.
+
+Validation is registered before the parameters are declared, so defaults and
+``--params-file`` overrides are checked the same way as a later ``ros2 param set``.
+An invalid value is refused with a reason naming the parameter and the value;
+the old value stays.
+"""
+
+import dataclasses
+import math
+
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
+
+from orientation_node import rotation as rot
+from orientation_node.conversions import quaternion_from_xyzw
+
+__all__ = ['Settings', 'validate', 'declare_parameters', 'DEFAULTS', 'DESCRIPTIONS']
+
+#: Default value of every parameter (the same as config/orientation_node.yaml).
+DEFAULTS = {
+    'frame_id': 'world',
+    'composition': 'fixed',
+    'euler_sequence': 'xyz',
+    'initial_pose.position': [0.0, 0.0, 0.0],
+    'initial_pose.orientation': [0.0, 0.0, 0.0, 1.0],
+    'normalize_tolerance': 1e-6,
+    'strict': False,
+    'qos_depth': 10,
+    'max_request_elements': 1_000_000,
+    'publish_markers': True,
+}
+
+#: Description of every parameter, shown by ``ros2 param describe``.
+DESCRIPTIONS = {
+    'frame_id': 'header.frame_id of the published pose and markers; not empty.',
+    'composition': "How input rotations compose into the pose: 'fixed' (q = q_new q, about "
+                   "the world axes) or 'moving' (q = q q_new, about the pose's own axes). "
+                   'Also the default frame of ~/compose_poses.',
+    'euler_sequence': "Euler sequence used when a request or message leaves it empty: three "
+                      "letters from 'xyz', lower case extrinsic, upper case intrinsic "
+                      "(e.g. 'xyz' = roll-pitch-yaw, 'ZYX', 'zxz').",
+    'initial_pose.position': 'Position [m] x, y, z of the composed pose at start and after '
+                             '~/reset. Changes take effect at the next ~/reset.',
+    'initial_pose.orientation': 'Orientation x, y, z, w (geometry_msgs order) of the composed '
+                                'pose at start and after ~/reset; non-zero, normalized. '
+                                'Changes take effect at the next ~/reset.',
+    'normalize_tolerance': 'Quaternion or Euler-parameter inputs whose norm differs from 1 by '
+                           'more than this are normalized and the caller is told (topics: a '
+                           'throttled warning), or refused when strict is true. >= 0.',
+    'strict': 'If true, refuse inputs whose norm is off 1 by more than normalize_tolerance '
+              'instead of normalizing them.',
+    'qos_depth': 'History depth of the subscribed and published topics (reliable, keep last). '
+                 'Read-only: set it at start-up.',
+    'max_request_elements': 'Largest number of points, poses or fractions one service request '
+                            'may hold; larger requests are refused with a message.',
+    'publish_markers': 'Publish visualization_msgs/MarkerArray on markers: the composed '
+                       "pose's axes and the last input's rotation axis.",
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class Settings:
+    """The validated parameter values, cached for the callbacks."""
+
+    frame_id: str = DEFAULTS['frame_id']
+    composition: str = DEFAULTS['composition']
+    euler_sequence: str = DEFAULTS['euler_sequence']
+    initial_position: tuple = (0.0, 0.0, 0.0)
+    initial_orientation: tuple = (1.0, 0.0, 0.0, 0.0)   # (w, x, y, z), unit
+    normalize_tolerance: float = DEFAULTS['normalize_tolerance']
+    strict: bool = DEFAULTS['strict']
+    qos_depth: int = DEFAULTS['qos_depth']
+    max_request_elements: int = DEFAULTS['max_request_elements']
+    publish_markers: bool = DEFAULTS['publish_markers']
+
+    @property
+    def initial_pose(self):
+        """Return the initial pose as ``(position, (w, x, y, z))``."""
+        return (self.initial_position, self.initial_orientation)
+
+
+def _finite_list(name, value, length):
+    values = list(value)
+    if len(values) != length:
+        raise ValueError(f'{name} must have {length} elements, got {len(values)}')
+    for v in values:
+        if not math.isfinite(v):
+            raise ValueError(f'{name} {values} has a non-finite element {v!r}')
+    return values
+
+
+def validate(settings, name, value):
+    """
+    Return ``settings`` with parameter ``name`` set to ``value``, or raise ValueError.
+
+    A pure function: no ROS, no side effects. The message names the parameter
+    and the refused value.
+    """
+    if name == 'frame_id':
+        if not value:
+            raise ValueError('frame_id must not be empty')
+        return dataclasses.replace(settings, frame_id=value)
+    if name == 'composition':
+        if value not in rot.FRAMES:
+            raise ValueError(f"composition {value!r} is not one of 'fixed', 'moving'")
+        return dataclasses.replace(settings, composition=value)
+    if name == 'euler_sequence':
+        try:
+            rot.check_sequence(value)
+        except rot.RotationError as error:
+            raise ValueError(f'euler_sequence {error.detail}') from None
+        return dataclasses.replace(settings, euler_sequence=value)
+    if name == 'initial_pose.position':
+        return dataclasses.replace(settings, initial_position=tuple(
+            _finite_list(name, value, 3)))
+    if name == 'initial_pose.orientation':
+        xyzw = _finite_list(name, value, 4)
+        try:
+            q = rot.normalize(quaternion_from_xyzw(xyzw))
+        except rot.RotationError:
+            raise ValueError(f'{name} {xyzw} is zero: not a rotation') from None
+        return dataclasses.replace(settings, initial_orientation=q)
+    if name == 'normalize_tolerance':
+        if not (math.isfinite(value) and value >= 0.0):
+            raise ValueError(f'normalize_tolerance {value!r} must be finite and >= 0')
+        return dataclasses.replace(settings, normalize_tolerance=float(value))
+    if name == 'strict':
+        return dataclasses.replace(settings, strict=bool(value))
+    if name == 'qos_depth':
+        if value < 1:
+            raise ValueError(f'qos_depth {value!r} must be >= 1')
+        return dataclasses.replace(settings, qos_depth=int(value))
+    if name == 'max_request_elements':
+        if value < 1:
+            raise ValueError(f'max_request_elements {value!r} must be >= 1')
+        return dataclasses.replace(settings, max_request_elements=int(value))
+    if name == 'publish_markers':
+        return dataclasses.replace(settings, publish_markers=bool(value))
+    return settings   # parameters of others (use_sim_time, ...) are not ours to check
+
+
+def _descriptor(name):
+    d = ParameterDescriptor(description=DESCRIPTIONS[name])
+    if name == 'normalize_tolerance':
+        d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=1.0, step=0.0)]
+        d.additional_constraints = '0 <= value <= 1'
+    elif name == 'qos_depth':
+        d.read_only = True
+        d.integer_range = [IntegerRange(from_value=1, to_value=10000, step=1)]
+    elif name == 'max_request_elements':
+        d.integer_range = [IntegerRange(from_value=1, to_value=100_000_000, step=1)]
+    elif name == 'composition':
+        d.additional_constraints = "one of 'fixed', 'moving'"
+    elif name == 'euler_sequence':
+        d.additional_constraints = 'one of ' + ', '.join(rot.SEQUENCES)
+    elif name == 'initial_pose.position':
+        d.additional_constraints = '3 finite numbers [m]'
+    elif name == 'initial_pose.orientation':
+        d.additional_constraints = '4 finite numbers x, y, z, w, not all zero'
+    return d
+
+
+def declare_parameters(node, on_change):
+    """
+    Declare every parameter on ``node`` and keep a validated :class:`Settings` current.
+
+    ``on_change(settings)`` is called after each accepted change. Returns the
+    Settings after declaration.
+
+    :raises rclpy.exceptions.ParameterException: if a default or override is invalid
+    """
+    state = {'settings': Settings(), 'pending': None}
+
+    def check(parameters):
+        settings = state['settings']
+        try:
+            for p in parameters:
+                settings = validate(settings, p.name, p.value)
+        except (TypeError, ValueError) as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        state['pending'] = settings
+        return SetParametersResult(successful=True)
+
+    def commit(parameters):
+        if state['pending'] is not None:
+            state['settings'] = state['pending']
+            state['pending'] = None
+            on_change(state['settings'])
+
+    node.add_on_set_parameters_callback(check)
+    node.add_post_set_parameters_callback(commit)
+    for name, default in DEFAULTS.items():
+        node.declare_parameter(name, default, _descriptor(name))
+    return state['settings']

@@ -1,0 +1,73 @@
+"""
+Test set-up shared by every test module.
+
+ROS isolation: before anything creates a ROS context, this claims a DDS domain
+id no other test run on the machine holds (an exclusive lock file per id) and
+limits discovery to this host, so two ``make test`` runs at once neither hear
+nor disturb each other or a node started by hand (which uses domain 0 by default).
+"""
+
+import fcntl
+import os
+import random
+import tempfile
+
+_LOCK_DIR = os.path.join(tempfile.gettempdir(), 'orientation_node_test_domains')
+_held_lock = None
+
+
+def _claim_domain_id():
+    global _held_lock
+    os.makedirs(_LOCK_DIR, exist_ok=True)
+    candidates = list(range(1, 101))
+    random.Random(os.getpid()).shuffle(candidates)
+    for domain in candidates:
+        handle = open(os.path.join(_LOCK_DIR, f'{domain}.lock'), 'w')
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            handle.close()
+            continue
+        _held_lock = handle   # held until this process exits
+        return domain
+    raise RuntimeError(f'no free ROS domain id in 1..100 (locks in {_LOCK_DIR})')
+
+
+os.environ['ROS_DOMAIN_ID'] = str(_claim_domain_id())
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
+
+
+# --------------------------------------------------------------------------- fixtures
+# Imported lazily so that the math tests never load ROS.
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(scope='session')
+def ros_context():
+    """Initialize rclpy once for the test process."""
+    import rclpy
+    rclpy.init()
+    yield
+    rclpy.try_shutdown()
+
+
+@pytest.fixture(scope='module')
+def harness(ros_context):
+    """Return an rclpy helper node in the test process (one per test module)."""
+    from ros_harness import Harness
+    h = Harness(f'orientation_test_{os.getpid()}')
+    yield h
+    h.close()
+
+
+@pytest.fixture(scope='module')
+def node(harness):
+    """Start the real node once per module (as `make run` does) and stop it after."""
+    from ros_harness import NodeProcess
+    proc = NodeProcess()
+    assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+    yield proc
+    code = proc.stop()
+    assert code == 0, proc.output()

@@ -1,0 +1,159 @@
+"""
+Helpers for tests that drive the real node over DDS.
+
+:class:`NodeProcess` starts the installed executable in its own process, exactly
+as ``make run`` does (``--ros-args --params-file config/orientation_node.yaml``),
+and stops it with a signal. :class:`Harness` is an rclpy node in the test process
+with helpers to call services, publish and wait for messages.
+"""
+
+import os
+import signal
+import subprocess
+import tempfile
+import time
+
+from ament_index_python.packages import get_package_prefix, get_package_share_directory
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+NODE = '/orientation_node'
+SERVICES = {
+    'convert_axis_angle': 'orientation_interfaces/srv/ConvertAxisAngle',
+    'convert_euler_parameters': 'orientation_interfaces/srv/ConvertEulerParameters',
+    'convert_quaternion': 'orientation_interfaces/srv/ConvertQuaternion',
+    'convert_rotation_matrix': 'orientation_interfaces/srv/ConvertRotationMatrix',
+    'convert_rotation_vector': 'orientation_interfaces/srv/ConvertRotationVector',
+    'convert_euler_angles': 'orientation_interfaces/srv/ConvertEulerAngles',
+    'compose_poses': 'orientation_interfaces/srv/ComposePoses',
+    'rotate_points': 'orientation_interfaces/srv/RotatePoints',
+    'interpolate': 'orientation_interfaces/srv/Interpolate',
+    'reset': 'std_srvs/srv/Trigger',
+}
+TOPICS = {
+    '/axis_angle': 'orientation_interfaces/msg/AxisAngle',
+    '/euler_parameters': 'orientation_interfaces/msg/EulerParameters',
+    '/euler_angles': 'orientation_interfaces/msg/EulerAngles',
+    '/quaternion': 'geometry_msgs/msg/Quaternion',
+    '/orientation': 'orientation_interfaces/msg/Orientation',
+    '/pose': 'geometry_msgs/msg/PoseStamped',
+}
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def executable():
+    """Return the installed executable, found the way ``ros2 run`` finds it."""
+    return os.path.join(get_package_prefix('orientation_node'), 'lib', 'orientation_node',
+                        'orientation_node')
+
+
+def default_params_file():
+    """Return the installed config/orientation_node.yaml."""
+    return os.path.join(get_package_share_directory('orientation_node'), 'config',
+                        'orientation_node.yaml')
+
+
+class NodeProcess:
+    """The real node in its own process."""
+
+    def __init__(self, *ros_args, params_file=None):
+        self.log = tempfile.NamedTemporaryFile(prefix='orientation_node_', suffix='.log',
+                                               delete=False)
+        args = [executable(), '--ros-args', '--params-file',
+                params_file or default_params_file(), *ros_args]
+        self.proc = subprocess.Popen(args, stdout=self.log, stderr=subprocess.STDOUT,
+                                     stdin=subprocess.DEVNULL)
+
+    def output(self):
+        """Return everything the process printed so far."""
+        with open(self.log.name, encoding='utf-8', errors='replace') as handle:
+            return handle.read()
+
+    def alive(self):
+        """Return True while the process runs."""
+        return self.proc.poll() is None
+
+    def stop(self, sig=signal.SIGINT, timeout=15.0):
+        """Send ``sig`` and return the exit code."""
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+        try:
+            return self.proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(5)
+            raise
+
+    def rss_kib(self):
+        """Return the resident set size of the process [KiB]."""
+        with open(f'/proc/{self.proc.pid}/status') as handle:
+            for line in handle:
+                if line.startswith('VmRSS:'):
+                    return int(line.split()[1])
+        raise RuntimeError('no VmRSS')
+
+
+class Harness:
+    """An rclpy node in the test process, spun on demand."""
+
+    def __init__(self, name='orientation_test_client'):
+        if not rclpy.ok():
+            rclpy.init()
+        self.node = Node(name)
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+        self._clients = {}
+
+    def close(self):
+        """Destroy the node."""
+        self.executor.shutdown()
+        self.node.destroy_node()
+
+    def spin_until(self, predicate, timeout=10.0):
+        """Spin until ``predicate()`` is true; return whether it became true."""
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return False
+            self.executor.spin_once(timeout_sec=min(0.05, remaining))
+        return True
+
+    def spin_for(self, seconds):
+        """Spin for a while (to let messages arrive)."""
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def client(self, srv_type, name):
+        """Return a (cached) client for ``/orientation_node/<name>``."""
+        key = (srv_type, name)
+        if key not in self._clients:
+            self._clients[key] = self.node.create_client(srv_type, f'{NODE}/{name}')
+        return self._clients[key]
+
+    def call(self, srv_type, name, request=None, timeout=10.0):
+        """Call a service of the node and return the response."""
+        client = self.client(srv_type, name)
+        assert client.wait_for_service(timeout_sec=timeout), f'{name} not available'
+        future = client.call_async(request if request is not None else srv_type.Request())
+        assert self.spin_until(future.done, timeout), f'{name} did not answer'
+        return future.result()
+
+    def wait_for_graph(self, timeout=20.0):
+        """Wait until every service of the contract is on the graph."""
+        wanted = {f'{NODE}/{s}' for s in SERVICES}
+
+        def ready():
+            names = {n for n, _ in self.node.get_service_names_and_types()}
+            return wanted <= names
+        return self.spin_until(ready, timeout)
+
+    def collector(self, msg_type, topic, qos=10):
+        """Subscribe to ``topic`` and return the list that collects its messages."""
+        received = []
+        self.node.create_subscription(msg_type, topic, received.append, qos)
+        return received

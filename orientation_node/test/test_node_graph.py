@@ -1,0 +1,71 @@
+"""The node as a process: its graph (every name of the contract), clean exits, bad start-up."""
+
+import signal
+
+import pytest
+
+from ros_harness import LATCHED, NODE, NodeProcess, SERVICES, TOPICS
+
+
+def test_every_service_and_topic_is_on_the_graph(harness):
+    proc = NodeProcess()
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+        # the pose is latched; subscribe so the node's publishers are matched
+        from geometry_msgs.msg import PoseStamped
+        poses = harness.collector(PoseStamped, '/pose', LATCHED)
+        assert harness.spin_until(lambda: poses, 10.0)
+        services = dict(harness.node.get_service_names_and_types())
+        for name, type_name in SERVICES.items():
+            assert services.get(f'{NODE}/{name}') == [type_name], name
+        topics = dict(harness.node.get_topic_names_and_types())
+        for name, type_name in TOPICS.items():
+            assert topics.get(name) == [type_name], name
+        assert ('orientation_node', '/') in harness.node.get_node_names_and_namespaces()
+        names = {n for n, _ in harness.node.get_publisher_names_and_types_by_node(
+            'orientation_node', '/')}
+        assert {'/quaternion', '/orientation', '/pose'} <= names
+        subs = {n for n, _ in harness.node.get_subscriber_names_and_types_by_node(
+            'orientation_node', '/')}
+        assert {'/axis_angle', '/euler_parameters', '/euler_angles'} <= subs
+    finally:
+        code = proc.stop(signal.SIGINT)
+    assert code == 0, proc.output()
+    assert 'Traceback' not in proc.output()
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_signal_ends_cleanly(harness, sig):
+    proc = NodeProcess()
+    assert harness.wait_for_graph(30.0), proc.output()
+    code = proc.stop(sig)
+    out = proc.output()
+    assert code == 0, out
+    assert 'Traceback' not in out
+
+
+@pytest.mark.parametrize('override,text', [
+    ('composition:=diagonal', "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    ('euler_sequence:=xxy', "euler_sequence 'xxy' is not one of"),
+    ('initial_pose.orientation:=[0.0,0.0,0.0,0.0]', 'initial_pose.orientation'),
+    ('frame_id:=""', 'frame_id must not be empty'),
+])
+def test_bad_start_up_parameter_exits_non_zero(override, text):
+    proc = NodeProcess('-p', override)
+    code = proc.proc.wait(30)
+    out = proc.output()
+    assert code == 1, out
+    assert text in out
+    assert 'Traceback' not in out
+
+
+def test_bad_params_file_exits_non_zero(tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('/**:\n  ros__parameters:\n    composition: sideways\n'
+                   '    initial_pose:\n      orientation: [0.0, 0.0, 0.0, 0.0]\n')
+    proc = NodeProcess(params_file=str(bad))
+    code = proc.proc.wait(30)
+    out = proc.output()
+    assert code == 1, out
+    assert 'composition' in out and 'sideways' in out
+    assert 'Traceback' not in out
