@@ -16,7 +16,9 @@ Data flows one way: message -> :mod:`.conversions` -> :mod:`.rotation` ->
 a pure function and cached, so no callback reads a parameter per message.
 """
 
+import functools
 import sys
+import traceback
 
 from geometry_msgs.msg import PoseStamped, Quaternion
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
@@ -52,6 +54,35 @@ def _field_error(prefix, error):
     else:
         name = f'{prefix}.{field}' if prefix else field
     return InputError(f'{name} {error.detail}')
+
+
+def _guarded_service(callback):
+    """Answer success=false instead of letting an unexpected error end the node."""
+    @functools.wraps(callback)
+    def wrapper(self, request, response):
+        try:
+            return callback(self, request, response)
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            self.get_logger().error(
+                f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}')
+            response = type(response)()
+            response.success = False
+            response.message = f'internal error: {error!r}'
+            return response
+    return wrapper
+
+
+def _guarded_topic(callback):
+    """Log, and drop the message, instead of letting an unexpected error end the node."""
+    @functools.wraps(callback)
+    def wrapper(self, msg):
+        try:
+            return callback(self, msg)
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            self.get_logger().error(
+                f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}',
+                throttle_duration_sec=WARN_THROTTLE_SEC)
+    return wrapper
 
 
 class OrientationNode(Node):
@@ -210,6 +241,7 @@ class OrientationNode(Node):
 
     # ------------------------------------------------------------------ topics
 
+    @_guarded_topic
     def axis_angle_callback(self, msg):
         """Handle an AxisAngle on ``axis_angle``."""
         try:
@@ -218,6 +250,7 @@ class OrientationNode(Node):
             return self._drop('axis_angle', error)
         self._publish_input(q)
 
+    @_guarded_topic
     def euler_parameters_callback(self, msg):
         """Handle EulerParameters on ``euler_parameters``."""
         try:
@@ -227,6 +260,7 @@ class OrientationNode(Node):
         self._noted('euler_parameters', note)
         self._publish_input(q)
 
+    @_guarded_topic
     def euler_angles_callback(self, msg):
         """Handle EulerAngles on ``euler_angles``."""
         try:
@@ -250,31 +284,37 @@ class OrientationNode(Node):
         response.message = note
         return response
 
+    @_guarded_service
     def convert_axis_angle_callback(self, request, response):
         """Serve ``~/convert_axis_angle``."""
         return self._convert(request, response,
                              lambda: self._from_axis_angle(request.axis_angle, 'axis_angle'))
 
+    @_guarded_service
     def convert_euler_parameters_callback(self, request, response):
         """Serve ``~/convert_euler_parameters``."""
         return self._convert(request, response, lambda: self._unit(
             conv.euler_parameters_from_msg(request.euler_parameters), 'euler_parameters'))
 
+    @_guarded_service
     def convert_quaternion_callback(self, request, response):
         """Serve ``~/convert_quaternion``."""
         return self._convert(request, response, lambda: self._unit(
             conv.quaternion_from_msg(request.quaternion), 'quaternion'))
 
+    @_guarded_service
     def convert_rotation_matrix_callback(self, request, response):
         """Serve ``~/convert_rotation_matrix``."""
         return self._convert(request, response, lambda: self._from_matrix(
             request.rotation_matrix, 'rotation_matrix'))
 
+    @_guarded_service
     def convert_rotation_vector_callback(self, request, response):
         """Serve ``~/convert_rotation_vector``."""
         return self._convert(request, response, lambda: self._from_rotation_vector(
             request.rotation_vector, 'rotation_vector'))
 
+    @_guarded_service
     def convert_euler_angles_callback(self, request, response):
         """Serve ``~/convert_euler_angles``."""
         return self._convert(request, response, lambda: self._from_euler_angles(
@@ -286,6 +326,7 @@ class OrientationNode(Node):
             raise InputError(f'{field} has {count} elements, more than max_request_elements '
                              f'({limit})')
 
+    @_guarded_service
     def compose_poses_callback(self, request, response):
         """Serve ``~/compose_poses``."""
         try:
@@ -296,9 +337,9 @@ class OrientationNode(Node):
             for index, pose in enumerate(request.poses):
                 position, q = conv.pose_from_msg(pose)
                 try:
-                    position = rot.finite3(position)
+                    position = rot.finite3(position, 'position')
                 except RotationError as error:
-                    raise _field_error(f'poses[{index}].position', error) from None
+                    raise _field_error(f'poses[{index}]', error) from None
                 q, note = self._unit(q, f'poses[{index}].orientation')
                 if note:
                     notes.append(note)
@@ -313,6 +354,7 @@ class OrientationNode(Node):
         response.message = _summarize(notes)
         return response
 
+    @_guarded_service
     def rotate_points_callback(self, request, response):
         """Serve ``~/rotate_points``."""
         try:
@@ -331,6 +373,7 @@ class OrientationNode(Node):
         response.message = note
         return response
 
+    @_guarded_service
     def interpolate_callback(self, request, response):
         """Serve ``~/interpolate``."""
         try:
@@ -353,6 +396,7 @@ class OrientationNode(Node):
         response.message = _summarize([n for n in (note1, note2) if n])
         return response
 
+    @_guarded_service
     def reset_callback(self, request, response):
         """Serve ``~/reset``: the composed pose goes back to initial_pose."""
         self._composed = self.settings.initial_pose

@@ -32,8 +32,8 @@ Modules: :mod:`.quaternion` (algebra, rotate, compose), :mod:`.axis_angle`
 :mod:`.interpolation` (slerp), :mod:`.pose`, :mod:`.vectors`.
 """
 
-from ._base import (ANTIPARALLEL_TOLERANCE, canonical, GIMBAL_LOCK_TOLERANCE, IDENTITY_AXIS,
-                    ORTHONORMAL_TOLERANCE, RotationError, UNIT_TOLERANCE, unit3)
+from ._base import (ANTIPARALLEL_TOLERANCE, canonical, finite3, GIMBAL_LOCK_TOLERANCE,
+                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, RotationError, UNIT_TOLERANCE, unit3)
 from .axis_angle import (axis_angle_to_matrix, axis_angle_to_quaternion, matrix_to_axis_angle,
                          quaternion_to_axis_angle, quaternion_to_rotation_vector,
                          rotation_vector_to_quaternion)
@@ -53,8 +53,8 @@ __all__ = [
     'IDENTITY_MATRIX', 'IDENTITY_POSE', 'ORTHONORMAL_TOLERANCE', 'SEQUENCES', 'UNIT_TOLERANCE',
     'RotationError',
     'angular_distance', 'axis_angle_to_matrix', 'axis_angle_to_quaternion', 'canonical',
-    'check_matrix', 'check_sequence', 'compose', 'compose_pose_list', 'compose_poses', 'conjugate',
-    'euler_to_quaternion', 'inverse', 'invert_pose', 'is_unit', 'matrix_to_axis_angle',
+    'check_matrix', 'check_sequence', 'compose', 'compose_pose_list', 'compose_poses',
+    'conjugate', 'euler_to_quaternion', 'finite3', 'inverse', 'invert_pose', 'is_unit', 'matrix_to_axis_angle',
     'matrix_to_quaternion', 'multiply', 'norm', 'normalize', 'quaternion_to_axis_angle',
     'quaternion_to_euler', 'quaternion_to_matrix', 'quaternion_to_rotation_vector', 'rotate',
     'rotate_many',
