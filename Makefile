@@ -18,7 +18,7 @@ PYTEST_ARGS ?=
 # What a rebuild depends on: the package sources (tests run from the tree, so
 # test/ is not part of the build).
 PKG_SOURCES := $(shell find orientation_interfaces orientation_node \
-	-path orientation_node/test -prune -o -name __pycache__ -prune -o \
+	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
 	-name '*.egg-info' -prune -o -type f -print 2>/dev/null)
 
 .PHONY: venv build run test bench clean distclean

@@ -1,14 +1,14 @@
-"""
+r"""
 The orientation_node ROS 2 node: rotations in, every representation out.
 
 Run it (after ``. ./env.sh`` here, or ``source install/setup.bash`` in a workspace)::
 
-    ros2 run orientation_node orientation_node --ros-args \\
+    ros2 run orientation_node orientation_node --ros-args \
         --params-file install/orientation_node/share/orientation_node/config/orientation_node.yaml
-    ros2 topic pub --once /axis_angle orientation_interfaces/msg/AxisAngle \\
+    ros2 topic pub --once /axis_angle orientation_interfaces/msg/AxisAngle \
         "{axis: {x: 1.0, y: 1.0, z: 1.0}, angle: 2.0943951}"
-    ros2 service call /orientation_node/convert_axis_angle \\
-        orientation_interfaces/srv/ConvertAxisAngle \\
+    ros2 service call /orientation_node/convert_axis_angle \
+        orientation_interfaces/srv/ConvertAxisAngle \
         "{axis_angle: {axis: {x: 1.0, y: 1.0, z: 1.0}, angle: 0.785398163}}"
 
 Data flows one way: message -> :mod:`.conversions` -> :mod:`.rotation` ->
@@ -35,7 +35,7 @@ from std_srvs.srv import Trigger
 
 from orientation_node import conversions as conv
 from orientation_node import rotation as rot
-from orientation_node.parameters import declare_parameters, Settings
+from orientation_node.parameters import declare_parameters
 from orientation_node.rotation import RotationError
 
 #: Seconds between two warnings from the same place about bad topic input.
@@ -425,6 +425,10 @@ def main(args=None):
     except ParameterException as error:
         print(f'[orientation_node] invalid parameter: {error}', file=sys.stderr)
         code = 1
+    except Exception:
+        if rclpy.ok():
+            raise
+        # SIGINT or SIGTERM arrived while the node was being built: a clean stop.
     finally:
         if node is not None:
             node.destroy_node()

@@ -1,6 +1,9 @@
 """
-The node's parameters: declarations with descriptions, a pure validation function
-and the cached :class:`Settings` the callbacks read instead of the parameter server.
+The node's parameters: declarations, validation and the cached settings.
+
+Each parameter is declared with a description; a pure validation function
+checks every value; the callbacks read the cached :class:`Settings` instead of
+the parameter server.
 
 Validation is registered before the parameters are declared, so defaults and
 ``--params-file`` overrides are checked the same way as a later ``ros2 param set``.

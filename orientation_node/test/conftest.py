@@ -66,8 +66,10 @@ def harness(ros_context):
 def node(harness):
     """Start the real node once per module (as `make run` does) and stop it after."""
     from ros_harness import NodeProcess
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess()
     assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
     yield proc
     code = proc.stop()
     assert code == 0, proc.output()
+    harness.wait_gone()

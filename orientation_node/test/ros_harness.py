@@ -143,14 +143,22 @@ class Harness:
         assert self.spin_until(future.done, timeout), f'{name} did not answer'
         return future.result()
 
+    def node_on_graph(self):
+        """Return True if a node named orientation_node is discovered."""
+        return ('orientation_node', '/') in self.node.get_node_names_and_namespaces()
+
     def wait_for_graph(self, timeout=20.0):
-        """Wait until every service of the contract is on the graph."""
+        """Wait until the node and every service of the contract are on the graph."""
         wanted = {f'{NODE}/{s}' for s in SERVICES}
 
         def ready():
             names = {n for n, _ in self.node.get_service_names_and_types()}
-            return wanted <= names
+            return wanted <= names and self.node_on_graph()
         return self.spin_until(ready, timeout)
+
+    def wait_gone(self, timeout=10.0):
+        """Wait until no orientation_node is left on the graph (after a stop)."""
+        return self.spin_until(lambda: not self.node_on_graph(), timeout)
 
     def collector(self, msg_type, topic, qos=10):
         """Subscribe to ``topic`` and return the list that collects its messages."""

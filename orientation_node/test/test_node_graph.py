@@ -7,6 +7,14 @@ import pytest
 from ros_harness import LATCHED, NODE, NodeProcess, SERVICES, TOPICS
 
 
+@pytest.fixture(autouse=True)
+def no_node_left(harness):
+    """Each test starts its own node: wait until the one before has left the graph."""
+    assert harness.wait_gone()
+    yield
+    harness.wait_gone()
+
+
 def test_every_service_and_topic_is_on_the_graph(harness):
     proc = NodeProcess()
     try:

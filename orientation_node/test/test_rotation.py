@@ -24,7 +24,7 @@ def close(a, b, tol=1e-12):
 
 
 def same_rotation(q1, q2, tol=1e-12):
-    """q and -q are the same rotation."""
+    """Return True if the rotations agree (q and -q are the same rotation)."""
     return close(q1, q2, tol) or close(q1, tuple(-c for c in q2), tol)
 
 

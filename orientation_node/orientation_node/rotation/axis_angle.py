@@ -70,8 +70,11 @@ def axis_angle_to_matrix(axis, angle):
 
     >>> import math
     >>> R = axis_angle_to_matrix((1, 1, 1), math.pi / 4)
-    >>> [[round(v, 6) for v in row] for row in R]
-    [[0.804738, -0.310617, 0.505879], [0.505879, 0.804738, -0.310617], [-0.310617, 0.505879, 0.804738]]
+    >>> for row in R:
+    ...     print([round(v, 6) for v in row])
+    [0.804738, -0.310617, 0.505879]
+    [0.505879, 0.804738, -0.310617]
+    [-0.310617, 0.505879, 0.804738]
 
     :param axis: rotation axis, any non-zero finite length
     :param angle: rotation angle [rad], finite
@@ -237,5 +240,3 @@ def quaternion_to_rotation_vector(q):
     """
     (x, y, z), angle = quaternion_to_axis_angle(q)
     return (x * angle, y * angle, z * angle)
-
-

@@ -1,0 +1,251 @@
+"""Topics in and out, the composed pose in both modes, reset, and parameters, over DDS."""
+
+import math
+
+from geometry_msgs.msg import PoseStamped, Quaternion
+from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import DescribeParameters, GetParameters, SetParameters
+import pytest
+from std_srvs.srv import Trigger
+
+from ros_harness import LATCHED
+
+PI = math.pi
+S = math.sqrt(0.5)
+
+
+def axis_angle(x, y, z, angle):
+    msg = AxisAngle()
+    msg.axis.x, msg.axis.y, msg.axis.z = float(x), float(y), float(z)
+    msg.angle = float(angle)
+    return msg
+
+
+def xyzw(q):
+    return (q.x, q.y, q.z, q.w)
+
+
+def same(a, b, tol=1e-9):
+    return (all(abs(x - y) <= tol for x, y in zip(a, b))
+            or all(abs(x + y) <= tol for x, y in zip(a, b)))
+
+
+class Topics:
+    """Publishers to and collectors from the node's topics."""
+
+    def __init__(self, harness):
+        self.h = harness
+        n = harness.node
+        self.axis_angle = n.create_publisher(AxisAngle, '/axis_angle', 10)
+        self.euler_parameters = n.create_publisher(EulerParameters, '/euler_parameters', 10)
+        self.euler_angles = n.create_publisher(EulerAngles, '/euler_angles', 10)
+        self.quaternions = harness.collector(Quaternion, '/quaternion')
+        self.orientations = harness.collector(Orientation, '/orientation')
+        self.poses = harness.collector(PoseStamped, '/pose', LATCHED)
+
+    def connected(self):
+        n = self.h.node
+        return self.h.spin_until(lambda: (
+            self.axis_angle.get_subscription_count() > 0
+            and self.euler_parameters.get_subscription_count() > 0
+            and self.euler_angles.get_subscription_count() > 0
+            and n.count_publishers('/quaternion') > 0
+            and n.count_publishers('/orientation') > 0
+            and len(self.poses) > 0), 20.0)
+
+    def send(self, publisher, msg, expect=1, timeout=10.0):
+        """Publish and wait until ``expect`` new quaternions arrived; return them."""
+        start = len(self.quaternions)
+        publisher.publish(msg)
+        if expect:
+            assert self.h.spin_until(lambda: len(self.quaternions) >= start + expect, timeout)
+            self.h.spin_until(lambda: len(self.orientations) >= len(self.quaternions), 5.0)
+            self.h.spin_for(0.05)
+        else:
+            self.h.spin_for(0.5)
+        return self.quaternions[start:]
+
+    def last_pose(self):
+        return self.poses[-1].pose
+
+    def reset(self):
+        before = len(self.poses)
+        res = self.h.call(Trigger, 'reset')
+        assert res.success
+        assert self.h.spin_until(lambda: len(self.poses) > before, 5.0)
+
+
+@pytest.fixture(scope='module')
+def topics(node, harness):
+    t = Topics(harness)
+    assert t.connected()
+    return t
+
+
+def set_params(harness, **values):
+    params = []
+    for name, value in values.items():
+        name = name.replace('__', '.')
+        if isinstance(value, bool):
+            v = ParameterValue(type=ParameterType.PARAMETER_BOOL, bool_value=value)
+        elif isinstance(value, int):
+            v = ParameterValue(type=ParameterType.PARAMETER_INTEGER, integer_value=value)
+        elif isinstance(value, float):
+            v = ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value)
+        elif isinstance(value, list):
+            v = ParameterValue(type=ParameterType.PARAMETER_DOUBLE_ARRAY, double_array_value=value)
+        else:
+            v = ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=value)
+        params.append(Parameter(name=name, value=v))
+    res = harness.call(SetParameters, 'set_parameters', SetParameters.Request(parameters=params))
+    return res.results
+
+
+def get_param(harness, name):
+    res = harness.call(GetParameters, 'get_parameters', GetParameters.Request(names=[name]))
+    return res.values[0]
+
+
+def test_latched_pose_at_start_is_initial_pose(topics):
+    p = topics.poses[0]
+    assert p.header.frame_id == 'world'
+    assert xyzw(p.pose.orientation) == (0.0, 0.0, 0.0, 1.0)
+    assert (p.pose.position.x, p.pose.position.y, p.pose.position.z) == (0.0, 0.0, 0.0)
+
+
+def test_axis_angle_topic_seed_example(topics):
+    out = topics.send(topics.axis_angle, axis_angle(1, 1, 1, 2.0943951))
+    assert same(xyzw(out[0]), (0.5, 0.5, 0.5, 0.5), 1e-7)
+    o = topics.orientations[-1]
+    assert same(xyzw(o.quaternion), (0.5, 0.5, 0.5, 0.5), 1e-7)
+    assert o.euler_angles.sequence == 'xyz'
+    assert same(xyzw(topics.last_pose().orientation), (0.5, 0.5, 0.5, 0.5), 1e-7)
+    assert topics.poses[-1].header.stamp.sec > 0
+    topics.reset()
+
+
+def test_euler_parameters_and_euler_angles_topics(topics):
+    out = topics.send(topics.euler_parameters, EulerParameters(e0=S, e1=0.0, e2=0.0, e3=S))
+    assert same(xyzw(out[0]), (0, 0, S, S))
+    # non-unit is normalized (and warned about), still published as unit
+    out = topics.send(topics.euler_parameters, EulerParameters(e0=0.0, e1=3.0, e2=0.0, e3=0.0))
+    assert same(xyzw(out[0]), (1, 0, 0, 0))
+    out = topics.send(topics.euler_angles, EulerAngles(sequence='ZYX', angles=[PI / 2, 0.0, 0.0]))
+    assert same(xyzw(out[0]), (0, 0, S, S))
+    out = topics.send(topics.euler_angles, EulerAngles(sequence='', angles=[PI / 2, 0.0, 0.0]))
+    assert same(xyzw(out[0]), (S, 0, 0, S))
+    topics.reset()
+
+
+@pytest.mark.parametrize('publisher,msg', [
+    ('axis_angle', axis_angle(0, 0, 0, 1.0)),
+    ('axis_angle', axis_angle(math.nan, 0, 0, 1.0)),
+    ('axis_angle', axis_angle(1, 0, 0, -math.inf)),
+    ('euler_parameters', EulerParameters()),
+    ('euler_parameters', EulerParameters(e0=math.inf)),
+    ('euler_angles', EulerAngles(sequence='xxy', angles=[0.0, 0.0, 0.0])),
+    ('euler_angles', EulerAngles(sequence='xyz', angles=[0.0, math.nan, 0.0])),
+])
+def test_bad_topic_input_is_dropped_and_pose_unchanged(topics, node, publisher, msg):
+    topics.send(topics.axis_angle, axis_angle(0, 0, 1, 0.3))
+    pose_before = topics.last_pose()
+    count = len(topics.poses)
+    topics.send(getattr(topics, publisher), msg, expect=0)
+    assert len(topics.poses) == count
+    assert topics.last_pose() == pose_before
+    assert node.alive()
+    # and the next valid message is answered
+    out = topics.send(topics.axis_angle, axis_angle(0, 0, 1, 0.3))
+    assert len(out) == 1
+    topics.reset()
+
+
+def test_bad_input_warning_names_the_field(topics, node):
+    topics.send(topics.axis_angle, axis_angle(0, 0, 0, 1.0), expect=0)
+    assert topics.h.spin_until(lambda: 'axis_angle.axis (0.0, 0.0, 0.0) is zero'
+                               in node.output(), 5.0)
+
+
+def test_composed_pose_fixed_and_moving(topics, harness):
+    qx = axis_angle(1, 0, 0, PI / 2)
+    qz = axis_angle(0, 0, 1, PI / 2)
+    topics.reset()
+    topics.send(topics.axis_angle, qx)
+    topics.send(topics.axis_angle, qz)
+    assert same(xyzw(topics.last_pose().orientation), (0.5, 0.5, 0.5, 0.5))
+    assert [r.successful for r in set_params(harness, composition='moving')] == [True]
+    topics.reset()
+    topics.send(topics.axis_angle, qx)
+    topics.send(topics.axis_angle, qz)
+    assert same(xyzw(topics.last_pose().orientation), (0.5, -0.5, 0.5, 0.5))
+    assert [r.successful for r in set_params(harness, composition='fixed')] == [True]
+    topics.reset()
+    assert xyzw(topics.last_pose().orientation) == (0.0, 0.0, 0.0, 1.0)
+
+
+def test_initial_pose_and_fixed_rotation_moves_position(topics, harness):
+    results = set_params(harness, initial_pose__position=[1.0, 0.0, 0.0],
+                         initial_pose__orientation=[0.0, 0.0, 0.0, 2.0], frame_id='map')
+    assert all(r.successful for r in results)
+    topics.reset()
+    p = topics.poses[-1]
+    assert p.header.frame_id == 'map'
+    assert (p.pose.position.x, p.pose.orientation.w) == (1.0, 1.0)
+    topics.send(topics.axis_angle, axis_angle(0, 0, 1, PI / 2))
+    pos = topics.last_pose().position
+    assert abs(pos.x) < 1e-12 and abs(pos.y - 1.0) < 1e-12   # fixed: about the world z
+    set_params(harness, initial_pose__position=[0.0, 0.0, 0.0], frame_id='world')
+    topics.reset()
+
+
+@pytest.mark.parametrize('name,value,reason', [
+    ('composition', 'diagonal', "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    ('euler_sequence', 'xyx1', "euler_sequence 'xyx1' is not one of"),
+    ('normalize_tolerance', -1.0, ''),
+    ('initial_pose__orientation', [0.0, 0.0, 0.0, 0.0], 'is zero: not a rotation'),
+    ('initial_pose__position', [0.0, 1.0], 'must have 3 elements'),
+    ('frame_id', '', 'frame_id must not be empty'),
+    ('qos_depth', 20, ''),
+    ('composition', 5, ''),
+])
+def test_invalid_parameter_refused_old_value_stays(harness, name, value, reason):
+    full = name.replace('__', '.')
+    before = get_param(harness, full)
+    (result,) = set_params(harness, **{name: value})
+    assert not result.successful
+    assert reason in result.reason
+    assert result.reason
+    assert get_param(harness, full) == before
+
+
+def test_valid_euler_sequence_change_takes_effect(topics, harness):
+    assert set_params(harness, euler_sequence='ZYX')[0].successful
+    topics.send(topics.axis_angle, axis_angle(0, 0, 1, 0.5))
+    assert topics.orientations[-1].euler_angles.sequence == 'ZYX'
+    assert abs(topics.orientations[-1].euler_angles.angles[0] - 0.5) < 1e-12
+    assert set_params(harness, euler_sequence='xyz')[0].successful
+    topics.reset()
+
+
+def test_strict_refuses_non_unit(topics, harness):
+    assert set_params(harness, strict=True)[0].successful
+    count = len(topics.quaternions)
+    topics.send(topics.euler_parameters, EulerParameters(e0=2.0), expect=0)
+    assert len(topics.quaternions) == count
+    from orientation_interfaces.srv import ConvertQuaternion
+    res = harness.call(ConvertQuaternion, 'convert_quaternion', ConvertQuaternion.Request(
+        quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=1.1)))
+    assert not res.success and 'strict is true' in res.message
+    assert set_params(harness, strict=False)[0].successful
+
+
+def test_parameters_are_described(harness):
+    names = ['frame_id', 'composition', 'euler_sequence', 'initial_pose.position',
+             'initial_pose.orientation', 'normalize_tolerance', 'strict', 'qos_depth']
+    res = harness.call(DescribeParameters, 'describe_parameters',
+                       DescribeParameters.Request(names=names))
+    assert [d.name for d in res.descriptors] == names
+    for d in res.descriptors:
+        assert len(d.description) > 20, d.name
+    assert res.descriptors[7].read_only

@@ -1,0 +1,61 @@
+"""
+Print what the README's ``ros2`` examples print, by doing the same over DDS.
+
+``ros2`` (ros2cli) cannot be installed from PyPI, so this performs each README
+example with rclpy against a running node (``make run`` in another shell, same
+ROS_DOMAIN_ID) and prints the output in the form ros2cli uses: ``ros2 service
+call`` prints ``requester: making request: <repr(request)>`` then
+``response:`` and ``<repr(response)>``; ``ros2 topic echo`` prints each message
+as YAML followed by ``---``. Run: ``. ./env.sh && python tools/cli_examples.py``.
+"""
+
+from geometry_msgs.msg import Point, Quaternion
+from orientation_interfaces.msg import AxisAngle
+from orientation_interfaces.srv import ConvertAxisAngle, RotatePoints
+import rclpy
+
+
+def _yaml(msg):
+    return '\n'.join(f'{name}: {getattr(msg, name)}' for name in msg.get_fields_and_field_types())
+
+
+def main():
+    rclpy.init()
+    node = rclpy.create_node('cli_examples')
+    got = []
+    node.create_subscription(Quaternion, '/quaternion', got.append, 10)
+    pub = node.create_publisher(AxisAngle, '/axis_angle', 10)
+    while pub.get_subscription_count() == 0:
+        rclpy.spin_once(node, timeout_sec=0.1)
+    msg = AxisAngle()
+    msg.axis.x = msg.axis.y = msg.axis.z = 1.0
+    msg.angle = 2.0943951
+    print('$ ros2 topic pub --once /axis_angle ...')
+    print(f'publisher: beginning loop\npublishing #1: {msg!r}\n')
+    pub.publish(msg)
+    while not got:
+        rclpy.spin_once(node, timeout_sec=0.1)
+    print('$ ros2 topic echo /quaternion')
+    print(_yaml(got[0]) + '\n---\n')
+
+    def call(srv_type, name, request):
+        client = node.create_client(srv_type, name)
+        client.wait_for_service()
+        future = client.call_async(request)
+        rclpy.spin_until_future_complete(node, future)
+        print(f'$ ros2 service call {name} ...')
+        print(f'requester: making request: {request!r}\n\nresponse:\n{future.result()!r}\n')
+
+    req = ConvertAxisAngle.Request()
+    req.axis_angle.axis.x = req.axis_angle.axis.y = req.axis_angle.axis.z = 1.0
+    req.axis_angle.angle = 0.785398163
+    call(ConvertAxisAngle, '/orientation_node/convert_axis_angle', req)
+    req = RotatePoints.Request(rotation=Quaternion(x=0.5, y=0.5, z=0.5, w=0.5),
+                               points=[Point(x=1.0, y=0.0, z=0.0)])
+    call(RotatePoints, '/orientation_node/rotate_points', req)
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
