@@ -27,6 +27,7 @@ setup(
     entry_points={
         'console_scripts': [
             'orientation_node = orientation_node.node:main',
+            'orientation-convert = orientation_node.convert:main',
         ],
     },
 )

@@ -27,13 +27,16 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
                                         ConvertRotationMatrix, ConvertRotationVector,
                                         Interpolate, RotatePoints)
 import rclpy
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
+from visualization_msgs.msg import MarkerArray
 
 from orientation_node import conversions as conv
+from orientation_node import markers
 from orientation_node import rotation as rot
 from orientation_node.parameters import declare_parameters
 from orientation_node.rotation import RotationError
@@ -104,6 +107,10 @@ class OrientationNode(Node):
         self.quaternion_pub = self.create_publisher(Quaternion, 'quaternion', topic_qos)
         self.orientation_pub = self.create_publisher(Orientation, 'orientation', topic_qos)
         self.pose_pub = self.create_publisher(PoseStamped, 'pose', latched)
+        self.markers_pub = self.create_publisher(
+            MarkerArray, 'markers', latched,
+            event_callbacks=PublisherEventCallbacks(matched=self._markers_matched))
+        self._last_input = None
 
         self.axis_angle_sub = self.create_subscription(
             AxisAngle, 'axis_angle', self.axis_angle_callback, topic_qos)
@@ -220,6 +227,23 @@ class OrientationNode(Node):
         position, q = self._composed
         conv.pose_to_msg((position, rot.canonical(q)), msg.pose)
         self.pose_pub.publish(msg)
+        if self.settings.publish_markers and self.markers_pub.get_subscription_count():
+            self.publish_markers(msg.header)
+
+    def publish_markers(self, header):
+        """Publish the composed pose's axes and the last input's axis as markers."""
+        axis = None
+        if self._last_input is not None:
+            axis = rot.quaternion_to_axis_angle(self._last_input)[0]
+        self.markers_pub.publish(markers.marker_array(header, self._composed, axis))
+
+    def _markers_matched(self, info):
+        """Give a subscriber that just joined the current markers."""
+        if info.current_count_change > 0 and self.settings.publish_markers:
+            msg = PoseStamped()
+            msg.header.frame_id = self.settings.frame_id
+            msg.header.stamp = self.get_clock().now().to_msg()
+            self.publish_markers(msg.header)
 
     def _publish_input(self, q):
         """Publish one valid input rotation on every output topic and compose it."""
@@ -229,6 +253,7 @@ class OrientationNode(Node):
                 conv.fill_orientation(Orientation(), q, self.settings.euler_sequence))
         self._composed = rot.compose_poses(
             self._composed, (rot.IDENTITY_POSE[0], q), self.settings.composition)
+        self._last_input = q
         self.publish_pose()
 
     def _drop(self, topic, error):
@@ -400,6 +425,7 @@ class OrientationNode(Node):
     def reset_callback(self, request, response):
         """Serve ``~/reset``: the composed pose goes back to initial_pose."""
         self._composed = self.settings.initial_pose
+        self._last_input = None
         self.publish_pose()
         response.success = True
         response.message = 'composed pose reset to initial_pose'

@@ -59,8 +59,9 @@ DESCRIPTIONS = {
                  'Read-only: set it at start-up.',
     'max_request_elements': 'Largest number of points, poses or fractions one service request '
                             'may hold; larger requests are refused with a message.',
-    'publish_markers': 'Publish visualization_msgs/MarkerArray on markers: the composed '
-                       "pose's axes and the last input's rotation axis.",
+    'publish_markers': 'Publish visualization_msgs/MarkerArray on markers (transient local) '
+                       "with each pose: the composed pose's axes as red, green, blue arrows "
+                       "and the last input's rotation axis as a yellow arrow, in frame_id.",
 }
 
 

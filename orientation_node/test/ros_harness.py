@@ -39,6 +39,7 @@ TOPICS = {
     '/quaternion': 'geometry_msgs/msg/Quaternion',
     '/orientation': 'orientation_interfaces/msg/Orientation',
     '/pose': 'geometry_msgs/msg/PoseStamped',
+    '/markers': 'visualization_msgs/msg/MarkerArray',
 }
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)

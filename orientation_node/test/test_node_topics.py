@@ -249,3 +249,25 @@ def test_parameters_are_described(harness):
     for d in res.descriptors:
         assert len(d.description) > 20, d.name
     assert res.descriptors[7].read_only
+
+
+def test_markers_show_pose_axes_and_input_axis(topics, harness):
+    from visualization_msgs.msg import Marker, MarkerArray
+    arrays = harness.collector(MarkerArray, '/markers', LATCHED)
+    topics.reset()
+    # a late subscriber gets the current markers at once: three axes, no input yet
+    assert harness.spin_until(lambda: arrays and len(arrays[-1].markers) == 3, 10.0)
+    topics.send(topics.axis_angle, axis_angle(0, 0, 2, PI / 2))
+    assert harness.spin_until(lambda: len(arrays[-1].markers) == 4, 10.0)
+    ms = arrays[-1].markers
+    assert [m.id for m in ms] == [0, 1, 2, 3]
+    assert all(m.type == Marker.ARROW and m.header.frame_id == 'world' for m in ms)
+    colors = [(m.color.r, m.color.g, m.color.b) for m in ms[:3]]
+    assert colors == [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
+    tips = [(m.points[1].x, m.points[1].y, m.points[1].z) for m in ms]
+    # after 90° about z: x axis -> +y, y axis -> -x, z stays; input axis is +z
+    expected = [(0, 1, 0), (-1, 0, 0), (0, 0, 1), (0, 0, 1)]
+    for tip, e in zip(tips, expected):
+        assert all(abs(a - b) < 1e-12 for a, b in zip(tip, e)), tips
+    assert all((m.points[0].x, m.points[0].y, m.points[0].z) == (0.0, 0.0, 0.0) for m in ms)
+    topics.reset()

@@ -40,7 +40,7 @@ from .axis_angle import (axis_angle_to_matrix, axis_angle_to_quaternion, matrix_
 from .euler import check_sequence, euler_to_quaternion, quaternion_to_euler, SEQUENCES
 from .interpolation import slerp
 from .matrix import check_matrix, IDENTITY_MATRIX, matrix_to_quaternion, quaternion_to_matrix
-from .pose import compose_pose_list, compose_poses, IDENTITY_POSE, invert_pose
+from .pose import compose_pose_list, compose_poses, IDENTITY_POSE, invert_pose, pose_axes
 from .quaternion import (angular_distance, compose, conjugate, FRAMES, inverse, is_unit,
                          multiply, norm, normalize, rotate, rotate_many)
 from .vectors import rotation_between
@@ -50,12 +50,12 @@ IDENTITY = (1.0, 0.0, 0.0, 0.0)
 
 __all__ = [
     'ANTIPARALLEL_TOLERANCE', 'FRAMES', 'GIMBAL_LOCK_TOLERANCE', 'IDENTITY', 'IDENTITY_AXIS',
-    'IDENTITY_MATRIX', 'IDENTITY_POSE', 'ORTHONORMAL_TOLERANCE', 'SEQUENCES', 'UNIT_TOLERANCE',
-    'RotationError', 'angular_distance', 'axis_angle_to_matrix', 'axis_angle_to_quaternion',
+    'IDENTITY_MATRIX', 'IDENTITY_POSE', 'ORTHONORMAL_TOLERANCE', 'RotationError', 'SEQUENCES',
+    'UNIT_TOLERANCE', 'angular_distance', 'axis_angle_to_matrix', 'axis_angle_to_quaternion',
     'canonical', 'check_matrix', 'check_sequence', 'compose', 'compose_pose_list',
     'compose_poses', 'conjugate', 'euler_to_quaternion', 'finite3', 'inverse', 'invert_pose',
     'is_unit', 'matrix_to_axis_angle', 'matrix_to_quaternion', 'multiply', 'norm', 'normalize',
-    'quaternion_to_axis_angle', 'quaternion_to_euler', 'quaternion_to_matrix',
+    'pose_axes', 'quaternion_to_axis_angle', 'quaternion_to_euler', 'quaternion_to_matrix',
     'quaternion_to_rotation_vector', 'rotate', 'rotate_many', 'rotation_between',
     'rotation_vector_to_quaternion', 'slerp', 'unit3',
 ]

@@ -16,7 +16,7 @@ from ._base import finite3, RotationError
 from .quaternion import compose, conjugate, FRAMES, rotate
 from ._base import unit4
 
-__all__ = ['compose_poses', 'compose_pose_list', 'invert_pose', 'IDENTITY_POSE']
+__all__ = ['compose_poses', 'compose_pose_list', 'invert_pose', 'pose_axes', 'IDENTITY_POSE']
 
 #: The identity pose: no translation, no rotation.
 IDENTITY_POSE = ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
@@ -90,3 +90,24 @@ def invert_pose(pose):
     qi = conjugate(q)
     r = rotate(qi, p)
     return (-r[0], -r[1], -r[2]), qi
+
+
+def pose_axes(pose, length=1.0):
+    """
+    Return the origin and the tips of the pose's x, y and z axes drawn ``length`` long.
+
+    >>> origin, (x, y, z) = pose_axes(((1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)), 0.5)
+    >>> origin, [round(c, 12) + 0.0 for c in x]
+    ((1.0, 0.0, 0.0), [0.5, 0.0, 0.0])
+
+    :param pose: ``(position, (w, x, y, z))``
+    :param length: length of each axis [m]
+    :returns: ``(origin, (x_tip, y_tip, z_tip))``
+    """
+    from .matrix import quaternion_to_matrix
+    p, q = _unpack(pose, 'pose')
+    m = quaternion_to_matrix(q)
+    tips = tuple(
+        (p[0] + length * m[0][i], p[1] + length * m[1][i], p[2] + length * m[2][i])
+        for i in range(3))
+    return p, tips
