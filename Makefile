@@ -46,7 +46,7 @@ test: build
 
 $(BENCH_STAMP): $(VENV_STAMP) requirements-bench.txt
 	_ROS_WHEELS_BOOTSTRAP_COMPLETE=1 $(VENV)/bin/python -m pip install \
-		--disable-pip-version-check -q -r requirements-bench.txt
+		--disable-pip-version-check -q -r requirements-bench.txt -c requirements.txt
 	touch $@
 
 bench: build $(BENCH_STAMP)

@@ -11,3 +11,6 @@
     normalize_tolerance: 1.0e-6   # |norm - 1| above this: normalized and reported
     strict: false                 # true: refuse such inputs instead
     qos_depth: 10                 # history depth of topics
+    max_request_elements: 1000000 # most points/poses/fractions in one request
+    publish_markers: true         # RViz MarkerArray on markers
+    executor: events              # events | single_threaded (read-only)

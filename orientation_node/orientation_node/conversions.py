@@ -63,15 +63,24 @@ def vector3_to_msg(v, msg=None):
 
 def points_from_msgs(msgs):
     """Return a list of ``(x, y, z)`` tuples of geometry_msgs/Point messages."""
-    return [(p.x, p.y, p.z) for p in msgs]
+    # the generated slots, read directly: the properties cost a call per field
+    return [(p._x, p._y, p._z) for p in msgs]
 
 
 def points_to_msgs(points):
-    """Return a list of geometry_msgs/Point messages from ``(x, y, z)`` tuples."""
+    """
+    Return a list of geometry_msgs/Point messages from ``(x, y, z)`` float tuples.
+
+    Large batches are the cost here, so each Point is made without its keyword
+    constructor: the instance's slots are filled directly with the floats, as the
+    generated ``__init__`` would with field checks off (the rosidl default).
+    """
+    new = Point.__new__
     out = []
     append = out.append
     for x, y, z in points:
-        p = Point()
+        p = new(Point)
+        p._check_fields = False
         p._x = x
         p._y = y
         p._z = z

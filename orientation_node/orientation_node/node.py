@@ -29,7 +29,8 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
 import rclpy
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -445,7 +446,15 @@ def main(args=None):
     code = 0
     try:
         node = OrientationNode()
-        rclpy.spin(node)
+        if node.settings.executor == 'events':
+            executor = EventsExecutor()
+        else:
+            executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        # spin_once in a loop rather than spin(): the EventsExecutor of rclpy 7.1
+        # does not return from spin() when SIGINT or SIGTERM shuts the context down.
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.25)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except ParameterException as error:

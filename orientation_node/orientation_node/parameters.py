@@ -20,7 +20,10 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
 
-__all__ = ['Settings', 'validate', 'declare_parameters', 'DEFAULTS', 'DESCRIPTIONS']
+__all__ = ['Settings', 'validate', 'declare_parameters', 'DEFAULTS', 'DESCRIPTIONS', 'EXECUTORS']
+
+#: The accepted values of the executor parameter.
+EXECUTORS = ('events', 'single_threaded')
 
 #: Default value of every parameter (the same as config/orientation_node.yaml).
 DEFAULTS = {
@@ -34,6 +37,7 @@ DEFAULTS = {
     'qos_depth': 10,
     'max_request_elements': 1_000_000,
     'publish_markers': True,
+    'executor': 'events',
 }
 
 #: Description of every parameter, shown by ``ros2 param describe``.
@@ -59,6 +63,9 @@ DESCRIPTIONS = {
                  'Read-only: set it at start-up.',
     'max_request_elements': 'Largest number of points, poses or fractions one service request '
                             'may hold; larger requests are refused with a message.',
+    'executor': "Executor that spins the node: 'events' (rclpy.experimental.EventsExecutor, "
+                "the faster) or 'single_threaded' (rclpy's SingleThreadedExecutor). "
+                'Read-only: set it at start-up.',
     'publish_markers': 'Publish visualization_msgs/MarkerArray on markers (transient local) '
                        "with each pose: the composed pose's axes as red, green, blue arrows "
                        "and the last input's rotation axis as a yellow arrow, in frame_id.",
@@ -79,6 +86,7 @@ class Settings:
     qos_depth: int = DEFAULTS['qos_depth']
     max_request_elements: int = DEFAULTS['max_request_elements']
     publish_markers: bool = DEFAULTS['publish_markers']
+    executor: str = DEFAULTS['executor']
 
     @property
     def initial_pose(self):
@@ -143,6 +151,10 @@ def validate(settings, name, value):
         return dataclasses.replace(settings, max_request_elements=int(value))
     if name == 'publish_markers':
         return dataclasses.replace(settings, publish_markers=bool(value))
+    if name == 'executor':
+        if value not in EXECUTORS:
+            raise ValueError(f"executor {value!r} is not one of 'events', 'single_threaded'")
+        return dataclasses.replace(settings, executor=value)
     return settings   # parameters of others (use_sim_time, ...) are not ours to check
 
 
@@ -151,6 +163,9 @@ def _descriptor(name):
     if name == 'normalize_tolerance':
         d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=1.0, step=0.0)]
         d.additional_constraints = '0 <= value <= 1'
+    elif name == 'executor':
+        d.read_only = True
+        d.additional_constraints = "one of 'events', 'single_threaded'"
     elif name == 'qos_depth':
         d.read_only = True
         d.integer_range = [IntegerRange(from_value=1, to_value=10000, step=1)]

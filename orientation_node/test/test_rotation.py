@@ -412,6 +412,22 @@ def test_rotate_uses_unit_direction_and_checks_point():
         rot.rotate((1, 0, 0, 0), (1, 0))
 
 
+def test_rotate_many_matches_rotate_and_names_bad_points():
+    q = rot.axis_angle_to_quaternion((1, -2, 0.5), 2.2)
+    points = [(1.0, 2.0, 3.0), (-1e-300, 0.0, 5e300), (0.0, 0.0, 0.0)]
+    for got, p in zip(rot.rotate_many(q, points), points):
+        assert close(got, rot.rotate(q, p), 1e-12 * (1 + max(map(abs, p))))
+    assert rot.rotate_many(q, []) == []
+    # huge but finite points whose coordinates sum past the float range are fine
+    assert rot.rotate_many(rot.IDENTITY, [(1e308, 1e308, 1e308)]) == [(1e308, 1e308, 1e308)]
+    with pytest.raises(RotationError, match=r'points\[1\] \(nan, 1.0, 0.0\) is not finite'):
+        rot.rotate_many(q, [(1, 0, 0), (math.nan, 1, 0)])
+    with pytest.raises(RotationError, match=r'points\[2\] must have 3 elements, got 2'):
+        rot.rotate_many(q, [(1, 0, 0), (1, 0, 0), (1, 2)])
+    with pytest.raises(RotationError, match='quaternion .* is zero'):
+        rot.rotate_many((0, 0, 0, 0), [(1, 0, 0)])
+
+
 def test_angular_distance():
     q = rot.axis_angle_to_quaternion((1, 2, 3), 0.5)
     for angle in (0.0, 1e-9, 0.25, 3.0, PI):

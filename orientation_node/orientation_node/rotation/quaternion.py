@@ -231,21 +231,22 @@ def rotate_many(q, points):
     """
     from .matrix import quaternion_to_matrix
     (a, b, c), (d, e, f), (g, h, i) = quaternion_to_matrix(q)
-    out = []
-    append = out.append
-    index = 0
     try:
-        for index, (x, y, z) in enumerate(points):
-            append((a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z))
+        out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
+               for x, y, z in points]
     except (TypeError, ValueError):
-        raise _length_error(f'points[{index}]', points[index], 3) from None
-    total = 0.0
-    for p in out:
-        total += p[0] + p[1] + p[2]
+        for index, p in enumerate(points):
+            try:
+                x, y, z = p
+                x + y + z
+            except (TypeError, ValueError):
+                raise _length_error(f'points[{index}]', p, 3) from None
+        raise
+    total = sum(map(sum, out))
     if total - total != 0.0:
-        for index, p in enumerate(out):
-            s = p[0] + p[1] + p[2]
-            if s - s != 0.0:
+        # a non-finite input (or a sum that overflowed): find the first bad point
+        for index, (x, y, z) in enumerate(out):
+            if (x - x) + (y - y) + (z - z) != 0.0:
                 raise _nonfinite_error(f'points[{index}]', tuple(points[index]))
     return out
 

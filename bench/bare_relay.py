@@ -1,0 +1,68 @@
+"""
+The bare rclpy relay the node is measured against: AxisAngle in, Quaternion out.
+
+What a user would write with no validation or other outputs: subscribe to
+``axis_angle``, publish the half-angle quaternion on ``quaternion`` (same QoS as
+the node: reliable, keep last 10), a bare ``std_srvs/Trigger`` service
+``~/trigger`` and a bare ``~/convert_axis_angle`` of the node's service type that
+fills only the quaternion; spun with ``rclpy.spin``, the default executor.
+"""
+
+import math
+
+from geometry_msgs.msg import Quaternion
+from orientation_interfaces.msg import AxisAngle
+from orientation_interfaces.srv import ConvertAxisAngle
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from std_srvs.srv import Trigger
+
+
+class BareRelay(Node):
+    """Relay and trigger service."""
+
+    def __init__(self):
+        super().__init__('bare_relay')
+        self.pub = self.create_publisher(Quaternion, 'quaternion', 10)
+        self.sub = self.create_subscription(AxisAngle, 'axis_angle', self.relay, 10)
+        self.srv = self.create_service(Trigger, '~/trigger', self.trigger)
+        self.convert = self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
+                                           self.convert_axis_angle)
+
+    def relay(self, msg):
+        a = msg.axis
+        n = math.hypot(a.x, a.y, a.z)
+        s = math.sin(msg.angle / 2) / n
+        self.pub.publish(Quaternion(x=a.x * s, y=a.y * s, z=a.z * s, w=math.cos(msg.angle / 2)))
+
+    def convert_axis_angle(self, request, response):
+        """The same service type, answered with the quaternion only, unchecked."""
+        a = request.axis_angle.axis
+        angle = request.axis_angle.angle
+        n = math.hypot(a.x, a.y, a.z)
+        s = math.sin(angle / 2) / n
+        q = response.orientation.quaternion
+        q.x, q.y, q.z, q.w = a.x * s, a.y * s, a.z * s, math.cos(angle / 2)
+        response.success = True
+        return response
+
+    def trigger(self, request, response):
+        response.success = True
+        return response
+
+
+def main():
+    rclpy.init()
+    node = BareRelay()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()

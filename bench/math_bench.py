@@ -1,0 +1,179 @@
+"""
+Math benchmark: each public op of orientation_node.rotation against the floor and the peers.
+
+Per single call, in one process, interleaved rounds; the best of several rounds
+per candidate (the least disturbed by a noisy machine). Peers: transforms3d,
+scipy.spatial.transform.Rotation, pyquaternion; each gets its inputs in its own
+natural type (numpy arrays where it wants them), conversions of the result excluded.
+"""
+
+import math
+import timeit
+
+import numpy as np
+import pyquaternion
+from scipy.spatial.transform import Rotation, Slerp
+import transforms3d
+
+import floor
+import orientation_node.rotation as rot
+
+T3 = transforms3d
+
+
+def _cases():
+    axis = (0.3, -1.2, 0.8)
+    angle = 1.1
+    uaxis = rot.unit3(axis)
+    q = rot.axis_angle_to_quaternion(axis, angle)          # (w, x, y, z)
+    q2 = rot.axis_angle_to_quaternion((1.0, 0.2, -0.4), 0.7)
+    m = rot.quaternion_to_matrix(q)
+    m_np = np.array(m)
+    euler = (0.3, -0.5, 1.2)
+    p = (1.0, -2.0, 0.5)
+    rv = tuple(c * angle for c in uaxis)
+    xyzw = np.array([q[1], q[2], q[3], q[0]])
+    xyzw2 = np.array([q2[1], q2[2], q2[3], q2[0]])
+    q_np, q2_np = np.array(q), np.array(q2)
+    pq, pq2 = pyquaternion.Quaternion(*q), pyquaternion.Quaternion(*q2)
+    r1, r2 = Rotation.from_quat(xyzw), Rotation.from_quat(xyzw2)
+    slerp = Slerp([0.0, 1.0], Rotation.concatenate([r1, r2]))
+    rv_np = np.array(rv)
+    p_np = np.array(p)
+    axis_np = np.array(axis)
+    # name: (ours, floor, transforms3d, scipy, pyquaternion); each a (callable, args)
+    return {
+        'axis_angle_to_matrix': (
+            (rot.axis_angle_to_matrix, (axis, angle)), (floor.axis_angle_to_matrix, (axis, angle)),
+            (T3.axangles.axangle2mat, (axis, angle)),
+            (lambda: Rotation.from_rotvec(rv_np).as_matrix(), ()),
+            (lambda: pyquaternion.Quaternion(axis=axis, angle=angle).rotation_matrix, ())),
+        'axis_angle_to_quaternion': (
+            (rot.axis_angle_to_quaternion, (axis, angle)),
+            (floor.axis_angle_to_quaternion, (axis, angle)),
+            (T3.quaternions.axangle2quat, (axis, angle)),
+            (lambda: Rotation.from_rotvec(rv_np).as_quat(), ()),
+            (lambda: pyquaternion.Quaternion(axis=axis, angle=angle), ())),
+        'quaternion_to_axis_angle': (
+            (rot.quaternion_to_axis_angle, (q,)), (floor.quaternion_to_axis_angle, (q,)),
+            (T3.quaternions.quat2axangle, (q_np,)),
+            (lambda: r1.as_rotvec(), ()),
+            (lambda: (pq.axis, pq.angle), ())),
+        'quaternion_to_matrix': (
+            (rot.quaternion_to_matrix, (q,)), (floor.quaternion_to_matrix, (q,)),
+            (T3.quaternions.quat2mat, (q_np,)),
+            (lambda: Rotation.from_quat(xyzw).as_matrix(), ()),
+            (lambda: pyquaternion.Quaternion(*q).rotation_matrix, ())),
+        'matrix_to_quaternion': (
+            (rot.matrix_to_quaternion, (m,)), (floor.matrix_to_quaternion, (m,)),
+            (T3.quaternions.mat2quat, (m_np,)),
+            (lambda: Rotation.from_matrix(m_np).as_quat(), ()),
+            (lambda: pyquaternion.Quaternion(matrix=m_np), ())),
+        'matrix_to_axis_angle': (
+            (rot.matrix_to_axis_angle, (m,)), (floor.matrix_to_axis_angle, (m,)),
+            (T3.axangles.mat2axangle, (m_np,)),
+            (lambda: Rotation.from_matrix(m_np).as_rotvec(), ()), None),
+        'euler_to_quaternion': (
+            (rot.euler_to_quaternion, (euler, 'xyz')), (floor.euler_to_quaternion, (euler, 'xyz')),
+            (T3.euler.euler2quat, (euler[0], euler[1], euler[2], 'sxyz')),
+            (lambda: Rotation.from_euler('xyz', euler).as_quat(), ()), None),
+        'quaternion_to_euler': (
+            (rot.quaternion_to_euler, (q, 'xyz')), (floor.quaternion_to_euler, (q, 'xyz')),
+            (T3.euler.quat2euler, (q_np, 'sxyz')),
+            (lambda: r1.as_euler('xyz'), ()), None),
+        'multiply': (
+            (rot.multiply, (q, q2)), (floor.multiply, (q, q2)),
+            (T3.quaternions.qmult, (q_np, q2_np)),
+            (lambda: (r1 * r2).as_quat(), ()), (lambda: pq * pq2, ())),
+        'conjugate': (
+            (rot.conjugate, (q,)), (floor.conjugate, (q,)),
+            (T3.quaternions.qconjugate, (q_np,)), None, (lambda: pq.conjugate, ())),
+        'inverse': (
+            (rot.inverse, (q,)), (floor.inverse, (q,)),
+            (T3.quaternions.qinverse, (q_np,)), (lambda: r1.inv().as_quat(), ()),
+            (lambda: pq.inverse, ())),
+        'normalize': (
+            (rot.normalize, (q,)), (floor.normalize, (q,)), None, None,
+            (lambda: pq.normalised, ())),
+        'rotate': (
+            (rot.rotate, (q, p)), (floor.rotate, (q, p)),
+            (T3.quaternions.rotate_vector, (p_np, q_np)), (lambda: r1.apply(p_np), ()),
+            (lambda: pq.rotate(p), ())),
+        'compose': (
+            (rot.compose, (q, q2, 'moving')), (floor.compose, (q, q2, 'moving')),
+            (T3.quaternions.qmult, (q_np, q2_np)), (lambda: (r1 * r2).as_quat(), ()),
+            (lambda: (pq * pq2).normalised, ())),
+        'slerp': (
+            (rot.slerp, (q, q2, 0.3)), (floor.slerp, (q, q2, 0.3)), None,
+            (lambda: slerp(0.3).as_quat(), ()),
+            (lambda: pyquaternion.Quaternion.slerp(pq, pq2, 0.3), ())),
+        'rotation_vector_to_quaternion': (
+            (rot.rotation_vector_to_quaternion, (rv,)),
+            (floor.rotation_vector_to_quaternion, (rv,)), None,
+            (lambda: Rotation.from_rotvec(rv_np).as_quat(), ()), None),
+        'quaternion_to_rotation_vector': (
+            (rot.quaternion_to_rotation_vector, (q,)),
+            (floor.quaternion_to_rotation_vector, (q,)), None,
+            (lambda: r1.as_rotvec(), ()), None),
+    }, axis_np
+
+
+PEERS = ('ours', 'floor', 'transforms3d', 'scipy', 'pyquaternion')
+
+
+def _time(func, args, number):
+    timer = timeit.Timer('f(*a)', globals={'f': func, 'a': args})
+    return timer.timeit(number) / number
+
+
+def run(rounds=7, budget=0.02):
+    """Return {op: {peer: seconds per call}} (best of ``rounds``)."""
+    cases, _ = _cases()
+    results = {}
+    for name, candidates in cases.items():
+        numbers = {}
+        for peer, cand in zip(PEERS, candidates):
+            if cand is None:
+                continue
+            func, args = cand
+            func(*args)
+            per = _time(func, args, 200)
+            numbers[peer] = max(100, int(budget / max(per, 1e-9)))
+        best = {peer: math.inf for peer in numbers}
+        for _ in range(rounds):
+            for peer, cand in zip(PEERS, candidates):
+                if cand is None:
+                    continue
+                best[peer] = min(best[peer], _time(cand[0], cand[1], numbers[peer]))
+        results[name] = best
+    return results
+
+
+def table(results):
+    """Return the markdown table of the math results."""
+    lines = ['| op | ours [ns] | ours / floor | transforms3d / ours | scipy / ours | '
+             'pyquaternion / ours |', '|---|---:|---:|---:|---:|---:|']
+    for name, r in results.items():
+        ours = r['ours']
+
+        def ratio(peer):
+            return f'{r[peer] / ours:.1f}x' if peer in r else '—'
+        lines.append(f'| `{name}` | {ours * 1e9:.0f} | {ours / r["floor"]:.2f} | '
+                     f'{ratio("transforms3d")} | {ratio("scipy")} | {ratio("pyquaternion")} |')
+    return '\n'.join(lines)
+
+
+def import_time(python, runs=7):
+    """Return the best time [s] of ``import orientation_node.rotation`` in a fresh interpreter."""
+    import subprocess
+    code = ('import time; t = time.perf_counter(); import orientation_node.rotation; '
+            'print(time.perf_counter() - t)')
+    best = math.inf
+    for _ in range(runs):
+        out = subprocess.run([python, '-c', code], capture_output=True, text=True, check=True)
+        best = min(best, float(out.stdout))
+    return best
+
+
+if __name__ == '__main__':
+    print(table(run()))

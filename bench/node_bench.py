@@ -1,0 +1,207 @@
+"""
+Node benchmarks: round trips, throughput, batch and start-up, against the bare relay.
+
+Both the node and the bare relay run as their own processes, started the same way
+(``--ros-args -r __ns:=...`` so they can live side by side), and are measured by
+the same client in the same run.
+"""
+
+import math
+import os
+import statistics
+import subprocess
+import sys
+import threading
+import time
+
+from geometry_msgs.msg import Point, Quaternion
+from orientation_interfaces.msg import AxisAngle
+from orientation_interfaces.srv import ConvertAxisAngle, RotatePoints
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from std_srvs.srv import Trigger
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def start(kind, namespace, extra=()):
+    """Start the node or the bare relay in namespace ``namespace``; return the process."""
+    if kind == 'node':
+        from ament_index_python.packages import get_package_prefix, get_package_share_directory
+        exe = os.path.join(get_package_prefix('orientation_node'), 'lib', 'orientation_node',
+                           'orientation_node')
+        params = os.path.join(get_package_share_directory('orientation_node'), 'config',
+                              'orientation_node.yaml')
+        args = [exe, '--ros-args', '--params-file', params, '-r', f'__ns:={namespace}',
+                *extra]
+    else:
+        args = [sys.executable, os.path.join(HERE, 'bare_relay.py'), '--ros-args', '-r',
+                f'__ns:={namespace}']
+    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def stop(proc):
+    proc.send_signal(2)
+    proc.wait(15)
+
+
+class Client:
+    """The measuring client: one rclpy node, spun by hand in this thread."""
+
+    def __init__(self):
+        rclpy.init()
+        self.node = Node('bench_client')
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+
+    def spin_until(self, predicate, timeout):
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                return False
+            self.executor.spin_once(timeout_sec=0.01)
+        return True
+
+    def wait_service(self, srv_type, name, timeout=30.0):
+        client = self.node.create_client(srv_type, name)
+        assert client.wait_for_service(timeout_sec=timeout), name
+        return client
+
+    def topic_pair(self, namespace, depth=10):
+        got = []
+        sub = self.node.create_subscription(Quaternion, f'{namespace}/quaternion',
+                                            got.append, depth)
+        pub = self.node.create_publisher(AxisAngle, f'{namespace}/axis_angle', 10)
+        assert self.spin_until(lambda: pub.get_subscription_count() > 0
+                               and self.node.count_publishers(f'{namespace}/quaternion') > 0,
+                               30.0)
+        self.spin_until(lambda: False, 0.5)   # let discovery settle
+        return pub, sub, got
+
+    def topic_round_trips(self, namespace, count):
+        pub, sub, got = self.topic_pair(namespace)
+        msg = AxisAngle()
+        msg.axis.x = msg.axis.y = msg.axis.z = 1.0
+        msg.angle = 2.0943951
+        times = []
+        for i in range(count + 20):
+            n = len(got)
+            t0 = time.perf_counter()
+            pub.publish(msg)
+            assert self.spin_until(lambda: len(got) > n, 5.0), 'lost a message'
+            if i >= 20:
+                times.append(time.perf_counter() - t0)
+        self.node.destroy_subscription(sub)
+        self.node.destroy_publisher(pub)
+        return times
+
+    def service_round_trips(self, srv_type, name, request, count, warmup=20):
+        client = self.wait_service(srv_type, name)
+        times = []
+        for i in range(count + warmup):
+            t0 = time.perf_counter()
+            future = client.call_async(request)
+            assert self.spin_until(future.done, 60.0), name
+            if i >= warmup:
+                times.append(time.perf_counter() - t0)
+        return times, future.result()
+
+    def throughput(self, namespace, rate, seconds):
+        """
+        Send at ``rate`` msg/s for ``seconds``; return (sent, received).
+
+        The publisher has the default depth (10, reliable) like any client; the
+        measuring subscription keeps every message (depth = all sent), so a loss
+        is the relay's, not this client's.
+        """
+        total = int(rate * seconds)
+        pub, sub, got = self.topic_pair(namespace, depth=total)
+        msg = AxisAngle()
+        msg.axis.z = 1.0
+        msg.angle = 0.1
+        stop_flag = threading.Event()
+
+        def spin():
+            while not stop_flag.is_set():
+                self.executor.spin_once(timeout_sec=0.005)
+        thread = threading.Thread(target=spin, daemon=True)
+        thread.start()
+        t0 = time.perf_counter()
+        for i in range(total):
+            delay = t0 + i / rate - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)   # releases the GIL to the receiving thread
+            pub.publish(msg)
+        deadline = time.monotonic() + 3.0
+        while len(got) < total and time.monotonic() < deadline:
+            time.sleep(0.01)
+        stop_flag.set()
+        thread.join()
+        received = len(got)
+        self.node.destroy_subscription(sub)
+        self.node.destroy_publisher(pub)
+        return total, received
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def summary(times):
+    """Return (median, p90) in microseconds."""
+    s = sorted(times)
+    return statistics.median(s) * 1e6, s[int(0.9 * (len(s) - 1))] * 1e6
+
+
+def startup_time(runs=3):
+    """Return the best time [s] from process start to all services on the graph."""
+    best = math.inf
+    probe = Node('startup_probe')
+    try:
+        for i in range(runs):
+            ns = f'/startup{i}'
+            t0 = time.perf_counter()
+            proc = start('node', ns)
+            wanted = f'{ns}/orientation_node/reset'
+            while wanted not in {n for n, _ in probe.get_service_names_and_types()}:
+                time.sleep(0.005)
+            best = min(best, time.perf_counter() - t0)
+            stop(proc)
+    finally:
+        probe.destroy_node()
+    return best
+
+
+def max_rate(client, namespace, rates, seconds):
+    """Return (highest zero-loss rate, [(rate, sent, received)])."""
+    best = 0
+    trace = []
+    for rate in rates:
+        sent, received = client.throughput(namespace, rate, seconds)
+        trace.append((rate, sent, received))
+        if received < sent:
+            break
+        best = rate
+    return best, trace
+
+
+def rotate_points_times(client, namespace, n, count=5):
+    req = RotatePoints.Request(rotation=Quaternion(x=0.5, y=0.5, z=0.5, w=0.5),
+                               points=[Point(x=float(i), y=1.0, z=-1.0) for i in range(n)])
+    times, res = client.service_round_trips(
+        RotatePoints, f'{namespace}/orientation_node/rotate_points', req, count, warmup=1)
+    assert res.success and len(res.points) == n
+    return times
+
+
+def convert_request():
+    req = ConvertAxisAngle.Request()
+    req.axis_angle.axis.x = req.axis_angle.axis.y = req.axis_angle.axis.z = 1.0
+    req.axis_angle.angle = 0.785398163
+    return req
+
+
+def trigger_request():
+    return Trigger.Request()
