@@ -14,3 +14,4 @@
     max_request_elements: 1000000 # most points/poses/fractions in one request
     publish_markers: true         # RViz MarkerArray on markers
     executor: events              # events | single_threaded (read-only)
+    input_history: keep_all       # keep_all | keep_last (read-only)

@@ -17,6 +17,8 @@ a pure function and cached, so no callback reads a parameter per message.
 """
 
 import functools
+import gc
+import math
 import sys
 import traceback
 
@@ -102,6 +104,13 @@ class OrientationNode(Node):
         depth = s.qos_depth
         topic_qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST,
                                reliability=ReliabilityPolicy.RELIABLE)
+        # Every input changes the composed pose, so by default none is dropped while
+        # the node is briefly descheduled: the inputs' history keeps all of them.
+        if s.input_history == 'keep_all':
+            input_qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_ALL,
+                                   reliability=ReliabilityPolicy.RELIABLE)
+        else:
+            input_qos = topic_qos
         latched = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
                              reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -114,11 +123,11 @@ class OrientationNode(Node):
         self._last_input = None
 
         self.axis_angle_sub = self.create_subscription(
-            AxisAngle, 'axis_angle', self.axis_angle_callback, topic_qos)
+            AxisAngle, 'axis_angle', self.axis_angle_callback, input_qos)
         self.euler_parameters_sub = self.create_subscription(
-            EulerParameters, 'euler_parameters', self.euler_parameters_callback, topic_qos)
+            EulerParameters, 'euler_parameters', self.euler_parameters_callback, input_qos)
         self.euler_angles_sub = self.create_subscription(
-            EulerAngles, 'euler_angles', self.euler_angles_callback, topic_qos)
+            EulerAngles, 'euler_angles', self.euler_angles_callback, input_qos)
 
         self.service_handles = [
             self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
@@ -158,8 +167,8 @@ class OrientationNode(Node):
         refused when strict.
         """
         try:
-            n = rot.norm(q)
             u = rot.normalize(q)
+            n = rot.norm(q)
         except RotationError as error:
             raise _field_error(field, error) from None
         note = ''
@@ -169,7 +178,8 @@ class OrientationNode(Node):
                 raise InputError(
                     f'{field} has norm {n:.9g}, not 1 within normalize_tolerance '
                     f'{s.normalize_tolerance:g}, and strict is true')
-            note = f'{field} was normalized (its norm was {n:.9g})'
+            shown = f'{n:.9g}' if n < math.inf else 'above 1.8e308'
+            note = f'{field} was normalized (its norm was {shown})'
         return rot.canonical(u), note
 
     def _sequence(self, sequence, field):
@@ -446,6 +456,10 @@ def main(args=None):
     code = 0
     try:
         node = OrientationNode()
+        # Everything made so far lives as long as the node: keep it out of the
+        # garbage collector's scans, so collections stay short under load.
+        gc.collect()
+        gc.freeze()
         if node.settings.executor == 'events':
             executor = EventsExecutor()
         else:

@@ -38,6 +38,7 @@ DEFAULTS = {
     'max_request_elements': 1_000_000,
     'publish_markers': True,
     'executor': 'events',
+    'input_history': 'keep_all',
 }
 
 #: Description of every parameter, shown by ``ros2 param describe``.
@@ -59,8 +60,13 @@ DESCRIPTIONS = {
                            'throttled warning), or refused when strict is true. >= 0.',
     'strict': 'If true, refuse inputs whose norm is off 1 by more than normalize_tolerance '
               'instead of normalizing them.',
-    'qos_depth': 'History depth of the subscribed and published topics (reliable, keep last). '
-                 'Read-only: set it at start-up.',
+    'qos_depth': 'History depth of the published topics (reliable, keep last), and of the '
+                 "subscribed ones when input_history is 'keep_last'. Read-only: set it at "
+                 'start-up.',
+    'input_history': "History of the subscribed topics: 'keep_all' (every input is kept until "
+                     'the node has taken it, since each one changes the composed pose) or '
+                     "'keep_last' (the last qos_depth inputs; older ones are dropped when the "
+                     'node falls behind). Read-only: set it at start-up.',
     'max_request_elements': 'Largest number of points, poses or fractions one service request '
                             'may hold; larger requests are refused with a message.',
     'executor': "Executor that spins the node: 'events' (rclpy.experimental.EventsExecutor, "
@@ -87,6 +93,7 @@ class Settings:
     max_request_elements: int = DEFAULTS['max_request_elements']
     publish_markers: bool = DEFAULTS['publish_markers']
     executor: str = DEFAULTS['executor']
+    input_history: str = DEFAULTS['input_history']
 
     @property
     def initial_pose(self):
@@ -151,6 +158,10 @@ def validate(settings, name, value):
         return dataclasses.replace(settings, max_request_elements=int(value))
     if name == 'publish_markers':
         return dataclasses.replace(settings, publish_markers=bool(value))
+    if name == 'input_history':
+        if value not in ('keep_all', 'keep_last'):
+            raise ValueError(f"input_history {value!r} is not one of 'keep_all', 'keep_last'")
+        return dataclasses.replace(settings, input_history=value)
     if name == 'executor':
         if value not in EXECUTORS:
             raise ValueError(f"executor {value!r} is not one of 'events', 'single_threaded'")
@@ -163,6 +174,9 @@ def _descriptor(name):
     if name == 'normalize_tolerance':
         d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=1.0, step=0.0)]
         d.additional_constraints = '0 <= value <= 1'
+    elif name == 'input_history':
+        d.read_only = True
+        d.additional_constraints = "one of 'keep_all', 'keep_last'"
     elif name == 'executor':
         d.read_only = True
         d.additional_constraints = "one of 'events', 'single_threaded'"

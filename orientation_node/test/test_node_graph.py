@@ -3,6 +3,7 @@
 import signal
 
 import pytest
+from std_srvs.srv import Trigger
 
 from ros_harness import LATCHED, NODE, NodeProcess, SERVICES, TOPICS
 
@@ -77,3 +78,25 @@ def test_bad_params_file_exits_non_zero(tmp_path):
     assert code == 1, out
     assert 'composition' in out and 'sideways' in out
     assert 'Traceback' not in out
+
+
+def test_node_restarted_while_a_client_waits(harness):
+    """A client waiting for the service recovers when the node comes back."""
+    client = harness.node.create_client(Trigger, '/orientation_node/reset')
+    first = NodeProcess()
+    try:
+        assert client.wait_for_service(timeout_sec=30)
+        assert first.stop(signal.SIGTERM) == 0
+    finally:
+        if first.alive():
+            first.stop()
+    harness.wait_gone(15.0)
+    second = NodeProcess()
+    try:
+        assert client.wait_for_service(timeout_sec=30)
+        future = client.call_async(Trigger.Request())
+        assert harness.spin_until(future.done, 15.0)
+        assert future.result().success
+    finally:
+        assert second.stop() == 0
+        harness.node.destroy_client(client)

@@ -111,17 +111,20 @@ def norm(q):
     """
     Return ``|q| = sqrt(w² + x² + y² + z²)`` without intermediate overflow.
 
+    Finite components whose norm exceeds the largest float (about 1.8e308) give
+    ``inf``, the correctly rounded answer.
+
     >>> norm((1, 1, 1, 1))
     2.0
 
-    :raises RotationError: if ``q`` is not four numbers or is not finite
+    :raises RotationError: if ``q`` is not four numbers or a component is not finite
     """
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
-    if n < _INF:
+    if n < _INF or (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
         return n
     raise _nonfinite_error('quaternion', (w, x, y, z))
 

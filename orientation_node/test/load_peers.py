@@ -1,0 +1,76 @@
+"""
+Peers for the load test, each its own lean process (run with ``python load_peers.py``).
+
+``count SECONDS``: subscribe to ``quaternion`` (depth 10000) and ``pose``, print
+``ready`` once matched, then after the burst print how many quaternions arrived
+and the last pose's angle about z. ``send TOTAL RATE [KIND ANGLE]``: publish TOTAL
+messages (AxisAngle about z, or with KIND euler_angles xyz yaw, by ANGLE rad,
+default 1e-4) at RATE msg/s with reliable QoS and the default depth
+10, pacing with sleeps; print the elapsed time. Both spin rclpy's EventsExecutor.
+"""
+
+import math
+import sys
+import time
+
+from geometry_msgs.msg import PoseStamped, Quaternion
+from orientation_interfaces.msg import AxisAngle, EulerAngles
+import rclpy
+from rclpy.experimental import EventsExecutor
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+
+def count(seconds):
+    rclpy.init()
+    node = rclpy.create_node('load_counter')
+    got = []
+    last = []
+    node.create_subscription(Quaternion, '/quaternion', got.append, 10000)
+    node.create_subscription(PoseStamped, '/pose', last.append, QoSProfile(
+        depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    executor = EventsExecutor()
+    executor.add_node(node)
+    while not (last and node.count_publishers('/quaternion')):
+        executor.spin_once(timeout_sec=0.05)
+    print('ready', flush=True)
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+        del last[:-1]
+    o = last[-1].pose.orientation
+    print(len(got), repr(2 * math.atan2(o.z, o.w)), flush=True)
+
+
+def send(total, rate, kind='axis_angle', angle=1e-4):
+    rclpy.init()
+    node = rclpy.create_node(f'load_sender_{kind}')
+    if kind == 'axis_angle':
+        pub = node.create_publisher(AxisAngle, '/axis_angle', 10)
+        msg = AxisAngle()
+        msg.axis.z = 1.0
+        msg.angle = angle
+    else:
+        pub = node.create_publisher(EulerAngles, '/euler_angles', 10)
+        msg = EulerAngles(sequence='xyz', angles=[0.0, 0.0, angle])
+    executor = EventsExecutor()
+    executor.add_node(node)
+    while pub.get_subscription_count() == 0:
+        executor.spin_once(timeout_sec=0.05)
+    time.sleep(0.5)
+    start = time.perf_counter()
+    for i in range(total):
+        delay = start + i / rate - time.perf_counter()
+        if delay > 0:
+            time.sleep(delay)
+        pub.publish(msg)
+    print(repr(time.perf_counter() - start), flush=True)
+    time.sleep(1.0)   # let the last samples be acknowledged
+
+
+if __name__ == '__main__':
+    if sys.argv[1] == 'count':
+        count(float(sys.argv[2]))
+    else:
+        send(int(sys.argv[2]), float(sys.argv[3]), *sys.argv[4:5],
+             *[float(a) for a in sys.argv[5:6]])

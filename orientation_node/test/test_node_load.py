@@ -1,0 +1,45 @@
+"""
+Load over real DDS: a burst of 10 000 valid messages at 1000 msg/s, none lost.
+
+Reliable QoS and the default depth (10) on the sending publisher and on the node.
+The sender and the consumer (of ``quaternion`` and ``pose``) are their own lean
+processes (load_peers.py), so what is measured is the node, not this test's
+client. Memory: the node's RSS before and after the burst.
+"""
+
+import os
+import subprocess
+import sys
+
+TOTAL = 10_000
+RATE = 1000.0
+PEERS = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'load_peers.py')
+
+
+def test_burst_of_10000_at_1000_per_second_none_lost_memory_flat(node, harness):
+    seconds = TOTAL / RATE + 8.0
+    counter = subprocess.Popen([sys.executable, PEERS, 'count', str(seconds)],
+                               stdout=subprocess.PIPE, text=True)
+    try:
+        assert counter.stdout.readline().strip() == 'ready'
+        rss_before = node.rss_kib()
+        sender = subprocess.run([sys.executable, PEERS, 'send', str(TOTAL), str(RATE)],
+                                capture_output=True, text=True, timeout=60)
+        assert sender.returncode == 0, sender.stderr
+        elapsed = float(sender.stdout.strip())
+        rss_after = node.rss_kib()
+        received, angle = counter.stdout.readline().split()
+        counter.wait(30)
+    finally:
+        if counter.poll() is None:
+            counter.kill()
+    received = int(received)
+    processed = round(float(angle) / 1e-4)
+    print(f'\nburst: {TOTAL} sent in {elapsed:.2f} s ({TOTAL / elapsed:.0f} msg/s), '
+          f'{processed} composed into the pose, {received} received on quaternion, '
+          f'node RSS {rss_before} -> {rss_after} KiB')
+    assert elapsed < 1.3 * TOTAL / RATE, 'the sender could not keep the rate'
+    assert received == TOTAL
+    assert abs(float(angle) - TOTAL * 1e-4) < 1e-9        # every input, in the pose
+    assert abs(rss_after - rss_before) < 20 * 1024, (rss_before, rss_after)
+    assert node.alive()
