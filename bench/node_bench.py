@@ -11,7 +11,6 @@ import os
 import statistics
 import subprocess
 import sys
-import threading
 import time
 
 from geometry_msgs.msg import Point, Quaternion
@@ -23,6 +22,7 @@ from rclpy.node import Node
 from std_srvs.srv import Trigger
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+PEERS = os.path.join(os.path.dirname(HERE), 'orientation_node', 'test', 'load_peers.py')
 
 
 def start(kind, namespace, extra=()):
@@ -111,36 +111,23 @@ class Client:
         """
         Send at ``rate`` msg/s for ``seconds``; return (sent, received).
 
-        The publisher has the default depth (10, reliable) like any client; the
-        measuring subscription keeps every message (depth = all sent), so a loss
-        is the relay's, not this client's.
+        Sender and counter are their own lean processes (test/load_peers.py), so
+        the measuring side is not what limits the rate: the sender has the default
+        depth (10, reliable) like any client, the counter keeps every message.
         """
         total = int(rate * seconds)
-        pub, sub, got = self.topic_pair(namespace, depth=total)
-        msg = AxisAngle()
-        msg.axis.z = 1.0
-        msg.angle = 0.1
-        stop_flag = threading.Event()
-
-        def spin():
-            while not stop_flag.is_set():
-                self.executor.spin_once(timeout_sec=0.005)
-        thread = threading.Thread(target=spin, daemon=True)
-        thread.start()
-        t0 = time.perf_counter()
-        for i in range(total):
-            delay = t0 + i / rate - time.perf_counter()
-            if delay > 0:
-                time.sleep(delay)   # releases the GIL to the receiving thread
-            pub.publish(msg)
-        deadline = time.monotonic() + 3.0
-        while len(got) < total and time.monotonic() < deadline:
-            time.sleep(0.01)
-        stop_flag.set()
-        thread.join()
-        received = len(got)
-        self.node.destroy_subscription(sub)
-        self.node.destroy_publisher(pub)
+        env = dict(os.environ, LOAD_NS=namespace, LOAD_POSE='0')
+        counter = subprocess.Popen([sys.executable, PEERS, 'count', str(seconds + 6.0)],
+                                   stdout=subprocess.PIPE, text=True, env=env)
+        try:
+            assert counter.stdout.readline().strip() == 'ready'
+            subprocess.run([sys.executable, PEERS, 'send', str(total), str(rate)],
+                           capture_output=True, text=True, timeout=120, env=env, check=True)
+            received = int(counter.stdout.readline().split()[0])
+            counter.wait(30)
+        finally:
+            if counter.poll() is None:
+                counter.kill()
         return total, received
 
     def close(self):

@@ -100,7 +100,7 @@ def main():
             'Targets: node / bare <= 1.10. The node runs on rclpy\'s EventsExecutor '
             '(parameter `executor`), the bare relay on `rclpy.spin`.')
         print('throughput ...', flush=True)
-        rates = [500, 1000, 2000, 3000, 4000, 6000, 8000, 12000]
+        rates = [1000, 2000, 3000, 4000, 6000, 8000, 12000]
         seconds = 1.0 if QUICK else 2.0
         best_node, trace_node = node_bench.max_rate(client, '/bench_node', rates, seconds)
         best_bare, trace_bare = node_bench.max_rate(client, '/bench_bare', rates, seconds)
@@ -110,7 +110,9 @@ def main():
         sections.append(
             '### Node throughput\n\nHighest rate [msg/s] of the tried ones '
             f'({", ".join(map(str, rates))}) at which every message sent for {seconds:g} s '
-            'came back on `quaternion` (reliable, depth 10).\n\n'
+            'came back on `quaternion`; sender (reliable, depth 10) and counter are lean '
+            'processes of their own. The node keeps every input (`input_history` '
+            'keep_all); the bare relay has depth 10 keep-last.\n\n'
             '| | node | bare rclpy |\n|---|---:|---:|\n'
             f'| zero-loss rate | {best_node} | {best_bare} |\n\n'
             f'Received/sent per rate — node: {trace(trace_node)}; bare: {trace(trace_bare)}.')

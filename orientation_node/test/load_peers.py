@@ -10,6 +10,7 @@ default 1e-4) at RATE msg/s with reliable QoS and the default depth
 """
 
 import math
+import os
 import sys
 import time
 
@@ -19,39 +20,47 @@ import rclpy
 from rclpy.experimental import EventsExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+#: Namespace of the topics (LOAD_NS, e.g. /bench_bare); empty for the root.
+NS = os.environ.get('LOAD_NS', '')
+#: Whether the counter waits for a latched pose before it says ready.
+WAIT_POSE = os.environ.get('LOAD_POSE', '1') == '1'
+
 
 def count(seconds):
     rclpy.init()
     node = rclpy.create_node('load_counter')
     got = []
     last = []
-    node.create_subscription(Quaternion, '/quaternion', got.append, 10000)
-    node.create_subscription(PoseStamped, '/pose', last.append, QoSProfile(
+    node.create_subscription(Quaternion, f'{NS}/quaternion', got.append, 10000)
+    node.create_subscription(PoseStamped, f'{NS}/pose', last.append, QoSProfile(
         depth=1, reliability=ReliabilityPolicy.RELIABLE,
         durability=DurabilityPolicy.TRANSIENT_LOCAL))
     executor = EventsExecutor()
     executor.add_node(node)
-    while not (last and node.count_publishers('/quaternion')):
+    while not ((last or not WAIT_POSE) and node.count_publishers(f'{NS}/quaternion')):
         executor.spin_once(timeout_sec=0.05)
     print('ready', flush=True)
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
         del last[:-1]
-    o = last[-1].pose.orientation
-    print(len(got), repr(2 * math.atan2(o.z, o.w)), flush=True)
+    angle = math.nan
+    if last:
+        o = last[-1].pose.orientation
+        angle = 2 * math.atan2(o.z, o.w)
+    print(len(got), repr(angle), flush=True)
 
 
 def send(total, rate, kind='axis_angle', angle=1e-4):
     rclpy.init()
     node = rclpy.create_node(f'load_sender_{kind}')
     if kind == 'axis_angle':
-        pub = node.create_publisher(AxisAngle, '/axis_angle', 10)
+        pub = node.create_publisher(AxisAngle, f'{NS}/axis_angle', 10)
         msg = AxisAngle()
         msg.axis.z = 1.0
         msg.angle = angle
     else:
-        pub = node.create_publisher(EulerAngles, '/euler_angles', 10)
+        pub = node.create_publisher(EulerAngles, f'{NS}/euler_angles', 10)
         msg = EulerAngles(sequence='xyz', angles=[0.0, 0.0, angle])
     executor = EventsExecutor()
     executor.add_node(node)

@@ -58,6 +58,8 @@ def test_signal_ends_cleanly(harness, sig):
     ('euler_sequence:=xxy', "euler_sequence 'xxy' is not one of"),
     ('initial_pose.orientation:=[0.0,0.0,0.0,0.0]', 'initial_pose.orientation'),
     ('frame_id:=""', 'frame_id must not be empty'),
+    ('executor:=threads', "executor 'threads' is not one of 'events', 'single_threaded'"),
+    ('input_history:=some', "input_history 'some' is not one of 'keep_all', 'keep_last'"),
 ])
 def test_bad_start_up_parameter_exits_non_zero(override, text):
     proc = NodeProcess('-p', override)
@@ -66,6 +68,34 @@ def test_bad_start_up_parameter_exits_non_zero(override, text):
     assert code == 1, out
     assert text in out
     assert 'Traceback' not in out
+
+
+@pytest.mark.parametrize('overrides', [
+    ['-p', 'executor:=single_threaded'],
+    ['-p', 'input_history:=keep_last', '-p', 'qos_depth:=3'],
+])
+def test_alternative_executor_and_history_work(harness, overrides):
+    from orientation_interfaces.srv import ConvertAxisAngle
+    from geometry_msgs.msg import Quaternion
+    from orientation_interfaces.msg import AxisAngle
+    proc = NodeProcess(*overrides)
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+        req = ConvertAxisAngle.Request()
+        req.axis_angle.axis.z = 1.0
+        req.axis_angle.angle = 1.0
+        res = harness.call(ConvertAxisAngle, 'convert_axis_angle', req)
+        assert res.success and abs(res.orientation.axis_angle.angle - 1.0) < 1e-12
+        got = harness.collector(Quaternion, '/quaternion')
+        pub = harness.node.create_publisher(AxisAngle, '/axis_angle', 10)
+        assert harness.spin_until(lambda: pub.get_subscription_count() > 0)
+        harness.spin_for(0.3)
+        pub.publish(req.axis_angle)
+        assert harness.spin_until(lambda: got, 10.0)
+        harness.node.destroy_publisher(pub)
+    finally:
+        code = proc.stop()
+    assert code == 0, proc.output()
 
 
 def test_bad_params_file_exits_non_zero(tmp_path):
