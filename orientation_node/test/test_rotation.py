@@ -403,6 +403,8 @@ def test_compose_stays_unit_over_long_chains():
     assert close(q2, (0, 0, 0, 1))
     q3 = rot.compose((1e-200, 0, 0, 0), (0, 1e-200, 0, 0), 'fixed')
     assert close(q3, (0, 1, 0, 0))
+    q4 = rot.compose((1e200, 0, 0, 0), (0, 0, 1e300, 0), 'moving')
+    assert close(q4, (0, 0, 1, 0))
 
 
 def test_rotate_uses_unit_direction_and_checks_point():

@@ -78,12 +78,37 @@ def _length_error(field, value, length):
     return RotationError(field, f'must hold numbers only, got {value!r}')
 
 
-def _norm_error(field, values):
-    """Return the RotationError for a vector whose norm is zero or not finite."""
+def _norm_error(field, values, otherwise='is zero'):
+    """
+    Return the RotationError for values of which one is not finite.
+
+    When all are finite, the error says ``otherwise`` (by default: the vector is zero).
+    """
     for v in values:
         if not _isfinite(v):
             return RotationError(field, f'{_fmt(values)} is not finite')
-    return RotationError(field, f'{_fmt(values)} is zero')
+    return RotationError(field, f'{_fmt(values)} {otherwise}')
+
+
+def rotation_parts(q):
+    """
+    Return ``(w, x, y, z, n2)`` of a rotation quaternion, ``n2 = |q|²`` in a safe range.
+
+    The fast path of every function that uses ``q`` as a rotation scaled by
+    ``1 / |q|²``; a ``q`` whose squared norm would under- or overflow is replaced
+    by its unit direction (``n2 = 1``).
+
+    :raises RotationError: if ``q`` is zero, not finite or not four numbers
+    """
+    try:
+        w, x, y, z = q
+        n2 = w * w + x * x + y * y + z * z
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
+    if 1e-290 < n2 < 1e290:
+        return w, x, y, z, n2
+    w, x, y, z = unit4(q)
+    return w, x, y, z, 1.0
 
 
 def _scaled_norm(field, values):

@@ -18,7 +18,7 @@ and determinant.
 
 import math
 
-from ._base import _length_error, canonical, ORTHONORMAL_TOLERANCE, RotationError
+from ._base import canonical, ORTHONORMAL_TOLERANCE, rotation_parts, RotationError
 
 __all__ = ['quaternion_to_matrix', 'matrix_to_quaternion', 'check_matrix', 'IDENTITY_MATRIX']
 
@@ -43,15 +43,7 @@ def quaternion_to_matrix(q):
     :returns: 3×3 rotation matrix, rows as tuples
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
-    try:
-        w, x, y, z = q
-        n2 = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if not 1e-290 < n2 < 1e290:
-        from ._base import unit4
-        w, x, y, z = unit4(q)
-        n2 = 1.0
+    w, x, y, z, n2 = rotation_parts(q)
     s = 2.0 / n2
     xs = x * s
     ys = y * s

@@ -22,7 +22,8 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import _fmt, _length_error, RotationError, UNIT_TOLERANCE, unit4
+from ._base import (_fmt, _length_error, _norm_error, rotation_parts, RotationError,
+                    UNIT_TOLERANCE, unit4)
 
 __all__ = [
     'multiply', 'conjugate', 'inverse', 'norm', 'normalize', 'is_unit',
@@ -40,10 +41,7 @@ _INF = math.inf
 
 
 def _nonfinite_error(field, values):
-    for v in values:
-        if not _isfinite(v):
-            return RotationError(field, f'{_fmt(values)} is not finite')
-    return RotationError(field, f'{_fmt(values)} overflows: the result is not finite')
+    return _norm_error(field, values, 'overflows: the result is not finite')
 
 
 def multiply(q1, q2):
@@ -194,14 +192,7 @@ def rotate(q, p):
     :returns: the rotated point
     :raises RotationError: if ``q`` is zero or not finite, or ``p`` is not finite
     """
-    try:
-        w, x, y, z = q
-        n2 = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if not 1e-290 < n2 < 1e290:
-        w, x, y, z = unit4(q)
-        n2 = 1.0
+    w, x, y, z, n2 = rotation_parts(q)
     try:
         px, py, pz = p
         s = 2.0 / n2
@@ -286,16 +277,14 @@ def compose(q1, q2, frame='fixed'):
     else:
         raise RotationError('frame', f'{frame!r} is not one of {FRAMES}')
     try:
-        w1, x1, y1, z1 = a
-        w2, x2, y2, z2 = b
-        w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
-        x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
-        y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
-        z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
-        n2 = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        multiply(q1, q2)  # raises the error that names the bad argument
-        raise
+        w, x, y, z = multiply(a, b)
+    except RotationError as error:
+        if error.detail.endswith('overflows'):
+            return compose(unit4(q1, 'q1'), unit4(q2, 'q2'), frame)
+        # name the argument as the caller passed it (fixed swaps the order)
+        field = {'q1': 'q2', 'q2': 'q1'}[error.field] if a is q2 else error.field
+        raise RotationError(field, error.detail) from None
+    n2 = w * w + x * x + y * y + z * z
     d = n2 - 1.0
     if -1e-6 < d < 1e-6:
         # One Newton step for 1/sqrt(n2) about 1: error O(d²) < 1e-12 relative,
