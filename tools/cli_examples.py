@@ -11,8 +11,12 @@ as YAML followed by ``---``. Run: ``. ./env.sh && python tools/cli_examples.py``
 
 from geometry_msgs.msg import Point, Quaternion
 from orientation_interfaces.msg import AxisAngle
-from orientation_interfaces.srv import ConvertAxisAngle, RotatePoints
+from geometry_msgs.msg import Pose
+from orientation_interfaces.msg import EulerAngles
+from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
+                                        ConvertRotationMatrix, Interpolate, RotatePoints)
 import rclpy
+from std_srvs.srv import Trigger
 
 
 def _yaml(msg):
@@ -53,6 +57,25 @@ def main():
     req = RotatePoints.Request(rotation=Quaternion(x=0.5, y=0.5, z=0.5, w=0.5),
                                points=[Point(x=1.0, y=0.0, z=0.0)])
     call(RotatePoints, '/orientation_node/rotate_points', req)
+    call(ConvertRotationMatrix, '/orientation_node/convert_rotation_matrix',
+         ConvertRotationMatrix.Request(
+             rotation_matrix=[0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+             euler_sequence='ZYX'))
+    call(ConvertEulerAngles, '/orientation_node/convert_euler_angles',
+         ConvertEulerAngles.Request(euler_angles=EulerAngles(sequence='xyz',
+                                                             angles=[0.1, -0.4, 2.5]),
+                                    euler_sequence='zxz'))
+    p1, p2 = Pose(), Pose()
+    p1.position.x = 1.0
+    p1.orientation = Quaternion(x=0.7071068, y=0.0, z=0.0, w=0.7071068)
+    p2.position.y = 1.0
+    p2.orientation = Quaternion(x=0.0, y=0.0, z=0.7071068, w=0.7071068)
+    call(ComposePoses, '/orientation_node/compose_poses',
+         ComposePoses.Request(poses=[p1, p2], frame='moving'))
+    call(Interpolate, '/orientation_node/interpolate', Interpolate.Request(
+        start=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0),
+        end=Quaternion(x=0.0, y=0.0, z=0.7071068, w=0.7071068), fractions=[0.0, 0.5, 1.0]))
+    call(Trigger, '/orientation_node/reset', Trigger.Request())
     node.destroy_node()
     rclpy.try_shutdown()
 
