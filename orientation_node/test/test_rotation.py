@@ -595,3 +595,15 @@ def test_imports_without_ros_or_numpy():
                          env={'PATH': '/usr/bin:/bin', '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1'})
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == '(1.0, 0.0, 0.0, 0.0)'
+
+
+def test_every_name_of_the_contract_is_public():
+    names = ['axis_angle_to_matrix', 'matrix_to_axis_angle', 'axis_angle_to_quaternion',
+             'quaternion_to_axis_angle', 'quaternion_to_matrix', 'matrix_to_quaternion',
+             'rotation_vector_to_quaternion', 'quaternion_to_rotation_vector',
+             'euler_to_quaternion', 'quaternion_to_euler', 'multiply', 'conjugate', 'inverse',
+             'norm', 'normalize', 'rotate', 'compose', 'slerp', 'RotationError',
+             'rotation_between', 'angular_distance', 'compose_poses', 'invert_pose']
+    for name in names:
+        assert name in rot.__all__ and callable(getattr(rot, name)), name
+    assert issubclass(RotationError, ValueError)

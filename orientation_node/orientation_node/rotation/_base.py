@@ -98,6 +98,11 @@ def rotation_parts(q):
     ``1 / |q|²``; a ``q`` whose squared norm would under- or overflow is replaced
     by its unit direction (``n2 = 1``).
 
+    >>> rotation_parts((0.0, 0.0, 0.0, 2.0))
+    (0.0, 0.0, 0.0, 2.0, 4.0)
+    >>> rotation_parts((0.0, 0.0, 0.0, 1e200))
+    (0.0, 0.0, 0.0, 1.0, 1.0)
+
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
     try:
@@ -161,6 +166,9 @@ def unit4(q, field='quaternion'):
     """
     Return ``q / |q|`` for a non-zero finite 4-sequence, without overflow or underflow.
 
+    >>> unit4((0.0, 0.0, -1e-320, 0.0))
+    (0.0, 0.0, -1.0, 0.0)
+
     :param q: four finite numbers, not all zero
     :param field: name of the argument for error messages
     :returns: ``(w, x, y, z)`` with norm 1 (the sign is kept)
@@ -179,7 +187,10 @@ def unit4(q, field='quaternion'):
 
 def finite3(v, field='vector'):
     """
-    Return a finite 3-vector as a tuple of floats.
+    Return a finite 3-vector as a tuple.
+
+    >>> finite3([1.0, 2.0, 3.0])
+    (1.0, 2.0, 3.0)
 
     :raises RotationError: if ``v`` is not three finite numbers
     """
@@ -201,6 +212,9 @@ def finite3(v, field='vector'):
 def finite_number(a, field):
     """
     Return ``a`` if it is a finite real number.
+
+    >>> finite_number(0.5, 'angle')
+    0.5
 
     :raises RotationError: if ``a`` is not a finite number
     """

@@ -63,6 +63,12 @@ def compose_pose_list(poses, frame='fixed'):
     """
     Return the composition of the poses in order (``IDENTITY_POSE`` for none).
 
+    >>> step = ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))   # 1 m along x
+    >>> compose_pose_list([step, step, step], 'moving')[0]
+    (3.0, 0.0, 0.0)
+    >>> compose_pose_list([], 'fixed') == IDENTITY_POSE
+    True
+
     :raises RotationError: naming the index of the first invalid pose
     """
     result = IDENTITY_POSE
