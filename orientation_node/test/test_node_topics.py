@@ -162,9 +162,11 @@ def test_bad_topic_input_is_dropped_and_pose_unchanged(topics, node, publisher, 
 
 
 def test_bad_input_warning_names_the_field(topics, node):
-    topics.send(topics.axis_angle, axis_angle(0, 0, 0, 1.0), expect=0)
-    assert topics.h.spin_until(lambda: 'axis_angle.axis (0.0, 0.0, 0.0) is zero'
-                               in node.output(), 5.0)
+    topics.h.spin_for(1.2)        # past the 1 s throttle of earlier warnings
+    text = 'axis_angle.axis (0.0, -0.0, 0.0) is zero'
+    assert text not in node.output()
+    topics.send(topics.axis_angle, axis_angle(0, -0.0, 0, 1.0), expect=0)
+    assert topics.h.spin_until(lambda: text in node.output(), 5.0)
 
 
 def test_composed_pose_fixed_and_moving(topics, harness):
