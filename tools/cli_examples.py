@@ -12,7 +12,7 @@ as YAML followed by ``---``. Run: ``. ./env.sh && python tools/cli_examples.py``
 from geometry_msgs.msg import Point, Quaternion
 from orientation_interfaces.msg import AxisAngle
 from geometry_msgs.msg import Pose
-from orientation_interfaces.msg import EulerAngles
+from orientation_interfaces.msg import EulerAngles, EulerParameters
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertRotationMatrix, Interpolate, RotatePoints)
 import rclpy
@@ -41,6 +41,18 @@ def main():
         rclpy.spin_once(node, timeout_sec=0.1)
     print('$ ros2 topic echo /quaternion')
     print(_yaml(got[0]) + '\n---\n')
+    for topic, msg in (
+            ('/euler_parameters', EulerParameters(e0=0.7071068, e1=0.0, e2=0.0, e3=0.7071068)),
+            ('/euler_angles', EulerAngles(sequence='ZYX', angles=[1.5707963, 0.0, 0.0]))):
+        other = node.create_publisher(type(msg), topic, 10)
+        while other.get_subscription_count() == 0:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        n = len(got)
+        other.publish(msg)
+        while len(got) == n:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        print(f'$ ros2 topic pub --once {topic} ... ; ros2 topic echo /quaternion')
+        print(_yaml(got[-1]) + '\n---\n')
 
     def call(srv_type, name, request):
         client = node.create_client(srv_type, name)
