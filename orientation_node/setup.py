@@ -26,7 +26,7 @@ setup(
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
-            'orientation_node = orientation_node.node:main',
+            'orientation_node = orientation_node.main:main',
             'orientation-convert = orientation_node.convert:main',
         ],
     },

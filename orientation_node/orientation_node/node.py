@@ -19,6 +19,7 @@ a pure function and cached, so no callback reads a parameter per message.
 import functools
 import gc
 import math
+import signal
 import sys
 import traceback
 
@@ -451,6 +452,10 @@ def _summarize(notes, limit=3):
 
 def main(args=None):
     """Run the node until Ctrl-C or SIGTERM; exit 1 with a clear message on bad parameters."""
+    # rclpy installs its own handlers in init(); give it the defaults to chain to
+    # (orientation_node.main may have installed quiet ones for the import).
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     rclpy.init(args=args)
     node = None
     code = 0
