@@ -3,9 +3,10 @@
 # They are the unit quaternion with the scalar first: (e0, e1, e2, e3) = (w, x, y, z).
 # A non-unit set is normalized (the caller is told) unless the node's strict
 # parameter is true; all zeros, NaN or infinity is rejected.
-# The default (all zero) is not a rotation: set e0 = 1.0 for the identity.
+# The defaults (e0 = 1, the rest 0) are the identity, as in geometry_msgs/Quaternion
+# (w = 1): a field left out of a message keeps its default.
 
-float64 e0   # scalar part, cos(phi/2)
-float64 e1   # u_x sin(phi/2)
-float64 e2   # u_y sin(phi/2)
-float64 e3   # u_z sin(phi/2)
+float64 e0 1.0   # scalar part, cos(phi/2)
+float64 e1 0.0   # u_x sin(phi/2)
+float64 e2 0.0   # u_y sin(phi/2)
+float64 e3 0.0   # u_z sin(phi/2)

@@ -112,7 +112,7 @@ def test_convert_euler_parameters_normalizes_and_says_so(node, harness):
     res = harness.call(ConvertEulerParameters, 'convert_euler_parameters',
                        ConvertEulerParameters.Request(euler_parameters=ep))
     assert res.success and res.message == ''
-    ep = EulerParameters()
+    ep = EulerParameters(e0=0.0)
     res = harness.call(ConvertEulerParameters, 'convert_euler_parameters',
                        ConvertEulerParameters.Request(euler_parameters=ep))
     assert not res.success and res.message == 'euler_parameters (0.0, 0.0, 0.0, 0.0) is zero'

@@ -107,6 +107,11 @@ def get_param(harness, name):
     return res.values[0]
 
 
+def test_euler_parameters_default_is_the_identity():
+    ep = EulerParameters()
+    assert (ep.e0, ep.e1, ep.e2, ep.e3) == (1.0, 0.0, 0.0, 0.0)
+
+
 def test_latched_pose_at_start_is_initial_pose(topics):
     p = topics.poses[0]
     assert p.header.frame_id == 'world'
@@ -142,7 +147,7 @@ def test_euler_parameters_and_euler_angles_topics(topics):
     ('axis_angle', axis_angle(0, 0, 0, 1.0)),
     ('axis_angle', axis_angle(math.nan, 0, 0, 1.0)),
     ('axis_angle', axis_angle(1, 0, 0, -math.inf)),
-    ('euler_parameters', EulerParameters()),
+    ('euler_parameters', EulerParameters(e0=0.0)),
     ('euler_parameters', EulerParameters(e0=math.inf)),
     ('euler_angles', EulerAngles(sequence='xxy', angles=[0.0, 0.0, 0.0])),
     ('euler_angles', EulerAngles(sequence='xyz', angles=[0.0, math.nan, 0.0])),
