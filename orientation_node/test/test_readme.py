@@ -1,0 +1,120 @@
+"""
+The README's ros2 CLI examples are right for the message definitions.
+
+ros2cli is not installable here, so each ``ros2 topic pub`` / ``ros2 service call``
+payload is parsed as YAML (as ros2cli does) and set field by field on the real
+generated message class: every field must exist, nested fields must be mappings,
+arrays lists, floats written with a decimal point. Names must be the node's.
+"""
+
+import importlib
+from pathlib import Path
+import re
+import shlex
+
+import pytest
+import yaml
+
+from ros_harness import SERVICES, TOPICS
+
+README = Path(__file__).resolve().parents[2] / 'README.md'
+TEXT = README.read_text()
+COMMANDS = [line.strip() for line in TEXT.splitlines()
+            if line.strip().startswith(('ros2 topic pub', 'ros2 service call', 'ros2 param',
+                                        'ros2 topic echo', 'ros2 run', 'ros2 launch'))]
+
+
+def message_class(type_name):
+    package, kind, name = type_name.split('/')
+    module = importlib.import_module(f'{package}.{kind}')
+    cls = getattr(module, name)
+    return cls.Request if kind == 'srv' else cls
+
+
+def element_class(field_type):
+    inner = re.sub(r'^sequence<(.*?)(, \d+)?>$', r'\1', field_type)
+    inner = re.sub(r'\[\d+\]$', '', inner)
+    if '/' in inner:
+        return message_class(inner.replace('/', '/msg/', 1))
+    return None
+
+
+def fill(msg, values, where):
+    assert isinstance(values, dict), f'{where} must be a mapping'
+    types = msg.get_fields_and_field_types()
+    for key, value in values.items():
+        assert key in types, f'{where}.{key} is not a field of {type(msg).__name__}'
+        field_type = types[key]
+        path = f'{where}.{key}'
+        if isinstance(value, dict):
+            fill(getattr(msg, key), value, path)
+        elif isinstance(value, list):
+            cls = element_class(field_type)
+            items = []
+            for i, item in enumerate(value):
+                if cls is None:
+                    assert isinstance(item, float), f'{path}[{i}] = {item!r}: write a float'
+                    items.append(item)
+                else:
+                    element = cls()
+                    fill(element, item, f'{path}[{i}]')
+                    items.append(element)
+            setattr(msg, key, items)
+        else:
+            if field_type in ('double', 'float'):
+                assert isinstance(value, float), f'{path} = {value!r}: write a float'
+            elif field_type == 'string':
+                assert isinstance(value, str), f'{path} = {value!r}: not a string'
+            setattr(msg, key, value)
+
+
+def test_readme_has_the_contract_examples():
+    for expected in [
+        'ros2 topic pub --once /axis_angle orientation_interfaces/msg/AxisAngle "{axis: {x: 1.0, '
+        'y: 1.0, z: 1.0}, angle: 2.0943951}"',
+        'ros2 topic echo /quaternion',
+        'ros2 service call /orientation_node/convert_axis_angle orientation_interfaces/srv/'
+        'ConvertAxisAngle "{axis_angle: {axis: {x: 1.0, y: 1.0, z: 1.0}, angle: 0.785398163}}"',
+        'ros2 service call /orientation_node/rotate_points orientation_interfaces/srv/'
+        'RotatePoints "{rotation: {x: 0.5, y: 0.5, z: 0.5, w: 0.5}, points: [{x: 1.0, y: 0.0, '
+        'z: 0.0}]}"',
+        'ros2 param set /orientation_node composition moving',
+    ]:
+        assert expected in COMMANDS, expected
+
+
+@pytest.mark.parametrize('command', [c for c in COMMANDS
+                                     if c.startswith(('ros2 topic pub', 'ros2 service call'))])
+def test_payload_fits_the_message(command):
+    words = shlex.split(command)
+    if words[1] == 'topic':
+        args = [w for w in words[3:] if not w.startswith('--')]
+        name, type_name = args[0], args[1]
+        assert name in TOPICS and TOPICS[name] == type_name, name
+    else:
+        name, type_name = words[3], words[4]
+        service = name.rsplit('/', 1)[1]
+        assert name == f'/orientation_node/{service}' and SERVICES[service] == type_name
+        args = words[3:]
+    payload = args[2] if len(args) > 2 else None
+    msg = message_class(type_name)()
+    if payload is not None:
+        fill(msg, yaml.safe_load(payload), type_name)
+
+
+@pytest.mark.parametrize('command', [c for c in COMMANDS if c.startswith('ros2 param')])
+def test_param_commands_name_real_parameters(command):
+    from orientation_node.parameters import DEFAULTS
+    words = shlex.split(command)
+    assert words[2] in ('set', 'get', 'describe') and words[3] == '/orientation_node'
+    assert words[4] in DEFAULTS
+
+
+def test_run_and_launch_commands_name_installed_things():
+    for command in COMMANDS:
+        words = shlex.split(command)
+        if words[1] == 'run':
+            assert words[2] == 'orientation_node'
+            assert words[3] in ('orientation_node', 'orientation-convert')
+        if words[1] == 'launch':
+            assert words[2:4] == ['orientation_node', 'orientation_node.launch.py']
