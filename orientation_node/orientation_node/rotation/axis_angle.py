@@ -24,7 +24,7 @@ axis's first non-zero component is positive; the identity is angle ``0`` about
 import math
 
 from ._base import (_length_error, _norm_error, _scaled_norm, finite_number,
-                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE)
+                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, unit3)
 from .matrix import matrix_to_quaternion
 
 __all__ = [
@@ -38,28 +38,6 @@ _sin = math.sin
 _cos = math.cos
 _atan2 = math.atan2
 _PI = math.pi
-
-
-def _axis(axis):
-    """Return the unit axis; the fast path of _base.unit3, inlined for speed."""
-    try:
-        x, y, z = axis
-        n = _hypot(x, y, z)
-    except (TypeError, ValueError):
-        raise _length_error('axis', axis, 3) from None
-    if 1e-150 < n < 1e150:
-        return x / n, y / n, z / n
-    scale, n = _scaled_norm('axis', (x, y, z))
-    return x * scale / n, y * scale / n, z * scale / n
-
-
-def _angle(angle):
-    try:
-        if angle - angle == 0.0:
-            return angle
-    except TypeError:
-        pass
-    return finite_number(angle, 'angle')
 
 
 def axis_angle_to_matrix(axis, angle):
@@ -81,8 +59,8 @@ def axis_angle_to_matrix(axis, angle):
     :returns: 3×3 rotation matrix, rows as tuples
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
-    x, y, z = _axis(axis)
-    angle = _angle(angle)
+    x, y, z = unit3(axis, 'axis')
+    angle = finite_number(angle, 'angle')
     c = _cos(angle)
     s = _sin(angle)
     v = 1.0 - c
@@ -114,8 +92,8 @@ def axis_angle_to_quaternion(axis, angle):
     :returns: unit quaternion ``(w, x, y, z)`` with ``w >= 0``
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
-    x, y, z = _axis(axis)
-    angle = _angle(angle)
+    x, y, z = unit3(axis, 'axis')
+    angle = finite_number(angle, 'angle')
     h = 0.5 * angle
     w = _cos(h)
     s = _sin(h)
@@ -164,7 +142,7 @@ def quaternion_to_axis_angle(q):
     if n < 1.0 and abs(w) > 1e-150:
         # Tiny vector part of a near-identity rotation: atan2 keeps the tiny
         # angle, and the axis is the direction of the vector part.
-        x, y, z = _axis((x, y, z))
+        x, y, z = unit3((x, y, z), 'quaternion')
         if w < 0.0:
             x, y, z = -x, -y, -z
         return (x + 0.0, y + 0.0, z + 0.0), 2.0 * _atan2(n, abs(w))
