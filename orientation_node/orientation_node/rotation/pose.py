@@ -48,20 +48,17 @@ def compose_poses(pose1, pose2, frame='fixed'):
     :param frame: ``'fixed'`` (``T2 T1``) or ``'moving'`` (``T1 T2``)
     :raises RotationError: for an unknown frame or an invalid pose
     """
-    if frame not in FRAMES:
-        raise RotationError('frame', f'{frame!r} is not one of {FRAMES}')
+    _check_frame(frame)
     p1, q1 = _unpack(pose1, 'pose1')
     p2, q2 = _unpack(pose2, 'pose2')
-    if frame == 'fixed':
-        r = rotate(q2, p1)
-        return (r[0] + p2[0], r[1] + p2[1], r[2] + p2[2]), compose(q1, q2, 'fixed')
-    r = rotate(q1, p2)
-    return (r[0] + p1[0], r[1] + p1[1], r[2] + p1[2]), compose(q1, q2, 'moving')
+    return _compose(p1, q1, p2, q2, frame)
 
 
 def compose_pose_list(poses, frame='fixed'):
     """
     Return the composition of the poses in order (``IDENTITY_POSE`` for none).
+
+    Each pose is checked once; the running result is not checked again.
 
     >>> step = ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))   # 1 m along x
     >>> compose_pose_list([step, step, step], 'moving')[0]
@@ -69,18 +66,29 @@ def compose_pose_list(poses, frame='fixed'):
     >>> compose_pose_list([], 'fixed') == IDENTITY_POSE
     True
 
-    :raises RotationError: naming the index of the first invalid pose
+    :raises RotationError: for an unknown frame, or naming the index of the first
+        invalid pose
     """
-    result = IDENTITY_POSE
+    _check_frame(frame)
+    p, q = IDENTITY_POSE
     for index, pose in enumerate(poses):
-        try:
-            result = compose_poses(result, pose, frame)
-        except RotationError as error:
-            if error.field == 'frame':
-                raise
-            field = error.field.replace('pose2', f'poses[{index}]')
-            raise RotationError(field, error.detail) from None
-    return result
+        p2, q2 = _unpack(pose, f'poses[{index}]')
+        p, q = _compose(p, q, p2, q2, frame)
+    return p, q
+
+
+def _check_frame(frame):
+    if frame not in FRAMES:
+        raise RotationError('frame', f'{frame!r} is not one of {FRAMES}')
+
+
+def _compose(p1, q1, p2, q2, frame):
+    """Compose two checked poses (finite positions, unit quaternions)."""
+    if frame == 'fixed':
+        r = rotate(q2, p1)
+        return (r[0] + p2[0], r[1] + p2[1], r[2] + p2[2]), compose(q1, q2, 'fixed')
+    r = rotate(q1, p2)
+    return (r[0] + p1[0], r[1] + p1[1], r[2] + p1[2]), compose(q1, q2, 'moving')
 
 
 def invert_pose(pose):
