@@ -126,7 +126,7 @@ def fill_orientation(msg, q, sequence):
     axis, angle = rot.quaternion_to_axis_angle(q)
     vector3_to_msg(axis, msg.axis_angle.axis)
     msg.axis_angle.angle = float(angle)
-    vector3_to_msg(rot.quaternion_to_rotation_vector(q), msg.rotation_vector)
+    vector3_to_msg(rot.axis_angle_to_rotation_vector(axis, angle), msg.rotation_vector)
     r0, r1, r2 = rot.quaternion_to_matrix(q)
     msg.rotation_matrix = [*r0, *r1, *r2]
     angles, lock = rot.quaternion_to_euler(q, sequence)

@@ -34,7 +34,8 @@ Modules: :mod:`.quaternion` (algebra, rotate, compose), :mod:`.axis_angle`
 
 from ._base import (ANTIPARALLEL_TOLERANCE, canonical, finite3, GIMBAL_LOCK_TOLERANCE,
                     IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, RotationError, UNIT_TOLERANCE, unit3)
-from .axis_angle import (axis_angle_to_matrix, axis_angle_to_quaternion, matrix_to_axis_angle,
+from .axis_angle import (axis_angle_to_matrix, axis_angle_to_quaternion,
+                         axis_angle_to_rotation_vector, matrix_to_axis_angle,
                          quaternion_to_axis_angle, quaternion_to_rotation_vector,
                          rotation_vector_to_quaternion)
 from .euler import check_sequence, euler_to_quaternion, quaternion_to_euler, SEQUENCES
@@ -52,10 +53,10 @@ __all__ = [
     'ANTIPARALLEL_TOLERANCE', 'FRAMES', 'GIMBAL_LOCK_TOLERANCE', 'IDENTITY', 'IDENTITY_AXIS',
     'IDENTITY_MATRIX', 'IDENTITY_POSE', 'ORTHONORMAL_TOLERANCE', 'RotationError', 'SEQUENCES',
     'UNIT_TOLERANCE', 'angular_distance', 'axis_angle_to_matrix', 'axis_angle_to_quaternion',
-    'canonical', 'check_matrix', 'check_sequence', 'compose', 'compose_pose_list',
-    'compose_poses', 'conjugate', 'euler_to_quaternion', 'finite3', 'inverse', 'invert_pose',
-    'is_unit', 'matrix_to_axis_angle', 'matrix_to_quaternion', 'multiply', 'norm', 'normalize',
-    'pose_axes', 'quaternion_to_axis_angle', 'quaternion_to_euler', 'quaternion_to_matrix',
-    'quaternion_to_rotation_vector', 'rotate', 'rotate_many', 'rotation_between',
-    'rotation_vector_to_quaternion', 'slerp', 'unit3',
+    'axis_angle_to_rotation_vector', 'canonical', 'check_matrix', 'check_sequence', 'compose',
+    'compose_pose_list', 'compose_poses', 'conjugate', 'euler_to_quaternion', 'finite3',
+    'inverse', 'invert_pose', 'is_unit', 'matrix_to_axis_angle', 'matrix_to_quaternion',
+    'multiply', 'norm', 'normalize', 'pose_axes', 'quaternion_to_axis_angle',
+    'quaternion_to_euler', 'quaternion_to_matrix', 'quaternion_to_rotation_vector', 'rotate',
+    'rotate_many', 'rotation_between', 'rotation_vector_to_quaternion', 'slerp', 'unit3',
 ]

@@ -31,6 +31,7 @@ __all__ = [
     'axis_angle_to_matrix', 'matrix_to_axis_angle',
     'axis_angle_to_quaternion', 'quaternion_to_axis_angle',
     'rotation_vector_to_quaternion', 'quaternion_to_rotation_vector',
+    'axis_angle_to_rotation_vector',
 ]
 
 _hypot = math.hypot
@@ -216,5 +217,15 @@ def quaternion_to_rotation_vector(q):
 
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
-    (x, y, z), angle = quaternion_to_axis_angle(q)
+    return axis_angle_to_rotation_vector(*quaternion_to_axis_angle(q))
+
+
+def axis_angle_to_rotation_vector(axis, angle):
+    """
+    Return ``axis * angle`` for a unit ``axis`` (as the outputs here have), unchecked.
+
+    >>> axis_angle_to_rotation_vector((0.0, 0.0, 1.0), 0.5)
+    (0.0, 0.0, 0.5)
+    """
+    x, y, z = axis
     return (x * angle, y * angle, z * angle)
