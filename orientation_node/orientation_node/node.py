@@ -36,6 +36,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
@@ -64,11 +65,20 @@ def _field_error(prefix, error):
 
 
 def _guarded_service(callback):
-    """Answer success=false instead of letting an unexpected error end the node."""
+    """
+    Answer success=false for bad input (InputError) and for unexpected errors.
+
+    Callbacks raise InputError naming the field; the message goes to the caller.
+    Anything else is a bug: it is logged and answered, and the node keeps running.
+    """
     @functools.wraps(callback)
     def wrapper(self, request, response):
         try:
             return callback(self, request, response)
+        except InputError as error:
+            response.success = False
+            response.message = str(error)
+            return response
         except Exception as error:  # noqa: B902 - the node must outlive any bug
             self.get_logger().error(
                 f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}')
@@ -80,11 +90,21 @@ def _guarded_service(callback):
 
 
 def _guarded_topic(callback):
-    """Log, and drop the message, instead of letting an unexpected error end the node."""
+    """
+    Drop a bad message with a throttled warning (InputError), or log an unexpected error.
+
+    The topic named in the warning is the callback's name without ``_callback``.
+    Either way nothing is published for the message and the node keeps running.
+    """
+    topic = callback.__name__[:-len('_callback')]
+
     @functools.wraps(callback)
     def wrapper(self, msg):
         try:
             return callback(self, msg)
+        except InputError as error:
+            self.get_logger().warning(f'dropped a message on {topic}: {error}',
+                                      throttle_duration_sec=WARN_THROTTLE_SEC)
         except Exception as error:  # noqa: B902 - the node must outlive any bug
             self.get_logger().error(
                 f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}',
@@ -202,8 +222,8 @@ class OrientationNode(Node):
 
     def _from_axis_angle(self, msg, field):
         try:
-            return rot.canonical(rot.axis_angle_to_quaternion(
-                conv.vector3_from_msg(msg.axis), msg.angle)), ''
+            # already canonical (w >= 0), as every rotation built from scratch
+            return rot.axis_angle_to_quaternion(conv.vector3_from_msg(msg.axis), msg.angle), ''
         except RotationError as error:
             raise _field_error(field, error) from None
 
@@ -231,11 +251,13 @@ class OrientationNode(Node):
 
     # ------------------------------------------------------------------ outputs
 
+    def _header(self):
+        """Return a Header in frame_id, stamped now."""
+        return Header(frame_id=self.settings.frame_id, stamp=self.get_clock().now().to_msg())
+
     def publish_pose(self):
         """Publish the composed pose (transient local, so late subscribers get it)."""
-        msg = PoseStamped()
-        msg.header.frame_id = self.settings.frame_id
-        msg.header.stamp = self.get_clock().now().to_msg()
+        msg = PoseStamped(header=self._header())
         position, q = self._composed
         conv.pose_to_msg((position, rot.canonical(q)), msg.pose)
         self.pose_pub.publish(msg)
@@ -252,10 +274,7 @@ class OrientationNode(Node):
     def _markers_matched(self, info):
         """Give a subscriber that just joined the current markers."""
         if info.current_count_change > 0 and self.settings.publish_markers:
-            msg = PoseStamped()
-            msg.header.frame_id = self.settings.frame_id
-            msg.header.stamp = self.get_clock().now().to_msg()
-            self.publish_markers(msg.header)
+            self.publish_markers(self._header())
 
     def _publish_input(self, q):
         """Publish one valid input rotation on every output topic and compose it."""
@@ -268,54 +287,34 @@ class OrientationNode(Node):
         self._last_input = q
         self.publish_pose()
 
-    def _drop(self, topic, error):
-        self.get_logger().warning(f'dropped a message on {topic}: {error}',
-                                  throttle_duration_sec=WARN_THROTTLE_SEC)
-
-    def _noted(self, topic, note):
-        if note:
-            self.get_logger().warning(f'{topic}: {note}', throttle_duration_sec=WARN_THROTTLE_SEC)
-
     # ------------------------------------------------------------------ topics
 
     @_guarded_topic
     def axis_angle_callback(self, msg):
         """Handle an AxisAngle on ``axis_angle``."""
-        try:
-            q, _ = self._from_axis_angle(msg, 'axis_angle')
-        except InputError as error:
-            return self._drop('axis_angle', error)
+        q, _ = self._from_axis_angle(msg, 'axis_angle')
         self._publish_input(q)
 
     @_guarded_topic
     def euler_parameters_callback(self, msg):
         """Handle EulerParameters on ``euler_parameters``."""
-        try:
-            q, note = self._unit(conv.euler_parameters_from_msg(msg), 'euler_parameters')
-        except InputError as error:
-            return self._drop('euler_parameters', error)
-        self._noted('euler_parameters', note)
+        q, note = self._unit(conv.euler_parameters_from_msg(msg), 'euler_parameters')
+        if note:
+            self.get_logger().warning(f'euler_parameters: {note}',
+                                      throttle_duration_sec=WARN_THROTTLE_SEC)
         self._publish_input(q)
 
     @_guarded_topic
     def euler_angles_callback(self, msg):
         """Handle EulerAngles on ``euler_angles``."""
-        try:
-            q, _ = self._from_euler_angles(msg, 'euler_angles')
-        except InputError as error:
-            return self._drop('euler_angles', error)
+        q, _ = self._from_euler_angles(msg, 'euler_angles')
         self._publish_input(q)
 
     # ------------------------------------------------------------------ services
 
     def _convert(self, request, response, parse):
-        try:
-            q, note = parse()
-            sequence = self._sequence(request.euler_sequence, 'euler_sequence')
-        except InputError as error:
-            response.success = False
-            response.message = str(error)
-            return response
+        q, note = parse()
+        sequence = self._sequence(request.euler_sequence, 'euler_sequence')
         conv.fill_orientation(response.orientation, q, sequence)
         response.success = True
         response.message = note
@@ -366,26 +365,21 @@ class OrientationNode(Node):
     @_guarded_service
     def compose_poses_callback(self, request, response):
         """Serve ``~/compose_poses``."""
-        try:
-            frame = self._frame(request.frame)
-            self._check_size(len(request.poses), 'poses')
-            poses = []
-            notes = []
-            for index, pose in enumerate(request.poses):
-                position, q = conv.pose_from_msg(pose)
-                try:
-                    position = rot.finite3(position, 'position')
-                except RotationError as error:
-                    raise _field_error(f'poses[{index}]', error) from None
-                q, note = self._unit(q, f'poses[{index}].orientation')
-                if note:
-                    notes.append(note)
-                poses.append((position, q))
-            position, q = rot.compose_pose_list(poses, frame)
-        except InputError as error:
-            response.success = False
-            response.message = str(error)
-            return response
+        frame = self._frame(request.frame)
+        self._check_size(len(request.poses), 'poses')
+        poses = []
+        notes = []
+        for index, pose in enumerate(request.poses):
+            position, q = conv.pose_from_msg(pose)
+            try:
+                position = rot.finite3(position, 'position')
+            except RotationError as error:
+                raise _field_error(f'poses[{index}]', error) from None
+            q, note = self._unit(q, f'poses[{index}].orientation')
+            if note:
+                notes.append(note)
+            poses.append((position, q))
+        position, q = rot.compose_pose_list(poses, frame)
         conv.pose_to_msg((position, rot.canonical(q)), response.pose)
         response.success = True
         response.message = _summarize(notes)
@@ -394,17 +388,12 @@ class OrientationNode(Node):
     @_guarded_service
     def rotate_points_callback(self, request, response):
         """Serve ``~/rotate_points``."""
+        self._check_size(len(request.points), 'points')
+        q, note = self._unit(conv.quaternion_from_msg(request.rotation), 'rotation')
         try:
-            self._check_size(len(request.points), 'points')
-            q, note = self._unit(conv.quaternion_from_msg(request.rotation), 'rotation')
-            try:
-                rotated = rot.rotate_many(q, conv.points_from_msgs(request.points))
-            except RotationError as error:
-                raise InputError(str(error)) from None
-        except InputError as error:
-            response.success = False
-            response.message = str(error)
-            return response
+            rotated = rot.rotate_many(q, conv.points_from_msgs(request.points))
+        except RotationError as error:
+            raise InputError(str(error)) from None
         response.points = conv.points_to_msgs(rotated)
         response.success = True
         response.message = note
@@ -413,21 +402,16 @@ class OrientationNode(Node):
     @_guarded_service
     def interpolate_callback(self, request, response):
         """Serve ``~/interpolate``."""
-        try:
-            self._check_size(len(request.fractions), 'fractions')
-            start, note1 = self._unit(conv.quaternion_from_msg(request.start), 'start')
-            end, note2 = self._unit(conv.quaternion_from_msg(request.end), 'end')
-            out = []
-            for index, t in enumerate(request.fractions.tolist()):
-                try:
-                    q = rot.slerp(start, end, t)
-                except RotationError as error:
-                    raise InputError(f'fractions[{index}] {error.detail}') from None
-                out.append(conv.quaternion_to_msg(q))
-        except InputError as error:
-            response.success = False
-            response.message = str(error)
-            return response
+        self._check_size(len(request.fractions), 'fractions')
+        start, note1 = self._unit(conv.quaternion_from_msg(request.start), 'start')
+        end, note2 = self._unit(conv.quaternion_from_msg(request.end), 'end')
+        out = []
+        for index, t in enumerate(request.fractions.tolist()):
+            try:
+                q = rot.slerp(start, end, t)
+            except RotationError as error:
+                raise InputError(f'fractions[{index}] {error.detail}') from None
+            out.append(conv.quaternion_to_msg(q))
         response.quaternions = out
         response.success = True
         response.message = _summarize([n for n in (note1, note2) if n])
