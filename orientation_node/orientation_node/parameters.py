@@ -20,10 +20,19 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
 
-__all__ = ['Settings', 'validate', 'declare_parameters', 'DEFAULTS', 'DESCRIPTIONS', 'EXECUTORS']
+__all__ = ['Settings', 'validate', 'declare_parameters', 'CHOICES', 'DEFAULTS', 'DESCRIPTIONS',
+           'EXECUTORS']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('events', 'single_threaded')
+#: The parameters fixed at start-up (they shape the topics or the executor).
+READ_ONLY = ('qos_depth', 'input_history', 'executor')
+#: The string parameters that take one of a few values, and those values.
+CHOICES = {
+    'composition': rot.FRAMES,
+    'input_history': ('keep_all', 'keep_last'),
+    'executor': EXECUTORS,
+}
 
 #: Default value of every parameter (the same as config/orientation_node.yaml).
 DEFAULTS = {
@@ -118,14 +127,14 @@ def validate(settings, name, value):
     A pure function: no ROS, no side effects. The message names the parameter
     and the refused value.
     """
+    if name in CHOICES:
+        if value not in CHOICES[name]:
+            raise ValueError(f'{name} {value!r} is not one of {_one_of(name)}')
+        return dataclasses.replace(settings, **{name: value})
     if name == 'frame_id':
         if not value:
             raise ValueError('frame_id must not be empty')
         return dataclasses.replace(settings, frame_id=value)
-    if name == 'composition':
-        if value not in rot.FRAMES:
-            raise ValueError(f"composition {value!r} is not one of 'fixed', 'moving'")
-        return dataclasses.replace(settings, composition=value)
     if name == 'euler_sequence':
         try:
             rot.check_sequence(value)
@@ -158,35 +167,25 @@ def validate(settings, name, value):
         return dataclasses.replace(settings, max_request_elements=int(value))
     if name == 'publish_markers':
         return dataclasses.replace(settings, publish_markers=bool(value))
-    if name == 'input_history':
-        if value not in ('keep_all', 'keep_last'):
-            raise ValueError(f"input_history {value!r} is not one of 'keep_all', 'keep_last'")
-        return dataclasses.replace(settings, input_history=value)
-    if name == 'executor':
-        if value not in EXECUTORS:
-            raise ValueError(f"executor {value!r} is not one of 'events', 'single_threaded'")
-        return dataclasses.replace(settings, executor=value)
     return settings   # parameters of others (use_sim_time, ...) are not ours to check
 
 
+def _one_of(name):
+    return ', '.join(repr(choice) for choice in CHOICES[name])
+
+
 def _descriptor(name):
-    d = ParameterDescriptor(description=DESCRIPTIONS[name])
-    if name == 'normalize_tolerance':
+    d = ParameterDescriptor(description=DESCRIPTIONS[name],
+                            read_only=name in READ_ONLY)
+    if name in CHOICES:
+        d.additional_constraints = 'one of ' + _one_of(name)
+    elif name == 'normalize_tolerance':
         d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=1.0, step=0.0)]
         d.additional_constraints = '0 <= value <= 1'
-    elif name == 'input_history':
-        d.read_only = True
-        d.additional_constraints = "one of 'keep_all', 'keep_last'"
-    elif name == 'executor':
-        d.read_only = True
-        d.additional_constraints = "one of 'events', 'single_threaded'"
     elif name == 'qos_depth':
-        d.read_only = True
         d.integer_range = [IntegerRange(from_value=1, to_value=10000, step=1)]
     elif name == 'max_request_elements':
         d.integer_range = [IntegerRange(from_value=1, to_value=100_000_000, step=1)]
-    elif name == 'composition':
-        d.additional_constraints = "one of 'fixed', 'moving'"
     elif name == 'euler_sequence':
         d.additional_constraints = 'one of ' + ', '.join(rot.SEQUENCES)
     elif name == 'initial_pose.position':
