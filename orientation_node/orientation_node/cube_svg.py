@@ -71,9 +71,8 @@ def render():
         'û = (1, 1, 1)/√3, φ = π/4 — G stays fixed, F moves to F′</text>',
     ]
     # the axis behind everything: from beyond A to beyond G
-    out.append(f'<line x1="{_pt((-0.35,) * 3).split(",")[0]}" '
-               f'y1="{_pt((-0.35,) * 3).split(",")[1]}" '
-               f'x2="{_pt((1.45,) * 3).split(",")[0]}" y2="{_pt((1.45,) * 3).split(",")[1]}" '
+    (x1, y1, _), (x2, y2, _) = _view((-0.35,) * 3), _view((1.45,) * 3)
+    out.append(f'<line x1="{x1:.1f}" y1="{y1:.1f}" x2="{x2:.1f}" y2="{y2:.1f}" '
                'stroke="#c62828" stroke-width="3" marker-end="url(#head)"/>')
     # before: dashed wireframe
     for a, b in EDGES:
