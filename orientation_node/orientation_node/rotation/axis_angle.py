@@ -23,7 +23,7 @@ axis's first non-zero component is positive; the identity is angle ``0`` about
 
 import math
 
-from ._base import (_length_error, _norm_error, _scaled_norm, finite_number,
+from ._base import (_length_error, _norm_error, _scaled_norm, canonical, finite_number,
                     IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, unit3)
 from .matrix import matrix_to_quaternion
 
@@ -102,7 +102,6 @@ def axis_angle_to_quaternion(axis, angle):
         w = -w
         s = -s
     elif w == 0.0:  # pragma: no cover - cos never returns exactly 0 for a float
-        from ._base import canonical
         return canonical((w, x * s, y * s, z * s))
     return (w, x * s, y * s, z * s)
 

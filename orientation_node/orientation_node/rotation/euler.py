@@ -33,7 +33,8 @@ and the inverse reads ``θ±`` back with ``atan2`` from the same combinations.
 
 import math
 
-from ._base import _length_error, _norm_error, GIMBAL_LOCK_TOLERANCE, RotationError
+from ._base import (_length_error, _norm_error, canonical, GIMBAL_LOCK_TOLERANCE,
+                    RotationError, unit4)
 
 __all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'check_sequence', 'SEQUENCES']
 
@@ -174,7 +175,6 @@ def euler_to_quaternion(angles, sequence='xyz'):
     if w < 0.0:
         return (-w, -q[1], -q[2], -q[3])
     if w == 0.0:
-        from ._base import canonical
         return canonical(q)
     return (w, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
 
@@ -203,7 +203,6 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
     if not 0.0 < t < _INF:
-        from ._base import unit4
         w, x, y, z = unit4(q)
     qq = (w, x, y, z)
     vi = qq[i]
@@ -223,26 +222,22 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
     mag_ab = _hypot(a, b)
     mag_cd = _hypot(c, d)
     middle = 2.0 * _atan2(mag_cd, mag_ab)   # in [0, π]
-    lock = False
+    # At a lock only a0 + a2 (middle 0) or a0 - a2 (middle π) is defined: the whole of
+    # it goes to the intrinsic first angle, or, for an extrinsic sequence, whose third
+    # angle is the intrinsic first, to the intrinsic third.
+    lock = True
     if middle <= tol:
-        lock = True
-        first = 2.0 * _atan2(b, a)
-        third = 0.0
+        total = 2.0 * _atan2(b, a)
+        first, third = (0.0, total) if extrinsic else (total, 0.0)
     elif middle >= _PI - tol:
-        lock = True
-        first = 2.0 * _atan2(d, c)
-        third = 0.0
+        total = 2.0 * _atan2(d, c)
+        first, third = (0.0, -total) if extrinsic else (total, 0.0)
     else:
+        lock = False
         tp = _atan2(b, a)
         tm = _atan2(d, c)
         first = tp + tm
         third = tp - tm
-    if lock and extrinsic:
-        # The intrinsic first angle is the extrinsic third: keep it 0 instead.
-        if middle <= tol:
-            first, third = 0.0, first
-        else:
-            first, third = 0.0, -first
     if not proper:
         middle -= _HALF_PI
         third = -eps * third

@@ -12,9 +12,9 @@ the same rule as rotations:
   ``p = R1 p2 + p1``, ``q = q1 q2``
 """
 
-from ._base import finite3, RotationError
+from ._base import finite3, RotationError, unit4
+from .matrix import quaternion_to_matrix
 from .quaternion import compose, conjugate, FRAMES, rotate
-from ._base import unit4
 
 __all__ = ['compose_poses', 'compose_pose_list', 'invert_pose', 'pose_axes', 'IDENTITY_POSE']
 
@@ -118,7 +118,6 @@ def pose_axes(pose, length=1.0):
     :param length: length of each axis [m]
     :returns: ``(origin, (x_tip, y_tip, z_tip))``
     """
-    from .matrix import quaternion_to_matrix
     p, q = _unpack(pose, 'pose')
     m = quaternion_to_matrix(q)
     tips = tuple(

@@ -24,6 +24,7 @@ import math
 
 from ._base import (_fmt, _length_error, _norm_error, rotation_parts, RotationError,
                     UNIT_TOLERANCE, unit4)
+from .matrix import quaternion_to_matrix
 
 __all__ = [
     'multiply', 'conjugate', 'inverse', 'norm', 'normalize', 'is_unit',
@@ -223,7 +224,6 @@ def rotate_many(q, points):
     :param points: iterable of 3-sequences
     :raises RotationError: naming ``points[i]`` for the first invalid point
     """
-    from .matrix import quaternion_to_matrix
     (a, b, c), (d, e, f), (g, h, i) = quaternion_to_matrix(q)
     try:
         out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)

@@ -12,7 +12,7 @@ normalized, so the answer is deterministic.
 
 import math
 
-from ._base import ANTIPARALLEL_TOLERANCE, unit3
+from ._base import ANTIPARALLEL_TOLERANCE, canonical, unit3
 
 __all__ = ['rotation_between']
 
@@ -52,5 +52,4 @@ def rotation_between(a, b, tol=ANTIPARALLEL_TOLERANCE):
         x, y, z = ay, -ax, 0.0       # a × (0, 0, 1)
     n = _hypot(x, y, z)
     x, y, z = x / n + 0.0, y / n + 0.0, z / n + 0.0
-    from ._base import canonical
     return canonical((0.0, x, y, z))
