@@ -47,10 +47,13 @@ def generate_launch_description():
     nodes = [orientation_node(condition=UnlessCondition(has_enclave)),
              orientation_node(condition=IfCondition(has_enclave),
                               ros_arguments=['--enclave', enclave])]
+    # rviz2 in the node's namespace: the config names its topics relative (markers, pose),
+    # so namespace:=arm makes the displays read /arm/markers and /arm/pose
     rviz = Node(
         package='rviz2',
         executable='rviz2',
         name='rviz2',
+        namespace=LaunchConfiguration('namespace'),
         arguments=['-d', PathJoinSubstitution([share, 'rviz', 'orientation_node.rviz'])],
         condition=IfCondition(LaunchConfiguration('rviz')),
         output='screen',

@@ -7,6 +7,7 @@ and stops it with a signal. :class:`Harness` is an rclpy node in the test proces
 with helpers to call services, publish and wait for messages.
 """
 
+import importlib
 import os
 import signal
 import subprocess
@@ -44,6 +45,13 @@ TOPICS = {
 }
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def message_class(type_name):
+    """Return the class of ``pkg/msg/Name`` (or the Request class of ``pkg/srv/Name``)."""
+    package, kind, name = type_name.split('/')
+    cls = getattr(importlib.import_module(f'{package}.{kind}'), name)
+    return cls.Request if kind == 'srv' else cls
 
 
 def executable():

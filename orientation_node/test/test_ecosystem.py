@@ -72,18 +72,45 @@ def test_launch_arguments_rviz_and_enclave():
     assert 'condition=UnlessCondition(has_enclave)' in text
 
 
-def test_rviz_config_shows_tf_markers_and_pose_in_world():
+def rviz_displays():
+    """Return the displays of the RViz config by class."""
     import yaml
     config = yaml.safe_load((PKG / 'rviz' / 'orientation_node.rviz').read_text())
     manager = config['Visualization Manager']
+    return manager, {d['Class']: d for d in manager['Displays']}
+
+
+# the RViz display classes of the config and the node topic each one must read
+RVIZ_TOPICS = {
+    'rviz_default_plugins/MarkerArray': ('markers', 'visualization_msgs/msg/MarkerArray'),
+    'rviz_default_plugins/Pose': ('pose', 'geometry_msgs/msg/PoseStamped'),
+}
+
+
+def test_rviz_config_shows_tf_markers_and_pose_in_world():
+    from ros_harness import TOPICS
+    manager, displays = rviz_displays()
     assert manager['Global Options']['Fixed Frame'] == 'world'
-    displays = {d['Class']: d for d in manager['Displays']}
     assert displays['rviz_default_plugins/TF']['Enabled'] is True
-    assert displays['rviz_default_plugins/MarkerArray']['Topic']['Value'] == '/markers'
-    assert displays['rviz_default_plugins/Pose']['Topic']['Value'] == '/pose'
-    # the node latches both: the displays must ask for transient local to see them
-    for cls in ('rviz_default_plugins/MarkerArray', 'rviz_default_plugins/Pose'):
+    for cls, (topic, type_name) in RVIZ_TOPICS.items():
+        # relative, as the node's own names: under namespace:=arm rviz2 (started in the
+        # same namespace) reads /arm/markers and /arm/pose
+        assert displays[cls]['Topic']['Value'] == topic
+        assert TOPICS['/' + topic] == type_name
+        # the node latches both: the displays must ask for transient local to see them
         assert displays[cls]['Topic']['Durability Policy'] == 'Transient Local'
+        assert displays[cls]['Topic']['Reliability Policy'] == 'Reliable'
+    topics = [d['Topic']['Value'] for d in displays.values() if 'Topic' in d]
+    assert not [t for t in topics if t.startswith('/')], 'absolute names ignore namespace:='
+
+
+def test_launch_starts_rviz_in_the_node_namespace():
+    tree = _launch_tree()
+    nodes = [_keywords(c) for c in _calls(tree, 'Node')]
+    (ours,) = [k for k in nodes if k['package'].value == 'orientation_node']
+    (rviz,) = [k for k in nodes if k['package'].value == 'rviz2']
+    assert ast.unparse(rviz['namespace']) == "LaunchConfiguration('namespace')"
+    assert ast.unparse(ours['namespace']) == ast.unparse(rviz['namespace'])
 
 
 def test_systemd_unit_is_valid_and_installed():

@@ -7,7 +7,6 @@ generated message class: every field must exist, nested fields must be mappings,
 arrays lists, floats written with a decimal point. Names must be the node's.
 """
 
-import importlib
 from pathlib import Path
 import re
 import shlex
@@ -15,20 +14,13 @@ import shlex
 import pytest
 import yaml
 
-from ros_harness import SERVICES, TOPICS
+from ros_harness import message_class, SERVICES, TOPICS
 
 README = Path(__file__).resolve().parents[2] / 'README.md'
 TEXT = README.read_text()
 COMMANDS = [line.strip() for line in TEXT.splitlines()
             if line.strip().startswith(('ros2 topic pub', 'ros2 service call', 'ros2 param',
                                         'ros2 topic echo', 'ros2 run', 'ros2 launch'))]
-
-
-def message_class(type_name):
-    package, kind, name = type_name.split('/')
-    module = importlib.import_module(f'{package}.{kind}')
-    cls = getattr(module, name)
-    return cls.Request if kind == 'srv' else cls
 
 
 def element_class(field_type):
@@ -141,3 +133,4 @@ def test_python_example_runs(index):
         block = '\n'.join(line for line in block.splitlines()
                           if not line.startswith('from tf_transformations import'))
     exec(compile(block, f'README python block {index}', 'exec'), {})
+
