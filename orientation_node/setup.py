@@ -16,7 +16,7 @@ setup(
         ('share/' + package_name + '/config', glob('config/*.yaml')),
         ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
         ('share/' + package_name + '/rviz', glob('rviz/*.rviz')),
-        ('share/' + package_name + '/systemd', glob('systemd/*.service')),
+        ('share/' + package_name + '/systemd', glob('systemd/*.service') + glob('systemd/*.env')),
     ],
     scripts=['scripts/orientation_node'],
     install_requires=['setuptools'],

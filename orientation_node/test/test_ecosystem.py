@@ -5,6 +5,7 @@ import json
 import math
 import os
 from pathlib import Path
+import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -113,28 +114,97 @@ def test_launch_starts_rviz_in_the_node_namespace():
     assert ast.unparse(ours['namespace']) == ast.unparse(rviz['namespace'])
 
 
-def test_systemd_unit_is_valid_and_installed():
+SYSTEMD = PKG / 'systemd'
+ENV_FILE = '/etc/orientation_node/orientation_node.env'
+WORKSPACE = '/home/ros/orientation_ws'      # the env file's example workspace
+
+
+def systemd_unit():
     import configparser
-    from ament_index_python.packages import get_package_share_directory
-    path = PKG / 'systemd' / 'orientation_node.service'
     unit = configparser.ConfigParser(strict=True, interpolation=None)
     unit.optionxform = str
-    unit.read_string(path.read_text())
+    unit.read_string((SYSTEMD / 'orientation_node.service').read_text())
+    return unit
+
+
+def env_file():
+    """Return the KEY=value assignments of the installed environment file, in order."""
+    values = {}
+    for line in (SYSTEMD / 'orientation_node.env').read_text().splitlines():
+        if line.strip() and not line.startswith('#'):
+            key, sep, value = line.partition('=')
+            assert sep and key.isidentifier() and value == value.strip(), line
+            values[key] = value
+    return values
+
+
+def exec_start_argv(unit):
+    """Return ExecStart as the argv systemd runs ($$ is systemd's escape for $)."""
+    import shlex
+    return shlex.split(unit['Service']['ExecStart'].replace('$$', '$'))
+
+
+def test_systemd_unit_is_valid_and_installed():
+    from ament_index_python.packages import get_package_share_directory
+    unit = systemd_unit()
     assert set(unit.sections()) == {'Unit', 'Service', 'Install'}
     assert unit['Unit']['After'] == 'network-online.target'
     assert unit['Unit']['Wants'] == 'network-online.target'
     assert unit['Service']['Restart'] == 'on-failure'
     assert unit['Service']['KillSignal'] == 'SIGINT'
-    exec_start = unit['Service']['ExecStart']
-    assert 'ros2 run orientation_node orientation_node' in exec_start
-    assert '--params-file /opt/ros/jazzy/share/orientation_node/config/orientation_node.yaml' in (
-        exec_start)
+    assert 'ros2 run orientation_node orientation_node --ros-args --params-file' in (
+        unit['Service']['ExecStart'])
     assert unit['Install']['WantedBy'] == 'multi-user.target'
     share = Path(get_package_share_directory('orientation_node'))
-    # the paths it names exist in the install (share/orientation_node/...)
-    assert (share / 'systemd' / 'orientation_node.service').read_text() == path.read_text()
-    assert (share / 'config' / 'orientation_node.yaml').is_file()
+    # both files are installed (share/orientation_node/systemd/), as the README copies them
+    for name in ('orientation_node.service', 'orientation_node.env'):
+        assert (share / 'systemd' / name).read_text() == (SYSTEMD / name).read_text()
     assert (share / 'rviz' / 'orientation_node.rviz').is_file()
+
+
+def test_systemd_unit_runs_as_a_user_with_its_environment_from_a_file():
+    service = systemd_unit()['Service']
+    assert service['User'] not in ('', 'root', '0')
+    assert service['EnvironmentFile'] == ENV_FILE
+    # nothing robot-specific written into the unit itself: no Environment= line at all
+    assert 'Environment' not in service
+    env = env_file()
+    assert {'ROS_SETUP', 'ORIENTATION_NODE_PARAMS', 'ROS_DOMAIN_ID',
+            'ROS_AUTOMATIC_DISCOVERY_RANGE'} <= set(env)
+    assert 0 <= int(env['ROS_DOMAIN_ID']) <= 101
+    # every variable ExecStart uses comes from the file
+    import re
+    used = set(re.findall(r'\$\{(\w+)\}', ' '.join(exec_start_argv(systemd_unit()))))
+    assert used == {'ROS_SETUP', 'ORIENTATION_NODE_PARAMS'}
+
+
+def test_systemd_env_file_paths_fit_a_colcon_workspace():
+    """The defaults name a workspace's files: here (a colcon install too) they exist."""
+    env = env_file()
+    for key in ('ROS_SETUP', 'ORIENTATION_NODE_PARAMS'):
+        assert env[key].startswith(WORKSPACE + '/install/'), key
+        here = REPO / env[key][len(WORKSPACE) + 1:]
+        assert here.is_file(), f'{key}: {here} is not what a colcon build installs'
+
+
+def test_systemd_exec_start_without_setup_script_is_one_line(tmp_path):
+    argv = exec_start_argv(systemd_unit())
+    env = dict(os.environ, ROS_SETUP=str(tmp_path / 'missing' / 'setup.bash'),
+               ORIENTATION_NODE_PARAMS=str(tmp_path / 'params.yaml'))
+    out = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 1
+    assert out.stdout == ''
+    assert out.stderr == (f'orientation_node.service: cannot read ROS_SETUP={env["ROS_SETUP"]} '
+                          f'(set it in {ENV_FILE})\n')
+
+
+@pytest.mark.skipif(not shutil.which('systemd-analyze'), reason='needs systemd-analyze')
+def test_systemd_analyze_accepts_the_unit(tmp_path):
+    unit = tmp_path / 'orientation_node.service'
+    unit.write_text((SYSTEMD / 'orientation_node.service').read_text())
+    out = subprocess.run(['systemd-analyze', 'verify', str(unit)], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0 and out.stderr == '', out.stderr
 
 
 def test_launch_and_config_are_installed():

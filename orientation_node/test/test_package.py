@@ -16,7 +16,8 @@ MANIFEST = ET.parse(PKG / 'package.xml').getroot()
 # rosdep keys of the Python modules that are not ROS packages of the same name
 KEYS = {'numpy': 'python3-numpy', 'yaml': 'python3-yaml', 'pytest': 'python3-pytest',
         'hypothesis': 'python3-hypothesis'}
-OURS = {'orientation_node', 'ros_harness', 'exact', 'helpers'}
+# the package and the test folder's own modules (ros_harness, helpers, test_ecosystem, ...)
+OURS = {'orientation_node'} | {p.stem for p in (PKG / 'test').glob('*.py')}
 
 
 def _imports(paths):

@@ -134,3 +134,19 @@ def test_python_example_runs(index):
                           if not line.startswith('from tf_transformations import'))
     exec(compile(block, f'README python block {index}', 'exec'), {})
 
+
+def test_systemd_install_commands_copy_installed_files_where_the_unit_reads_them():
+    from test_ecosystem import ENV_FILE, systemd_unit
+    repo = README.parent
+    lines = [line.split() for line in TEXT.splitlines() if line.startswith('sudo install ')]
+    assert len(lines) == 2
+    destinations = {}
+    for words in lines:
+        source, destination = words[-2], words[-1]
+        # run from the workspace root, as the README's `cd ~/orientation_ws`: the file is
+        # what a colcon build installs (this repository is such a workspace)
+        assert (repo / source).is_file(), source
+        destinations[Path(source).name] = destination
+    assert destinations['orientation_node.service'] == '/etc/systemd/system/'
+    assert destinations['orientation_node.env'] == ENV_FILE
+    assert systemd_unit()['Service']['EnvironmentFile'] == ENV_FILE
