@@ -31,8 +31,17 @@ $(VENV_STAMP): requirements.txt tools/bootstrap.sh tools/fix_cmake_paths.py
 
 build: $(BUILD_STAMP)
 
+# colcon's environment for the build, so that a first build prints only its progress:
+# - the ament prefix-path extension warns that .venv has no local_setup.* files (it is a
+#   prefix made of wheels, activated by env.sh, not a colcon install) and then skips it;
+#   blocking that extension skips it without the warning;
+# - with PYTHONDONTWRITEBYTECODE set (some shells and CI images set it) setuptools prints
+#   "byte-compiling is disabled" to stderr twice, which colcon reports as the package's
+#   stderr output; the install is byte-compiled as colcon does by default.
+COLCON_ENV := COLCON_EXTENSION_BLOCKLIST=colcon_core.prefix_path.ament PYTHONDONTWRITEBYTECODE=
+
 $(BUILD_STAMP): $(VENV_STAMP) $(PKG_SOURCES) tools/tf2_msgs_fallback.sh
-	extra=$$(tools/tf2_msgs_fallback.sh $(VENV)) && . ./env.sh && colcon build \
+	extra=$$(tools/tf2_msgs_fallback.sh $(VENV)) && . ./env.sh && $(COLCON_ENV) colcon build \
 		--base-paths orientation_interfaces orientation_node $$extra \
 		--cmake-args -DPython3_EXECUTABLE="$(CURDIR)/$(VENV)/bin/python" -DBUILD_TESTING=OFF
 	touch $@

@@ -291,3 +291,51 @@ def test_cube_svg_is_committed_current_and_valid():
     assert '0.804738 -0.310617  0.505879' in texts
     polygons = [e for e in root.iter() if e.tag.endswith('polygon')]
     assert len(polygons) == 6
+
+
+def makefile_colcon_env():
+    """Return the environment the Makefile's build recipe gives colcon (COLCON_ENV)."""
+    text = (REPO / 'Makefile').read_text()
+    assert '$(COLCON_ENV) colcon build' in text
+    (line,) = [line for line in text.splitlines() if line.startswith('COLCON_ENV :=')]
+    return dict(word.split('=', 1) for word in line.split(':=', 1)[1].split())
+
+
+def _colcon_build_tiny_package(tmp_path, extra_env):
+    pkg = tmp_path / 'src' / 'tiny_pkg'
+    (pkg / 'tiny_pkg').mkdir(parents=True)
+    (pkg / 'tiny_pkg' / '__init__.py').write_text('')
+    (pkg / 'resource').mkdir()
+    (pkg / 'resource' / 'tiny_pkg').write_text('')
+    (pkg / 'package.xml').write_text(
+        '<?xml version="1.0"?>\n<package format="3"><name>tiny_pkg</name>'
+        '<version>0.0.0</version><description>tiny</description>'
+        '<maintainer email="a@b.invalid">a</maintainer><license>Apache-2.0</license>'
+        '<export><build_type>ament_python</build_type></export></package>\n')
+    (pkg / 'setup.py').write_text(
+        'from setuptools import setup\n'
+        "setup(name='tiny_pkg', version='0.0.0', packages=['tiny_pkg'], data_files=[\n"
+        "    ('share/ament_index/resource_index/packages', ['resource/tiny_pkg']),\n"
+        "    ('share/tiny_pkg', ['package.xml'])])\n")
+    venv = Path(sys.prefix)
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE='1',
+               AMENT_PREFIX_PATH=f'{venv}:{os.environ.get("AMENT_PREFIX_PATH", "")}')
+    env.update(extra_env)
+    out = subprocess.run(
+        [str(venv / 'bin' / 'colcon'), '--log-base', str(tmp_path / 'log'), 'build',
+         '--base-paths', str(tmp_path / 'src'), '--build-base', str(tmp_path / 'build'),
+         '--install-base', str(tmp_path / 'install')],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return out.stdout + out.stderr
+
+
+def test_first_build_prints_no_colcon_noise(tmp_path):
+    """With the Makefile's COLCON_ENV, colcon over .venv prints neither warning."""
+    quiet = _colcon_build_tiny_package(tmp_path / 'quiet', makefile_colcon_env())
+    assert 'WARNING' not in quiet and 'stderr output' not in quiet, quiet
+    assert 'byte-compiling' not in quiet
+    # without it, the two messages the README used to leave unexplained
+    noisy = _colcon_build_tiny_package(tmp_path / 'noisy', {})
+    assert "AMENT_PREFIX_PATH doesn't contain any 'local_setup.*' files" in noisy
+    assert 'byte-compiling is disabled' in noisy
