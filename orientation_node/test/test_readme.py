@@ -150,3 +150,23 @@ def test_systemd_install_commands_copy_installed_files_where_the_unit_reads_them
     assert destinations['orientation_node.service'] == '/etc/systemd/system/'
     assert destinations['orientation_node.env'] == ENV_FILE
     assert systemd_unit()['Service']['EnvironmentFile'] == ENV_FILE
+
+
+def test_fresh_machine_prerequisites_are_what_the_build_uses():
+    import shutil
+    import sys
+    import sysconfig
+    (apt,) = [line for line in TEXT.splitlines() if line.startswith('sudo apt install ')]
+    packages = apt.split()[3:]
+    assert packages == ['python3', 'python3-venv', 'python3-dev', 'make', 'cmake', 'g++', 'git']
+    # what each one provides is here and is used: this test runs in the venv that
+    # bootstrap.sh made from a CPython 3.11 with venv, and against the headers it compiled
+    bootstrap = (README.parent / 'tools' / 'bootstrap.sh').read_text()
+    assert sys.version_info[:2] == (3, 11)
+    assert 'sys.version_info[:2] != (3, 11)' in bootstrap
+    assert (Path(sysconfig.get_paths()['include']) / 'Python.h').is_file()
+    for tool in ('make', 'cmake', 'g++', 'git'):
+        assert shutil.which(tool), tool
+    cache = (README.parent / 'build' / 'orientation_interfaces' / 'CMakeCache.txt').read_text()
+    assert re.search(r'^CMAKE_CXX_COMPILER:\w+=.*\+\+$', cache, re.M)
+    assert 'PYTHON=python3.11 make test' in TEXT and 'PYTHON=${PYTHON:-python3}' in bootstrap
