@@ -71,9 +71,15 @@ def test_slerp_is_on_the_shortest_arc(q1, q2, t):
 @given(vec3, vec3)
 def test_rotation_between_maps_a_to_b(a, b):
     q = rot.rotation_between(a, b)
-    got = rot.rotate(q, rot.unit3(a))
+    ua = rot.unit3(a)
+    got = rot.rotate(q, ua)
     ub = rot.unit3(b)
-    assert max(abs(x - y) for x, y in zip(got, ub)) < 1e-14
+    # within rounding, except for vectors antiparallel within ANTIPARALLEL_TOLERANCE: one
+    # fixed half-turn is used for those, which takes a to within that tolerance of b
+    # (e.g. (0, 1e4, 1e-8) and (0, -1, 0), 1e-12 rad from opposite)
+    near_opposite = math.hypot(*(x + y for x, y in zip(ua, ub))) <= rot.ANTIPARALLEL_TOLERANCE
+    bound = rot.ANTIPARALLEL_TOLERANCE + 1e-14 if near_opposite else 1e-14
+    assert max(abs(x - y) for x, y in zip(got, ub)) < bound
 
 
 # ----------------------------------------------------------------------------- edge sets
