@@ -25,11 +25,23 @@ def _geometry(name):
 
 
 __all__ = [
-    'quaternion_from_msg', 'quaternion_to_msg', 'euler_parameters_from_msg',
+    'XYZW', 'EULER_PARAMETERS', 'quaternion_from_msg', 'quaternion_to_msg',
+    'euler_parameters_from_msg',
     'vector3_from_msg', 'vector3_to_msg', 'points_from_msgs', 'points_to_msgs',
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
     'quaternion_from_xyzw', 'quaternion_to_xyzw',
 ]
+
+
+#: How a quaternion given in message order is quoted back in a message: each label, in
+#: the order the user gave the components, with its index in the library's
+#: ``(w, x, y, z)`` (a layout of :func:`orientation_node.rotation.quaternion_text`).
+#: geometry_msgs/Quaternion, the ``initial_pose.orientation`` parameter, the converter's
+#: ``--quaternion X Y Z W`` and :mod:`orientation_node.transformations` arguments.
+XYZW = (('x', 1), ('y', 2), ('z', 3), ('w', 0))
+#: The same for orientation_interfaces/EulerParameters (and ``--euler-parameters``):
+#: ``e0`` is the scalar.
+EULER_PARAMETERS = (('e0', 0), ('e1', 1), ('e2', 2), ('e3', 3))
 
 
 def quaternion_from_msg(msg):

@@ -42,6 +42,14 @@ def _parser():
     return parser
 
 
+def _labelled(function, q, field, layout):
+    """Return ``function(q)``; its error quotes ``q`` in the order the user typed it."""
+    try:
+        return function(q)
+    except rot.RotationError as error:
+        raise rot.RotationError(field, error.detail_in(layout)) from None
+
+
 def _input_quaternion(args):
     """Return the canonical unit quaternion (w, x, y, z) of the chosen input."""
     scale = math.pi / 180.0 if args.degrees else 1.0
@@ -49,9 +57,11 @@ def _input_quaternion(args):
         x, y, z, angle = args.axis_angle
         return rot.axis_angle_to_quaternion((x, y, z), angle * scale)
     if args.quaternion:
-        return rot.canonical(rot.normalize(conv.quaternion_from_xyzw(args.quaternion)))
+        q = conv.quaternion_from_xyzw(args.quaternion)
+        return rot.canonical(_labelled(rot.normalize, q, 'quaternion', conv.XYZW))
     if args.euler_parameters:
-        return rot.canonical(rot.normalize(args.euler_parameters))
+        return rot.canonical(_labelled(rot.normalize, args.euler_parameters,
+                                       'euler_parameters', conv.EULER_PARAMETERS))
     if args.euler:
         sequence, *values = args.euler
         try:

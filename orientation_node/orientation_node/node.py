@@ -266,7 +266,7 @@ class OrientationNode(Node):
     def euler_parameters_callback(self, msg):
         """Handle EulerParameters on ``euler_parameters``."""
         q, note = policy.unit(conv.euler_parameters_from_msg(msg), 'euler_parameters',
-                              self.settings)
+                              self.settings, conv.EULER_PARAMETERS)
         if note:
             self.get_logger().warning(f'euler_parameters: {note}',
                                       throttle_duration_sec=WARN_THROTTLE_SEC)
@@ -300,7 +300,7 @@ class OrientationNode(Node):
         """Serve ``~/convert_euler_parameters``."""
         return self._convert(request, response, lambda: policy.unit(
             conv.euler_parameters_from_msg(request.euler_parameters), 'euler_parameters',
-            self.settings))
+            self.settings, conv.EULER_PARAMETERS))
 
     @_guarded_service
     def convert_quaternion_callback(self, request, response):

@@ -12,6 +12,7 @@ the value, and says what was wrong.
 import math
 
 from orientation_node import rotation as rot
+from orientation_node.conversions import XYZW
 from orientation_node.rotation import RotationError
 
 __all__ = ['InputError', 'field_error', 'unit', 'sequence', 'frame', 'check_size',
@@ -26,24 +27,36 @@ class InputError(ValueError):
     """A request or message field is invalid; the text names the field and the value."""
 
 
-def field_error(prefix, error):
+def _join(prefix, name):
+    """Return the field ``prefix.name`` (just ``name`` without a prefix)."""
+    return f'{prefix}.{name}' if prefix else name
+
+
+def field_error(prefix, error, layout=XYZW):
     """
     Return the InputError for a RotationError of the math, naming the message field.
 
+    A quaternion the error quotes is labelled in ``layout`` order, the order the
+    user gave it in (by default geometry_msgs' ``x, y, z, w``).
+
     >>> str(field_error('axis_angle', RotationError('axis', '(0.0, 0.0, 0.0) is zero')))
     'axis_angle.axis (0.0, 0.0, 0.0) is zero'
+    >>> str(field_error('rotation', rot.RotationError(
+    ...     'quaternion', '{} is zero', quoted=[(0.0, 0.0, 0.0, 0.0)])))
+    'rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero'
     """
-    name = prefix if error.field in _WHOLE else (
-        f'{prefix}.{error.field}' if prefix else error.field)
-    return InputError(f'{name} {error.detail}')
+    name = (prefix or error.field) if error.field in _WHOLE else _join(prefix, error.field)
+    return InputError(f'{name} {error.detail_in(layout)}')
 
 
-def unit(q, field, settings):
+def unit(q, field, settings, layout=XYZW):
     """
     Return ``(canonical unit q, note)`` for a quaternion-like input ``(w, x, y, z)``.
 
     Off unit by more than ``normalize_tolerance``: normalized with a note saying
-    so, or refused when ``strict``.
+    so, or refused when ``strict``. A refusal quotes ``q`` labelled in ``layout``
+    order: :data:`~orientation_node.conversions.XYZW` (geometry_msgs, the default) or
+    :data:`~orientation_node.conversions.EULER_PARAMETERS`.
     """
     try:
         u = rot.normalize(q)
@@ -51,7 +64,7 @@ def unit(q, field, settings):
             return rot.canonical(u), ''
         n = rot.norm(q)
     except RotationError as error:
-        raise field_error(field, error) from None
+        raise field_error(field, error, layout) from None
     if settings.strict:
         raise InputError(f'{field} has norm {n:.9g}, not 1 within normalize_tolerance '
                          f'{settings.normalize_tolerance:g}, and strict is true')
@@ -98,11 +111,11 @@ def from_axis_angle(axis, angle, field):
 
 def from_euler_angles(sequence_value, angles, field, settings):
     """Return the quaternion of Euler angles; an empty sequence means the parameter."""
-    seq = sequence(sequence_value, f'{field}.sequence', settings)
+    seq = sequence(sequence_value, _join(field, 'sequence'), settings)
     try:
         return rot.euler_to_quaternion(angles, seq)
     except RotationError as error:
-        raise field_error(f'{field}.angles', error) from None
+        raise field_error(_join(field, 'angles'), error) from None
 
 
 def from_matrix(values, field):
@@ -144,7 +157,7 @@ def compose(checked_poses, frame_name):
     try:
         position, q = rot.compose_pose_list(checked_poses, frame_name)
     except RotationError as error:
-        raise InputError(str(error)) from None
+        raise field_error('', error) from None
     return position, rot.canonical(q)
 
 
@@ -153,7 +166,7 @@ def rotate_points(q, points):
     try:
         return rot.rotate_many(q, points)
     except RotationError as error:
-        raise InputError(str(error)) from None
+        raise field_error('', error) from None
 
 
 def interpolate(start, end, fractions):

@@ -65,6 +65,7 @@ import math
 
 import numpy
 
+from orientation_node import conversions as _conv
 from orientation_node import rotation as _rot
 from orientation_node.rotation import RotationError
 
@@ -146,19 +147,42 @@ def _tf_angles(q, sequence):
 
 def _xyzw(q):
     """Return a numpy (x, y, z, w) from a library (w, x, y, z)."""
-    w, x, y, z = q
-    return numpy.array((x, y, z, w), dtype=numpy.float64)
+    return numpy.array(_conv.quaternion_to_xyzw(q), dtype=numpy.float64)
 
 
 def _wxyz(quaternion, field='quaternion'):
     """Return a library (w, x, y, z) from an (x, y, z, w) sequence or array."""
+    values = quaternion.tolist() if isinstance(quaternion, numpy.ndarray) else quaternion
     try:
-        x, y, z, w = (quaternion.tolist() if isinstance(quaternion, numpy.ndarray)
-                      else quaternion)
+        return _conv.quaternion_from_xyzw(values)
     except (TypeError, ValueError):
         raise RotationError(
             field, f'must be four numbers x, y, z, w, got {quaternion!r}') from None
-    return (w, x, y, z)
+
+
+def _restated(error, names):
+    """
+    Return the library's error as a caller of this module sees it.
+
+    The field becomes this function's argument name (``names`` maps the library's
+    argument names, by position, to it) and every quaternion it quotes is labelled in
+    the caller's ``x, y, z, w`` order; the type (e.g. RotationOverflowError) is kept.
+    """
+    return type(error)(names.get(error.field, error.field), error.detail_in(_conv.XYZW))
+
+
+def _quaternion_call(function, *quaternions, names=None):
+    """
+    Return ``function`` of the library quaternions of ``(x, y, z, w)`` arguments.
+
+    ``quaternions`` are ``(argument name, value)`` pairs; the library's errors come
+    back through :func:`_restated`, naming the argument.
+    """
+    args = [_wxyz(value, name) for name, value in quaternions]
+    try:
+        return function(*args)
+    except RotationError as error:
+        raise _restated(error, names or {'quaternion': quaternions[0][0]}) from None
 
 
 def _matrix4(r):
@@ -273,7 +297,8 @@ def euler_from_quaternion(quaternion, axes='sxyz'):
     >>> numpy.allclose(euler_from_quaternion([0.06146124, 0, 0, 0.99810947]), [0.123, 0, 0])
     True
     """
-    return _tf_angles(_wxyz(quaternion), _sequence(axes))
+    sequence = _sequence(axes)
+    return _quaternion_call(lambda q: _tf_angles(q, sequence), ('quaternion', quaternion))
 
 
 def quaternion_from_euler(ai, aj, ak, axes='sxyz'):
@@ -315,7 +340,7 @@ def quaternion_matrix(quaternion):
     Difference: a zero or non-finite quaternion raises RotationError
     (tf_transformations: the identity).
     """
-    return _matrix4(_rot.quaternion_to_matrix(_wxyz(quaternion)))
+    return _matrix4(_quaternion_call(_rot.quaternion_to_matrix, ('quaternion', quaternion)))
 
 
 def quaternion_from_matrix(matrix):
@@ -342,13 +367,14 @@ def quaternion_multiply(quaternion1, quaternion0):
     >>> quaternion_multiply([1, -2, 3, 4], [-5, 6, 7, 8]).tolist()
     [-44.0, -14.0, 48.0, 28.0]
     """
-    return _xyzw(_rot.multiply(_wxyz(quaternion1, 'quaternion1'),
-                               _wxyz(quaternion0, 'quaternion0')))
+    return _xyzw(_quaternion_call(
+        _rot.multiply, ('quaternion1', quaternion1), ('quaternion0', quaternion0),
+        names={'q1': 'quaternion1', 'q2': 'quaternion0'}))
 
 
 def quaternion_conjugate(quaternion):
     """Return the conjugate ``(-x, -y, -z, w)``; non-finite input raises RotationError."""
-    return _xyzw(_rot.conjugate(_wxyz(quaternion)))
+    return _xyzw(_quaternion_call(_rot.conjugate, ('quaternion', quaternion)))
 
 
 def quaternion_inverse(quaternion):
@@ -357,7 +383,7 @@ def quaternion_inverse(quaternion):
 
     Difference: a zero or non-finite quaternion raises RotationError (tf_transformations: NaN).
     """
-    return _xyzw(_rot.inverse(_wxyz(quaternion)))
+    return _xyzw(_quaternion_call(_rot.inverse, ('quaternion', quaternion)))
 
 
 def quaternion_slerp(quat0, quat1, fraction, spin=0, shortestpath=True):
@@ -371,8 +397,8 @@ def quaternion_slerp(quat0, quat1, fraction, spin=0, shortestpath=True):
     (tf_transformations returns ``quat0`` when their 4-D dot product is within
     4 eps of ±1); a zero or non-finite quaternion or fraction raises RotationError.
     """
-    q0 = _rot.normalize(_wxyz(quat0, 'quat0'))
-    q1 = _rot.normalize(_wxyz(quat1, 'quat1'))
+    q0 = _quaternion_call(_rot.normalize, ('quat0', quat0))
+    q1 = _quaternion_call(_rot.normalize, ('quat1', quat1))
     t = _rot.finite_number(float(fraction), 'fraction')
     if t == 0.0:
         return _xyzw(q0)

@@ -253,7 +253,11 @@ S = math.sqrt(0.5)
 
 
 @pytest.mark.parametrize('args,code,text', [
-    (['--quaternion', '0', '0', '0', '0'], 1, 'quaternion (0.0, 0.0, 0.0, 0.0) is zero'),
+    (['--quaternion', '0', '0', '0', '0'], 1, 'quaternion (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
+    (['--quaternion', 'nan', '0', '0', '1'], 1,
+     'quaternion (x=nan, y=0.0, z=0.0, w=1.0) is not finite'),
+    (['--euler-parameters', '1', 'inf', '0', '0'], 1,
+     'euler_parameters (e0=1.0, e1=inf, e2=0.0, e3=0.0) is not finite'),
     (['--axis-angle', '0', '0', '0', '1'], 1, 'axis (0.0, 0.0, 0.0) is zero'),
     (['--euler', 'xxy', '0', '0', '0'], 1, "sequence 'xxy' is not one of"),
     (['--matrix', '1', '0', '0', '0', '1', '0', '0', '0', '-1'], 1, 'reflection'),

@@ -124,7 +124,8 @@ def test_convert_euler_parameters_normalizes_and_says_so(node, harness):
     ep = EulerParameters(e0=0.0)
     res = harness.call(ConvertEulerParameters, 'convert_euler_parameters',
                        ConvertEulerParameters.Request(euler_parameters=ep))
-    assert not res.success and res.message == 'euler_parameters (0.0, 0.0, 0.0, 0.0) is zero'
+    assert not res.success and res.message == (
+        'euler_parameters (e0=0.0, e1=0.0, e2=0.0, e3=0.0) is zero')
 
 
 def test_convert_quaternion_canonical_and_gimbal_lock(node, harness):
@@ -140,8 +141,9 @@ def test_convert_quaternion_canonical_and_gimbal_lock(node, harness):
     assert abs(o.euler_angles.angles[1] - PI / 2) < 1e-9
     res = harness.call(ConvertQuaternion, 'convert_quaternion',
                        ConvertQuaternion.Request(quaternion=quat(0, 0, math.nan, 1)))
-    assert not res.success and res.message.startswith('quaternion (')
-    assert 'is not finite' in res.message
+    # labelled in the message's own order, x, y, z, w
+    assert not res.success and res.message == (
+        'quaternion (x=0.0, y=0.0, z=nan, w=1.0) is not finite')
 
 
 def test_convert_rotation_matrix(node, harness):
@@ -232,7 +234,8 @@ def test_compose_poses_bad(node, harness):
     assert not res.success and res.message.startswith("frame 'diag' is not one of")
     res = harness.call(ComposePoses, 'compose_poses', ComposePoses.Request(
         poses=[pose(0, 0, 0, 0, 0, 0, 1), pose(0, 0, 0, 0, 0, 0, 0)]))
-    assert not res.success and res.message == 'poses[1].orientation (0.0, 0.0, 0.0, 0.0) is zero'
+    assert not res.success and res.message == (
+        'poses[1].orientation (x=0.0, y=0.0, z=0.0, w=0.0) is zero')
     res = harness.call(ComposePoses, 'compose_poses', ComposePoses.Request(
         poses=[pose(math.nan, 0, 0, 0, 0, 0, 1)]))
     assert not res.success and res.message.startswith('poses[0].position (nan')
@@ -263,7 +266,8 @@ def test_rotate_points_seed_example(node, harness):
 def test_rotate_points_bad(node, harness):
     res = harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
         rotation=quat(0, 0, 0, 0), points=[Point(x=1.0)]))
-    assert not res.success and res.message == 'rotation (0.0, 0.0, 0.0, 0.0) is zero'
+    assert not res.success and res.message == (
+        'rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero')
     res = harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
         rotation=quat(0, 0, 0, 1), points=[Point(x=1.0), Point(y=math.inf)]))
     assert not res.success and res.message == 'points[1] (0.0, inf, 0.0) is not finite'
@@ -290,7 +294,8 @@ def test_interpolate(node, harness):
     assert not res.success and res.message == 'fractions[0] nan is not finite'
     req.start = quat(0, 0, 0, 0)
     res = harness.call(Interpolate, 'interpolate', req)
-    assert not res.success and res.message.startswith('start (0.0, 0.0, 0.0, 0.0) is zero')
+    assert not res.success and res.message.startswith(
+        'start (x=0.0, y=0.0, z=0.0, w=0.0) is zero')
 
 
 def test_node_is_alive_after_bad_calls(node, harness):

@@ -166,6 +166,11 @@ def test_bad_input_warning_names_the_field(topics, node):
     assert text not in node.output()
     topics.send(topics.axis_angle, axis_angle(0, -0.0, 0, 1.0), expect=0)
     assert topics.h.spin_until(lambda: text in node.output(), 5.0)
+    # Euler parameters are quoted with their own field names, scalar first
+    topics.h.spin_for(1.2)
+    text = 'euler_parameters (e0=inf, e1=0.0, e2=0.0, e3=0.0) is not finite'
+    topics.send(topics.euler_parameters, EulerParameters(e0=math.inf), expect=0)
+    assert topics.h.spin_until(lambda: text in node.output(), 5.0)
 
 
 def test_composed_pose_fixed_and_moving(topics, params):

@@ -10,9 +10,12 @@ import math
 
 import pytest
 
+from orientation_node import conversions as conv
 from orientation_node import policy
+from orientation_node import rotation as rot
 from orientation_node.parameters import Settings
 from orientation_node.policy import InputError
+from orientation_node.rotation import RotationError
 
 S = Settings()
 STRICT = dataclasses.replace(S, strict=True)
@@ -35,11 +38,36 @@ def test_unit_accepts_normalizes_or_refuses():
     assert refused(policy.unit, (2.0, 0.0, 0.0, 0.0), 'start', STRICT) == (
         'start has norm 2, not 1 within normalize_tolerance 1e-06, and strict is true')
     assert refused(policy.unit, (0.0, 0.0, 0.0, 0.0), 'rotation', S) == (
-        'rotation (0.0, 0.0, 0.0, 0.0) is zero')
+        'rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero')
     assert refused(policy.unit, (math.nan, 0.0, 0.0, 1.0), 'poses[2].orientation', S) == (
-        'poses[2].orientation (nan, 0.0, 0.0, 1.0) is not finite')
+        'poses[2].orientation (x=0.0, y=0.0, z=1.0, w=nan) is not finite')
     big = policy.unit((1.7e308, 1.7e308, 0.0, 0.0), 'q', S)[1]
     assert big == 'q was normalized (its norm was above 1.8e308)'
+
+
+def test_quaternions_are_quoted_in_the_order_the_user_gave_them():
+    # geometry_msgs/Quaternion {x: nan, y: 0, z: 0, w: 1} reads as (w, x, y, z) = (1, nan, 0, 0)
+    q = conv.quaternion_from_xyzw([math.nan, 0.0, 0.0, 1.0])
+    assert refused(policy.unit, q, 'quaternion', S) == (
+        'quaternion (x=nan, y=0.0, z=0.0, w=1.0) is not finite')
+    assert refused(policy.unit, conv.quaternion_from_xyzw([0.0, 2.0, 0.0, math.inf]),
+                   'start', S) == 'start (x=0.0, y=2.0, z=0.0, w=inf) is not finite'
+    # EulerParameters are scalar first, labelled with their own field names
+    assert refused(policy.unit, (math.nan, 0.0, 0.0, 0.0), 'euler_parameters', S,
+                   conv.EULER_PARAMETERS) == (
+        'euler_parameters (e0=nan, e1=0.0, e2=0.0, e3=0.0) is not finite')
+    assert refused(policy.unit, (0.0, 0.0, 0.0, 0.0), 'euler_parameters', S,
+                   conv.EULER_PARAMETERS) == (
+        'euler_parameters (e0=0.0, e1=0.0, e2=0.0, e3=0.0) is zero')
+    # the same error from the library itself is scalar first
+    with pytest.raises(RotationError) as info:
+        rot.normalize(q)
+    assert str(info.value) == 'quaternion (w=1.0, x=nan, y=0.0, z=0.0) is not finite'
+    # the labels follow the reordering helper, so the two cannot disagree
+    values = [1.5, 2.5, 3.5, 4.5]
+    assert rot.quaternion_text(conv.quaternion_from_xyzw(values), conv.XYZW) == (
+        '(x=1.5, y=2.5, z=3.5, w=4.5)')
+    assert conv.quaternion_to_xyzw(conv.quaternion_from_xyzw(values)) == values
 
 
 def test_sequence_and_frame():

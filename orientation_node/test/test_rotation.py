@@ -403,6 +403,55 @@ def test_compose_stays_unit_over_long_chains():
     assert close(q4, (0, 0, 1, 0))
 
 
+def blamed(call, *args):
+    with pytest.raises(RotationError) as info:
+        call(*args)
+    return info.value
+
+
+def test_compose_blames_the_argument_by_position_not_identity():
+    bad = (math.nan, 0.0, 0.0, 1.0)
+    good = (1.0, 0.0, 0.0, 0.0)
+    for frame in rot.FRAMES:
+        # the same object passed twice: the first bad argument in the call is named
+        assert blamed(rot.compose, bad, bad, frame).field == 'q1'
+        assert blamed(rot.compose, bad, good, frame).field == 'q1'
+        assert blamed(rot.compose, good, bad, frame).field == 'q2'
+        # equal values in distinct objects are told apart by position as well
+        assert blamed(rot.compose, good, tuple(bad), frame).field == 'q2'
+    assert str(blamed(rot.compose, good, bad, 'fixed')) == (
+        'q2 (w=nan, x=0.0, y=0.0, z=1.0) is not finite')
+
+
+def test_overflow_is_its_own_error_type():
+    big = (1e200, 1e200, 1e200, 1e200)
+    error = blamed(rot.multiply, big, big)
+    assert type(error) is rot.RotationOverflowError and isinstance(error, ValueError)
+    assert str(error) == ('q1 (w=1e+200, x=1e+200, y=1e+200, z=1e+200) times '
+                          '(w=1e+200, x=1e+200, y=1e+200, z=1e+200) overflows')
+    # compose recovers from the overflow by type (it rescales), whatever the text says
+    assert close(rot.compose(big, big, 'fixed'), rot.compose((1, 1, 1, 1), (1, 1, 1, 1)))
+    # a non-finite factor is not an overflow
+    assert type(blamed(rot.multiply, (math.inf, 0, 0, 0), big)) is RotationError
+
+
+def test_quaternions_in_library_messages_are_labelled_scalar_first():
+    assert str(blamed(rot.normalize, (0.0, 0.0, 0.0, 0.0))) == (
+        'quaternion (w=0.0, x=0.0, y=0.0, z=0.0) is zero')
+    assert str(blamed(rot.quaternion_to_matrix, (1.0, math.inf, 0.0, 0.0))) == (
+        'quaternion (w=1.0, x=inf, y=0.0, z=0.0) is not finite')
+    assert str(blamed(rot.normalize, (1.0, 'a', 0.0, 0.0))) == (
+        "quaternion must hold numbers only, got (w=1.0, x='a', y=0.0, z=0.0)")
+    error = blamed(rot.slerp, (1.0, 0.0, 0.0, 0.0), (0.0, math.nan, 0.0, 0.0), 0.5)
+    assert error.field == 'q2' and str(error) == 'q2 (w=0.0, x=nan, y=0.0, z=0.0) is not finite'
+    assert error.detail_in((('x', 1), ('y', 2), ('z', 3), ('w', 0))) == (
+        '(x=nan, y=0.0, z=0.0, w=0.0) is not finite')
+    # renamed keeps the type and the quoted values
+    renamed = blamed(rot.multiply, (1e200,) * 4, (1e200,) * 4).renamed('left')
+    assert type(renamed) is rot.RotationOverflowError and renamed.field == 'left'
+    assert str(renamed).startswith('left (w=1e+200,')
+
+
 def test_rotate_uses_unit_direction_and_checks_point():
     assert close(rot.rotate((0, 0, 0, 5.0), (1, 2, 3)), (-1, -2, 3))
     assert close(rot.rotate((1e-200, 0, 0, 1e-200), (1, 0, 0)), (0, 1, 0))

@@ -14,6 +14,7 @@ from geometry_msgs.msg import Quaternion
 import numpy
 import pytest
 
+from orientation_node import rotation as rot
 import orientation_node.transformations as tft
 from orientation_node.transformations import RotationError
 
@@ -389,6 +390,40 @@ def test_invalid_input_raises_instead_of_identity_or_nan(call):
     with pytest.raises(RotationError) as info:
         call()
     assert isinstance(info.value, ValueError) and str(info.value)
+
+
+@pytest.mark.parametrize('call,text', [
+    (lambda: tft.quaternion_matrix([math.nan, 0, 0, 1]),
+     'quaternion (x=nan, y=0.0, z=0.0, w=1.0) is not finite'),
+    (lambda: tft.euler_from_quaternion(numpy.array([0.0, 0.0, 0.0, 0.0])),
+     'quaternion (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
+    (lambda: tft.quaternion_inverse([0, 0, 0, 0]),
+     'quaternion (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
+    (lambda: tft.quaternion_conjugate([0, math.inf, 0, 1]),
+     'quaternion (x=0.0, y=inf, z=0.0, w=1.0) is not finite'),
+    (lambda: tft.quaternion_multiply([0, 0, 0, 1], [0, 0, math.nan, 1]),
+     'quaternion0 (x=0.0, y=0.0, z=nan, w=1.0) is not finite'),
+    (lambda: tft.quaternion_multiply([0, 0, math.nan, 1], [0, 0, 0, 1]),
+     'quaternion1 (x=0.0, y=0.0, z=nan, w=1.0) is not finite'),
+    (lambda: tft.quaternion_multiply([1e200, 0, 0, 1e200], [1e200, 0, 0, 1e200]),
+     'quaternion1 (x=1e+200, y=0.0, z=0.0, w=1e+200) times '
+     '(x=1e+200, y=0.0, z=0.0, w=1e+200) overflows'),
+    (lambda: tft.quaternion_slerp([0, 0, 0, 1], [0, 0, 0, 0], 0.5),
+     'quat1 (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
+    (lambda: tft.quaternion_slerp([1, 0, 0, math.nan], [0, 0, 0, 1], 0.5),
+     'quat0 (x=1.0, y=0.0, z=0.0, w=nan) is not finite'),
+    (lambda: tft.quaternion_matrix([0, 0, 1]),
+     'quaternion must be four numbers x, y, z, w, got [0, 0, 1]'),
+])
+def test_errors_name_the_argument_and_quote_it_x_y_z_w(call, text):
+    with pytest.raises(RotationError) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_overflow_keeps_its_type_through_the_adapter():
+    with pytest.raises(rot.RotationOverflowError):
+        tft.quaternion_multiply([1e200] * 4, [1e200] * 4)
 
 
 def test_non_unit_quaternions_are_used_as_their_direction():

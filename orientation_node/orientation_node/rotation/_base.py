@@ -19,6 +19,9 @@ __all__ = [
     'ANTIPARALLEL_TOLERANCE',
     'UNIT_TOLERANCE',
     'IDENTITY_AXIS',
+    'RotationOverflowError',
+    'WXYZ',
+    'quaternion_text',
 ]
 
 #: Largest accepted Frobenius norm of ``R Rᵀ - I`` for a rotation matrix.
@@ -62,13 +65,80 @@ class RotationError(ValueError):
     ``field`` names the argument that was wrong (``'axis'``, ``'angle'``,
     ``'quaternion'``, ``'matrix'``, ``'sequence'``, ...) and ``detail`` says what
     was wrong with which value; ``str(error)`` is ``'<field> <detail>'``.
+
+    A quaternion the text quotes is kept as its numbers in ``quoted`` (each
+    ``(w, x, y, z)``) and printed with its components labelled, scalar first,
+    ``(w=1.0, x=nan, y=0.0, z=0.0)``; :meth:`detail_in` prints them in another
+    order (message order, ``x, y, z, w``), so a caller that received ``x, y, z, w``
+    sees its numbers as it gave them.
+
+    >>> error = RotationError('q', '{} is not finite', quoted=[(1.0, math.nan, 0.0, 0.0)])
+    >>> str(error)
+    'q (w=1.0, x=nan, y=0.0, z=0.0) is not finite'
+    >>> error.detail_in((('x', 1), ('y', 2), ('z', 3), ('w', 0)))
+    '(x=nan, y=0.0, z=0.0, w=1.0) is not finite'
     """
 
-    def __init__(self, field, detail):
-        """Build the error from the argument name and what was wrong with it."""
-        super().__init__(f'{field} {detail}')
+    def __init__(self, field, detail, quoted=()):
+        """
+        Build the error from the argument name and what was wrong with it.
+
+        :param field: the argument's name
+        :param detail: the text after the name; with ``quoted``, it holds one ``{}``
+            where each quoted quaternion goes
+        :param quoted: the quaternions ``(w, x, y, z)`` the text quotes, in order
+        """
         self.field = field
-        self.detail = detail
+        self.quoted = tuple(tuple(q) for q in quoted)
+        self._template = detail
+        self.detail = self.detail_in(WXYZ)
+        super().__init__(f'{field} {self.detail}')
+
+    def detail_in(self, layout):
+        """Return ``detail`` with the quoted quaternions labelled in ``layout`` order."""
+        if not self.quoted:
+            return self._template
+        return self._template.format(*(quaternion_text(q, layout) for q in self.quoted))
+
+    def renamed(self, field):
+        """Return the same error (same type, same quoted values) naming ``field`` instead."""
+        return type(self)(field, self._template, self.quoted)
+
+
+class RotationOverflowError(RotationError):
+    """
+    Finite inputs whose result (or a step on the way to it) exceeds the float range.
+
+    Raised where no rescaling can give the answer, e.g. the product of two
+    quaternions of norm 1e200; a caller that can rescale tells it apart by type.
+    """
+
+
+#: How a quaternion is quoted in a message: ``(label, index in (w, x, y, z))`` for each
+#: component, in the order printed. The library's own order, scalar first.
+WXYZ = (('w', 0), ('x', 1), ('y', 2), ('z', 3))
+
+
+def _number_text(v):
+    try:
+        return repr(float(v))
+    except (TypeError, ValueError):
+        return repr(v)
+
+
+def quaternion_text(q, layout=WXYZ):
+    """
+    Return the quaternion ``q = (w, x, y, z)`` as labelled text in the order ``layout`` gives.
+
+    >>> quaternion_text((1.0, math.nan, 0.0, 0.0))
+    '(w=1.0, x=nan, y=0.0, z=0.0)'
+    >>> quaternion_text((1, 2, 3, 4), (('x', 1), ('y', 2), ('z', 3), ('w', 0)))
+    '(x=2.0, y=3.0, z=4.0, w=1.0)'
+
+    :param q: four values, scalar first (non-numbers are quoted by ``repr``)
+    :param layout: ``(label, index into q)`` pairs, in the order to print them
+    """
+    return '(' + ', '.join(f'{label}={_number_text(q[i])}' for label, i in layout) + ')'
 
 
 def short_repr(value, limit=40):
@@ -100,19 +170,26 @@ def _length_error(field, value, length):
         return RotationError(field, f'must be a sequence of {length} numbers, got {value!r}')
     if n != length:
         return RotationError(field, f'must have {length} elements, got {n}')
+    if length == 4:
+        return RotationError(field, 'must hold numbers only, got {}', quoted=[value])
     return RotationError(field, f'must hold numbers only, got {value!r}')
 
 
-def _norm_error(field, values, otherwise='is zero'):
+def _norm_error(field, values, otherwise='is zero', kind=RotationError):
     """
     Return the RotationError for values of which one is not finite.
 
-    When all are finite, the error says ``otherwise`` (by default: the vector is zero).
+    When all are finite, the error is a ``kind`` and says ``otherwise`` (by default:
+    the vector is zero). Four values are quoted as a quaternion ``(w, x, y, z)``.
     """
+    if len(values) == 4:
+        text, quoted = '{}', [values]
+    else:
+        text, quoted = _fmt(values), ()
     for v in values:
         if not _isfinite(v):
-            return RotationError(field, f'{_fmt(values)} is not finite')
-    return RotationError(field, f'{_fmt(values)} {otherwise}')
+            return RotationError(field, f'{text} is not finite', quoted)
+    return kind(field, f'{text} {otherwise}', quoted)
 
 
 def rotation_parts(q):

@@ -14,7 +14,7 @@ the same rule as rotations:
 
 import math
 
-from ._base import _fmt, finite3, RotationError, unit4
+from ._base import _fmt, finite3, RotationError, RotationOverflowError, unit4
 from .matrix import quaternion_to_matrix
 from .quaternion import check_frame, compose, conjugate, rotate
 
@@ -84,7 +84,8 @@ def _finite_result(pose, field):
     (x, y, z), _ = pose
     if math.isfinite(x) and math.isfinite(y) and math.isfinite(z):
         return pose
-    raise RotationError(field, f'compose to a position that overflows: {_fmt((x, y, z))}')
+    raise RotationOverflowError(
+        field, f'compose to a position that overflows: {_fmt((x, y, z))}')
 
 
 def _compose(p1, q1, p2, q2, frame):

@@ -22,8 +22,9 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import (_fmt, _length_error, _norm_error, rotation_parts, RotationError,
-                    SAFE_SQUARED_MAX, SAFE_SQUARED_MIN, short_repr, UNIT_TOLERANCE, unit4)
+from ._base import (_length_error, _norm_error, rotation_parts, RotationError,
+                    RotationOverflowError, SAFE_SQUARED_MAX, SAFE_SQUARED_MIN, short_repr,
+                    UNIT_TOLERANCE, unit4)
 from .matrix import quaternion_to_matrix
 
 __all__ = [
@@ -45,7 +46,8 @@ _NEWTON_RANGE = 1e-6
 
 
 def _nonfinite_error(field, values):
-    return _norm_error(field, values, 'overflows: the result is not finite')
+    return _norm_error(field, values, 'overflows: the result is not finite',
+                       RotationOverflowError)
 
 
 def check_frame(frame):
@@ -80,6 +82,7 @@ def multiply(q1, q2):
     :param q2: quaternion ``(w, x, y, z)``, finite
     :returns: the product, not normalized
     :raises RotationError: if an input is not four finite numbers
+    :raises RotationOverflowError: if the product of finite inputs overflows
     """
     try:
         w1, x1, y1, z1 = q1
@@ -100,8 +103,8 @@ def multiply(q1, q2):
         return (w, x, y, z)
     for name, q in (('q1', q1), ('q2', q2)):
         if not all(_isfinite(c) for c in q):
-            raise RotationError(name, f'{_fmt(q)} is not finite')
-    raise RotationError('q1', f'{_fmt(q1)} times {_fmt(q2)} overflows')
+            raise RotationError(name, '{} is not finite', quoted=[q])
+    raise RotationOverflowError('q1', '{} times {} overflows', quoted=[q1, q2])
 
 
 def conjugate(q):
@@ -295,12 +298,14 @@ def compose(q1, q2, frame='fixed'):
         check_frame(frame)
     try:
         w, x, y, z = multiply(a, b)
-    except RotationError as error:
-        if error.detail.endswith('overflows'):
-            return compose(unit4(q1, 'q1'), unit4(q2, 'q2'), frame)
-        # name the argument as the caller passed it (fixed swaps the order)
-        field = {'q1': 'q2', 'q2': 'q1'}[error.field] if a is q2 else error.field
-        raise RotationError(field, error.detail) from None
+    except RotationOverflowError:
+        return compose(unit4(q1, 'q1'), unit4(q2, 'q2'), frame)
+    except RotationError:
+        # multiply checked the factors in product order (q2 first for 'fixed'): name
+        # the first bad one in the caller's order, by position
+        unit4(q1, 'q1')
+        unit4(q2, 'q2')
+        raise
     n2 = w * w + x * x + y * y + z * z
     d = n2 - 1.0
     if -_NEWTON_RANGE < d < _NEWTON_RANGE:
