@@ -68,6 +68,7 @@ import numpy
 from orientation_node import conversions as _conv
 from orientation_node import rotation as _rot
 from orientation_node.rotation import RotationError
+from orientation_node.rotation.interpolation import slerp_arc as _slerp_arc
 
 __all__ = [
     'RotationError', 'identity_matrix', 'translation_matrix', 'translation_from_matrix',
@@ -79,8 +80,6 @@ __all__ = [
     'inverse_matrix', 'concatenate_matrices', 'is_same_transform',
 ]
 
-#: Four machine epsilons, the "close to zero" of tf_transformations.
-_EPS = numpy.finfo(float).eps * 4.0
 #: The axis following each axis, cyclically (x -> y -> z -> x), for the tuple encoding.
 _NEXT_AXIS = [1, 2, 0, 1]
 _LETTERS = 'xyz'
@@ -396,6 +395,8 @@ def quaternion_slerp(quat0, quat1, fraction, spin=0, shortestpath=True):
     ``quat1`` if needed). Differences: accurate for nearly equal inputs
     (tf_transformations returns ``quat0`` when their 4-D dot product is within
     4 eps of ±1); a zero or non-finite quaternion or fraction raises RotationError.
+    The arc is :func:`orientation_node.rotation.interpolation.slerp_arc`, the
+    computation behind :func:`orientation_node.rotation.slerp` too.
     """
     q0 = _quaternion_call(_rot.normalize, ('quat0', quat0))
     q1 = _quaternion_call(_rot.normalize, ('quat1', quat1))
@@ -404,20 +405,7 @@ def quaternion_slerp(quat0, quat1, fraction, spin=0, shortestpath=True):
         return _xyzw(q0)
     if t == 1.0:
         return _xyzw(q1)
-    if spin == 0 and shortestpath and 0.0 < t < 1.0:
-        return _xyzw(_rot.slerp(q0, q1, t))
-    dot = sum(a * b for a, b in zip(q0, q1))
-    if shortestpath and dot < 0.0:
-        q1 = tuple(-c for c in q1)
-    # the 4-D angle between them, by atan2 (accurate near 0 and π)
-    angle = 2.0 * math.atan2(math.dist(q0, q1), math.hypot(*(a + b for a, b in zip(q0, q1))))
-    angle += spin * math.pi
-    s = math.sin(angle)
-    if abs(s) < _EPS:
-        return _xyzw(q0)
-    a = math.sin((1.0 - t) * angle) / s
-    b = math.sin(t * angle) / s
-    return _xyzw(tuple(a * c0 + b * c1 for c0, c1 in zip(q0, q1)))
+    return _xyzw(_slerp_arc(q0, q1, t, spin, shortestpath))
 
 
 def random_quaternion(rand=None):

@@ -303,6 +303,27 @@ def test_quaternion_slerp_semantics():
                           atol=1e-12, rtol=0)
 
 
+def test_quaternion_slerp_is_the_library_arc():
+    # one implementation: the tf adapter returns exactly the library's arc for every option
+    from orientation_node.rotation.interpolation import slerp_arc
+    rng = numpy.random.default_rng(5)
+    for _ in range(20):
+        q0 = tft.random_quaternion(rng.random(3))
+        q1 = tft.random_quaternion(rng.random(3))
+        u0 = (q0[3], q0[0], q0[1], q0[2])
+        u1 = (q1[3], q1[0], q1[1], q1[2])
+        for t, spin, shortest in [(0.3, 0, True), (0.3, 0, False), (1.7, 0, True),
+                                  (-0.4, 1, True), (0.5, -2, False)]:
+            w, x, y, z = slerp_arc(rot.normalize(u0), rot.normalize(u1), t, spin, shortest)
+            got = tft.quaternion_slerp(q0, q1, t, spin=spin, shortestpath=shortest)
+            assert got.tolist() == [x, y, z, w]
+        w, x, y, z = rot.slerp(u0, u1, 0.25)
+        assert numpy.allclose(tft.quaternion_slerp(q0, q1, 0.25), [x, y, z, w], atol=1e-15)
+    # a whole number of half turns has no arc plane: the start, as tf_transformations
+    assert tft.quaternion_slerp([0, 0, 0, 1], [0, 0, 0, 1], 0.5, spin=1).tolist() == [
+        0.0, 0.0, 0.0, 1.0]
+
+
 def test_slerp_nearly_equal_inputs_is_accurate():
     # a 1e-9 rad difference: tf_transformations returns quat0; the midpoint is exact here
     q0 = numpy.array([0.0, 0.0, 0.0, 1.0])

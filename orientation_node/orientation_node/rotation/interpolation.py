@@ -25,14 +25,19 @@ import math
 
 from ._base import finite_number, RotationError, unit4
 
-__all__ = ['slerp']
+__all__ = ['slerp', 'slerp_arc']
 
 _sin = math.sin
 _atan2 = math.atan2
 _hypot = math.hypot
+_PI = math.pi
 #: Below this sin θ (inputs equal to within rounding) the weights ``sin(tθ)/sin θ``
 #: would divide by (nearly) zero; their limits ``1 - t`` and ``t`` are used instead.
 _MIN_SIN = 1e-300
+#: A spun angle (θ plus half turns) whose sine is below this is a whole number of half
+#: turns: the arc's plane is undefined there and :func:`slerp_arc` returns its start
+#: (four machine epsilons, the threshold of tf_transformations' ``quaternion_slerp``).
+_HALF_TURNS_SIN = 4.0 * 2.220446049250313e-16
 
 
 def slerp(q1, q2, t):
@@ -54,25 +59,50 @@ def slerp(q1, q2, t):
     if not 0.0 <= t <= 1.0:
         finite_number(t, 't')
         raise RotationError('t', f'{t!r} is outside [0, 1]')
-    w1, x1, y1, z1 = unit4(q1, 'q1')
-    w2, x2, y2, z2 = unit4(q2, 'q2')
-    if w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2 < 0.0:
+    w, x, y, z = slerp_arc(unit4(q1, 'q1'), unit4(q2, 'q2'), t)
+    n = _hypot(w, x, y, z)
+    return (w / n, x / n, y / n, z / n)
+
+
+def slerp_arc(u1, u2, t, spin=0, shortest=True):
+    """
+    Return the point a fraction ``t`` along the great arc from ``u1`` to ``u2`` (unit inputs).
+
+    The one computation of the angle and the weights: :func:`slerp` checks and
+    normalizes around it, and :func:`orientation_node.transformations.quaternion_slerp`
+    calls it with tf_transformations' options. ``t`` may be any finite number
+    (outside ``[0, 1]`` it extrapolates); ``spin`` adds that many half turns to the
+    4-D angle; ``shortest`` first negates ``u2`` when it is farther than ``-u2``.
+    Where the spun angle is a whole non-zero number of half turns the arc is
+    undefined and ``u1`` is returned. The result is unit up to rounding, not normalized.
+
+    >>> [round(c, 12) for c in slerp_arc((1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 0.5)]
+    [0.707106781187, 0.0, 0.0, 0.707106781187]
+
+    :param u1: start, unit ``(w, x, y, z)``, unchecked
+    :param u2: end, unit ``(w, x, y, z)``, unchecked
+    :param t: fraction, finite
+    :param spin: whole number of extra half turns of the 4-D angle
+    :param shortest: take the shorter way (``u2`` or ``-u2``)
+    """
+    w1, x1, y1, z1 = u1
+    w2, x2, y2, z2 = u2
+    if shortest and w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2 < 0.0:
         w2 = -w2
         x2 = -x2
         y2 = -y2
         z2 = -z2
     theta = 2.0 * _atan2(_hypot(w1 - w2, x1 - x2, y1 - y2, z1 - z2),
                          _hypot(w1 + w2, x1 + x2, y1 + y2, z1 + z2))
+    if spin:
+        theta += spin * _PI
     s = _sin(theta)
-    if s > _MIN_SIN:
+    if abs(theta) > 1.0 and abs(s) < _HALF_TURNS_SIN:
+        return (w1, x1, y1, z1)
+    if abs(s) > _MIN_SIN:
         a = _sin((1.0 - t) * theta) / s
         b = _sin(t * theta) / s
     else:
         a = 1.0 - t
         b = t
-    w = a * w1 + b * w2
-    x = a * x1 + b * x2
-    y = a * y1 + b * y2
-    z = a * z1 + b * z2
-    n = _hypot(w, x, y, z)
-    return (w / n, x / n, y / n, z / n)
+    return (a * w1 + b * w2, a * x1 + b * x2, a * y1 + b * y2, a * z1 + b * z2)
