@@ -311,8 +311,7 @@ def quaternion_from_euler(ai, aj, ak, axes='sxyz'):
     ...                [0.310622, -0.718287, 0.444435, 0.435953])
     True
     """
-    w, x, y, z = _rot.euler_to_quaternion((ai, aj, ak), _sequence(axes), signed=True)
-    return numpy.array((x, y, z, w), dtype=numpy.float64)
+    return _xyzw(_rot.euler_to_quaternion((ai, aj, ak), _sequence(axes), signed=True))
 
 
 def quaternion_about_axis(angle, axis):
@@ -329,7 +328,7 @@ def quaternion_about_axis(angle, axis):
     x, y, z = _rot.unit3(tuple(float(c) for c in numpy.asarray(axis)[:3]), 'axis')
     h = 0.5 * _rot.finite_number(float(angle), 'angle')
     s = math.sin(h)
-    return numpy.array((x * s, y * s, z * s, math.cos(h)))
+    return _xyzw((math.cos(h), x * s, y * s, z * s))
 
 
 def quaternion_matrix(quaternion):
