@@ -15,8 +15,10 @@ PARAMS ?= install/orientation_node/share/orientation_node/config/orientation_nod
 ARGS ?=
 PYTEST_ARGS ?=
 
-# What a rebuild depends on: the package sources (tests run from the tree, so
-# test/ is not part of the build).
+# What a rebuild depends on: the package sources. test/ is not part of the build:
+# pytest runs the test files from the tree, while the node tests start the installed
+# node and refuse to run while an installed file differs from its source
+# (test/install_check.py), so `make test` always rebuilds what changed first.
 PKG_SOURCES := $(shell find orientation_interfaces orientation_node \
 	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
 	-name '*.egg-info' -prune -o -type f -print 2>/dev/null)

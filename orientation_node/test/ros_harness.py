@@ -7,14 +7,18 @@ and stops it with a signal. :class:`Harness` is an rclpy node in the test proces
 with helpers to call services, publish and wait for messages.
 """
 
+import functools
 import importlib
 import os
+from pathlib import Path
 import signal
 import subprocess
 import tempfile
 import time
 
 from ament_index_python.packages import get_package_prefix, get_package_share_directory
+from install_check import stale_install
+import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -54,8 +58,22 @@ def message_class(type_name):
     return cls.Request if kind == 'srv' else cls
 
 
+@functools.lru_cache(maxsize=None)
+def _stale_reason():
+    prefixes = {p: get_package_prefix(p) for p in ('orientation_interfaces', 'orientation_node')}
+    return stale_install(Path(__file__).resolve().parents[2], prefixes)
+
+
 def executable():
-    """Return the installed executable, found the way ``ros2 run`` finds it."""
+    """
+    Return the installed executable, found the way ``ros2 run`` finds it.
+
+    Fails the test (one line, no traceback) when the install is older than the tree,
+    so a node test never runs the code of an earlier build.
+    """
+    reason = _stale_reason()
+    if reason:
+        pytest.fail(reason, pytrace=False)
     return os.path.join(get_package_prefix('orientation_node'), 'lib', 'orientation_node',
                         'orientation_node')
 
