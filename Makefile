@@ -23,7 +23,7 @@ PKG_SOURCES := $(shell find orientation_interfaces orientation_node \
 	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
 	-name '*.egg-info' -prune -o -type f -print 2>/dev/null)
 
-.PHONY: venv build run test test-fast bench clean distclean
+.PHONY: venv build run test test-fast bench bench-docs clean distclean
 
 venv: $(VENV_STAMP)
 
@@ -65,8 +65,16 @@ $(BENCH_STAMP): $(VENV_STAMP) requirements-bench.txt
 		--disable-pip-version-check -q -r requirements-bench.txt -c requirements.txt
 	touch $@
 
+# `make bench` prints every table and a met/MISSED line per stated target and writes
+# bench/results/benchmarks.md (untracked); `make bench-docs` also rewrites the tracked
+# docs/benchmarks.md and the README headline. BENCH_ARGS="--only node" runs a section.
+BENCH_ARGS ?=
+
 bench: build $(BENCH_STAMP)
-	. ./env.sh && python bench/run_bench.py
+	. ./env.sh && python bench/run_bench.py $(BENCH_ARGS)
+
+bench-docs: build $(BENCH_STAMP)
+	. ./env.sh && python bench/run_bench.py --write-docs
 
 clean:
 	rm -rf build install log

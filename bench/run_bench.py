@@ -1,15 +1,18 @@
 """
 `make bench`: the product against its peers, measured side by side in one run.
 
-Prints the tables and writes docs/benchmarks.md, which the README embeds between
-its ``<!-- bench -->`` markers. Ratios matter, not absolute times: the machine is
-shared and noisy, so every comparison is made in this one run.
+Prints the tables, one ``met`` / ``MISSED`` line per stated target (bench/targets.py)
+and the number met, and writes the report to bench/results/benchmarks.md (not
+tracked). Only ``--write-docs`` (``make bench-docs``) rewrites the tracked
+docs/benchmarks.md and the README headline between its ``<!-- bench -->`` markers.
+``--only node,startup`` runs some sections (never with ``--write-docs``). Ratios
+matter, not absolute times: the machine is shared and noisy, so every comparison is
+made in this one run.
 """
 
 import datetime
 import os
 import platform
-import re
 import sys
 import time
 
@@ -20,6 +23,8 @@ sys.path.insert(0, os.path.join(REPO, 'orientation_node'))
 
 import math_bench  # noqa: E402
 import node_bench  # noqa: E402
+import report  # noqa: E402
+from targets import Targets  # noqa: E402
 
 QUICK = os.environ.get('BENCH_QUICK') == '1'
 
@@ -42,11 +47,13 @@ def fmt_us(pair):
     return f'{pair[0]:.0f} / {pair[1]:.0f}'
 
 
-def main():
-    sections = []
-    stamp = datetime.datetime.now().strftime('%Y-%m-%d %H:%M')
-    sections.append(f'Measured {stamp} on {machine()}; one run of `make bench`.')
+def load():
+    """Return the 1, 5 and 15 minute load averages as text."""
+    return ' / '.join(f'{v:.2f}' for v in os.getloadavg())
 
+
+def bench_math(sections, targets):
+    """Library calls against the floor and the peers, and the tf_transformations calls."""
     print('math ...', flush=True)
     results = math_bench.run(rounds=3 if QUICK else 7)
     table = math_bench.table(results)
@@ -57,16 +64,21 @@ def main():
                     'peer columns mean the peer is slower.\n\n' + table +
                     f'\n\nWorst ours/floor: {worst:.2f} (target <= 1.5). Smallest '
                     f'transforms3d/ours: {t3d:.1f}x (target > 1).')
+    targets.check('math_floor', 'the slowest library op against a minimal plain-Python floor',
+                  worst, '<=', 1.5, unit='x')
+    targets.check('math_transforms3d', 'the smallest transforms3d / library time ratio', t3d,
+                  '>', 1.0, unit='x')
     print('tf_transformations-style calls ...', flush=True)
     sections.append(
         '### tf_transformations-style calls\n\n`orientation_node.transformations` '
         '(x, y, z, w in, numpy arrays out) against what tf_transformations runs for the '
         'same call: transforms3d plus the reordering to x, y, z, w.\n\n'
         + math_bench.tf_table(math_bench.run_tf(rounds=3 if QUICK else 7)))
-    headline = {'worst': worst, 't3d': t3d}
-    imp = math_bench.import_time(sys.executable)
+
+
+def bench_node(sections, targets, client):
+    """Round trips, throughput and batch calls of the node against the bare relay."""
     print('node ...', flush=True)
-    client = node_bench.Client()
     node = node_bench.start('node', '/bench_node')
     events = node_bench.start('node', '/bench_events', ('-p', 'executor:=events'))
     bare = node_bench.start('bare', '/bench_bare')
@@ -119,12 +131,17 @@ def main():
             f'| the same service call, node on `executor:=events` | '
             f'{fmt_us(s["events service"])} | {fmt_us(s["bare convert"])} | '
             f'{s["events service"][0] / s["bare convert"][0]:.2f} |\n\n'
-            'Targets: node / bare <= 1.10. The node runs on its default executor '
+            'Targets: topic node / bare <= 1.10, service node / bare of the same type '
+            '<= 1.05. The node runs on its default executor '
             '(`single_threaded`, rclpy\'s SingleThreadedExecutor) unless the row says '
             '`events` (the experimental EventsExecutor); the bare relay on `rclpy.spin`, '
             'the same single-threaded executor.')
-        headline['topic'] = s['node topic'][0] / s['bare topic'][0]
-        headline['events'] = s['events topic'][0] / s['bare topic'][0]
+        targets.check('topic', 'a node topic round trip (default executor) against a bare '
+                      'rclpy relay\'s', s['node topic'][0] / s['bare topic'][0], '<=', 1.10,
+                      unit='x')
+        targets.check('service', 'a `~/convert_axis_angle` call against a bare server of the '
+                      'same type', s['node service'][0] / s['bare convert'][0], '<=', 1.05,
+                      unit='x')
         print('throughput ...', flush=True)
         rates = [1000, 2000, 3000, 4000, 6000, 8000, 12000]
         seconds = 1.0 if QUICK else 2.0
@@ -141,7 +158,10 @@ def main():
             'keep_all); the bare relay has depth 10 keep-last.\n\n'
             '| | node | bare rclpy |\n|---|---:|---:|\n'
             f'| zero-loss rate | {best_node} | {best_bare} |\n\n'
-            f'Received/sent per rate — node: {trace(trace_node)}; bare: {trace(trace_bare)}.')
+            f'Received/sent per rate — node: {trace(trace_node)}; bare: {trace(trace_bare)}.'
+            '\n\nTarget: at least 3000 msg/s.')
+        targets.check('throughput', 'the node\'s zero-loss input rate', best_node or 0, '>=',
+                      3000, unit='msg/s')
         print('batch ...', flush=True)
         import numpy as np
         from scipy.spatial.transform import Rotation
@@ -156,6 +176,9 @@ def main():
                 r.apply(pts)
             scipy_t = (time.perf_counter() - t0) / 5
             rows.append(f'| {count} | {min(times) * 1e3:.1f} | {scipy_t * 1e3:.2f} |')
+            if count == 10_000:
+                targets.check('batch', '`~/rotate_points` with 10 000 points (best call)',
+                              min(times) * 1e3, '<', 50, unit='ms')
         sections.append('### Batch rotation\n\n`~/rotate_points` end to end (best call, '
                         'client request to response) against scipy `Rotation.apply` on a '
                         'numpy array in-process, for scale.\n\n'
@@ -165,33 +188,42 @@ def main():
         node_bench.stop(node)
         node_bench.stop(events)
         node_bench.stop(bare)
+
+
+def bench_startup(sections, targets):
+    """Import time of the library and start-up time of the node."""
     print('start-up ...', flush=True)
+    imp = math_bench.import_time(sys.executable)
     start = node_bench.startup_time()
-    client.close()
     sections.append('### Start-up\n\n| what | time |\n|---|---:|\n'
                     f'| `import orientation_node.rotation` (fresh interpreter, best of 7) | '
                     f'{imp * 1e3:.2f} ms |\n'
                     f'| process start → all services on the graph (best of 3) | '
                     f'{start * 1e3:.0f} ms |\n\nTarget: import under 20 ms.')
-    text = '\n\n'.join(sections) + '\n'
-    print(text)
-    with open(os.path.join(REPO, 'docs', 'benchmarks.md'), 'w') as handle:
-        handle.write('# Benchmarks\n\n' + text)
-    line = (f'Headline of the last `make bench` ({stamp}): every library op within '
-            f'{headline["worst"]:.2f}x of a minimal plain-Python floor and at least '
-            f'{headline["t3d"]:.1f}x faster than transforms3d; a node topic round trip '
-            f'{headline["topic"]:.2f}x a bare rclpy relay\'s on the default single-threaded '
-            f'executor ({headline["events"]:.2f}x with `executor:=events`). All tables: '
-            '[docs/benchmarks.md](docs/benchmarks.md).\n')
-    readme = os.path.join(REPO, 'README.md')
-    with open(readme) as handle:
-        content = handle.read()
-    new = re.sub(r'<!-- bench:start -->.*<!-- bench:end -->',
-                 lambda _: '<!-- bench:start -->\n' + line + '<!-- bench:end -->',
-                 content, flags=re.S)
-    with open(readme, 'w') as handle:
-        handle.write(new)
-    print('wrote docs/benchmarks.md and the README headline')
+    targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
+                  unit='ms')
+
+
+def main(argv=None):
+    """Run the chosen sections, print every target's verdict, write the report."""
+    args = report.parse_args(argv)
+    stamp = datetime.datetime.now().strftime('%Y-%m-%d %H:%M')
+    sections = [f'Measured {stamp} on {machine()}; load average (1 / 5 / 15 min) at the '
+                f'start {load()}; one run of `make bench` ({", ".join(args.only)}).']
+    targets = Targets()
+    if 'math' in args.only:
+        bench_math(sections, targets)
+    if 'node' in args.only or 'startup' in args.only:
+        client = node_bench.Client()
+        try:
+            if 'node' in args.only:
+                bench_node(sections, targets, client)
+            if 'startup' in args.only:
+                bench_startup(sections, targets)
+        finally:
+            client.close()
+    sections[0] += f' Load average at the end: {load()}.'
+    report.finish(sections, targets, stamp, args.write_docs)
 
 
 if __name__ == '__main__':

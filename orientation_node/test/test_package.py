@@ -16,8 +16,9 @@ MANIFEST = ET.parse(PKG / 'package.xml').getroot()
 # rosdep keys of the Python modules that are not ROS packages of the same name
 KEYS = {'numpy': 'python3-numpy', 'yaml': 'python3-yaml', 'pytest': 'python3-pytest',
         'hypothesis': 'python3-hypothesis'}
-# the package and the test folder's own modules (ros_harness, helpers, test_ecosystem, ...)
-OURS = {'orientation_node'} | {p.stem for p in (PKG / 'test').glob('*.py')}
+# the package and the repository's own modules (test/: ros_harness, helpers, ...; bench/)
+OURS = {'orientation_node'} | {p.stem for d in (PKG / 'test', PKG.parent / 'bench')
+                               for p in d.glob('*.py')}
 
 
 def _imports(paths):

@@ -1,0 +1,160 @@
+"""
+`make bench`'s verdicts and what it writes, without measuring anything.
+
+The bench itself is never run by the tests (timing is for `make bench`); these check
+the mechanism every section reports through: bench/targets.py (met or MISSED per
+stated target) and bench/report.py (printed lines, the untracked report, and the
+tracked docs and README headline only when asked).
+"""
+
+import math
+from pathlib import Path
+import re
+import sys
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / 'bench'))
+
+import report  # noqa: E402
+from targets import Target, Targets  # noqa: E402
+
+
+def sample_targets():
+    targets = Targets()
+    targets.check('topic', 'a topic round trip against a bare relay\'s', 1.24, '<=', 1.10,
+                  unit='x')
+    targets.check('math_floor', 'every library op within', 1.29, '<=', 1.5, unit='x')
+    targets.check('math_transforms3d', 'faster than transforms3d by', 1.6, '>', 1.0, unit='x')
+    targets.check('service', 'a service call against a bare server\'s', 1.05, '<=', 1.05,
+                  unit='x')
+    targets.check('throughput', 'zero-loss rate', 2000, '>=', 3000, unit='msg/s')
+    return targets
+
+
+def test_each_target_is_met_or_missed_as_its_relation_says():
+    targets = sample_targets()
+    assert [t.verdict for t in targets.items] == ['MISSED', 'met', 'met', 'met', 'MISSED']
+    assert targets.summary() == '3 of 5 targets met; missed: topic, throughput'
+    assert Target('x', 'x', 1.0, '<', 1.0).met is False          # the boundary of <
+    assert Target('x', 'x', 1.0, '<=', 1.0).met is True
+    assert Target('x', 'x', math.nan, '<=', 1.0).met is False     # a failed measurement
+
+
+def test_the_printed_lines_say_met_or_missed_with_value_and_target():
+    lines = sample_targets().report()
+    assert lines[0] == ("MISSED a topic round trip against a bare relay's: 1.24x "
+                        '(target <= 1.10x)')
+    assert lines[1] == 'met    every library op within: 1.29x (target <= 1.50x)'
+    assert lines[4] == 'MISSED zero-loss rate: 2000 msg/s (target >= 3000 msg/s)'
+    assert lines[-1] == '3 of 5 targets met; missed: topic, throughput'
+
+
+def test_targets_are_checked_once_with_a_known_relation_and_unit():
+    targets = sample_targets()
+    with pytest.raises(ValueError, match="target 'topic' is checked twice"):
+        targets.check('topic', 'again', 1.0, '<=', 1.1)
+    with pytest.raises(ValueError, match="relation '=<' is not one of"):
+        Target('x', 'x', 1.0, '=<', 1.0)
+    with pytest.raises(ValueError, match="unit 'us' is not one of"):
+        Target('x', 'x', 1.0, '<', 1.0, unit='us')
+
+
+def test_headline_says_what_was_measured_against_which_target():
+    line = report.headline_line('2026-12-15 21:00', sample_targets())
+    assert line.startswith('Headline of the last full `make bench-docs` run (2026-12-15 21:00): '
+                           '3 of 5 targets met; missed: topic, throughput: ')
+    assert ("a topic round trip against a bare relay's 1.24x (target <= 1.10x: MISSED)"
+            in line)
+    assert "a service call against a bare server's 1.05x (target <= 1.05x: met)" in line
+    assert line.endswith('[docs/benchmarks.md](docs/benchmarks.md).\n')
+
+
+def _tracked_copies(tmp_path):
+    docs, readme = tmp_path / 'benchmarks.md', tmp_path / 'README.md'
+    docs.write_text('old docs\n')
+    readme.write_text('intro\n<!-- bench:start -->\nold headline\n<!-- bench:end -->\nrest\n')
+    return docs, readme
+
+
+def test_make_bench_writes_only_its_untracked_report(tmp_path, capsys):
+    docs, readme = _tracked_copies(tmp_path)
+    results = tmp_path / 'results' / 'benchmarks.md'
+    report.finish(['Measured now.', '### A\n\ntable'], sample_targets(), 'now', False,
+                  results=str(results), docs=str(docs), readme=str(readme))
+    assert docs.read_text() == 'old docs\n'
+    assert 'old headline' in readme.read_text()
+    text = results.read_text()
+    assert text.startswith('# Benchmarks\n\nMeasured now.\n\n### Targets\n\n| target |')
+    assert '| zero-loss rate | 2000 msg/s | >= 3000 msg/s | MISSED |' in text
+    out = capsys.readouterr().out
+    assert 'MISSED zero-loss rate: 2000 msg/s (target >= 3000 msg/s)' in out
+    assert 'are unchanged (make bench-docs rewrites them)' in out
+
+
+def test_write_docs_rewrites_docs_and_headline(tmp_path):
+    docs, readme = _tracked_copies(tmp_path)
+    results = tmp_path / 'results' / 'benchmarks.md'
+    report.finish(['Measured now.'], sample_targets(), 'now', True,
+                  results=str(results), docs=str(docs), readme=str(readme))
+    assert docs.read_text() == results.read_text()
+    text = readme.read_text()
+    assert text.startswith('intro\n<!-- bench:start -->\nHeadline of the last')
+    assert text.endswith('<!-- bench:end -->\nrest\n') and 'old headline' not in text
+
+
+@pytest.mark.parametrize('argv,error', [
+    (['--only', 'sensors'], '--only sensors: sections are math, node, startup'),
+    (['--only', ','], '--only (empty): sections are'),
+    (['--write-docs', '--only', 'node'], '--write-docs needs a full run'),
+])
+def test_bench_usage_errors_are_one_line(argv, error, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        report.parse_args(argv)
+    assert exit_info.value.code == 2
+    assert error in capsys.readouterr().err
+
+
+def test_bench_options():
+    assert report.parse_args([]).only == list(report.SECTIONS)
+    assert report.parse_args(['--only', 'node,startup']).only == ['node', 'startup']
+    assert report.parse_args(['--write-docs']).write_docs is True
+
+
+def test_make_bench_leaves_tracked_files_and_bench_docs_writes_them():
+    makefile = (REPO / 'Makefile').read_text()
+    bench = re.search(r'^bench: .*\n\t(.*)$', makefile, re.M).group(1)
+    docs = re.search(r'^bench-docs: .*\n\t(.*)$', makefile, re.M).group(1)
+    assert bench.endswith('python bench/run_bench.py $(BENCH_ARGS)')
+    assert '--write-docs' not in bench
+    assert docs.endswith('python bench/run_bench.py --write-docs')
+    assert 'bench/results/' in (REPO / '.gitignore').read_text().split()
+    assert report.RESULTS == str(REPO / 'bench' / 'results' / 'benchmarks.md')
+
+
+README = (REPO / 'README.md').read_text()
+
+
+def test_readme_example_line_is_what_make_bench_prints():
+    example = re.search(r'\(e\.g\.\s+`(MISSED .*?)`\)', README, re.S).group(1)
+    target = Target('topic', 'a node topic round trip (default executor) against a bare '
+                    "rclpy relay's", 1.24, '<=', 1.10, unit='x')
+    assert ' '.join(example.split()) == target.line()
+
+
+def test_readme_headline_matches_the_committed_docs():
+    headline = re.search(r'<!-- bench:start -->\n(.*)\n<!-- bench:end -->', README).group(1)
+    stamp = re.match(r'Headline of the last full `make bench-docs` run \(([\d-]+ [\d:]+)\): '
+                     r'(\d+) of (\d+) targets met', headline)
+    assert stamp, headline
+    docs = (REPO / 'docs' / 'benchmarks.md').read_text()
+    assert f'Measured {stamp.group(1)} on ' in docs
+    clauses = re.findall(r'(\d+(?:\.\d+)?)x \(target (<=|>) (\d+\.\d+)x: (met|MISSED)\)',
+                         headline)
+    assert len(clauses) == len(report.HEADLINE)
+    for value, relation, limit, verdict in clauses:
+        assert Target('k', 'w', float(value), relation, float(limit)).verdict == verdict
+        # the figure is the committed run's (its tables round to 2 or fewer decimals)
+        figures = [float(n) for n in re.findall(r'\d+\.\d+', docs)]
+        assert any(abs(f - float(value)) < 0.006 for f in figures), value
