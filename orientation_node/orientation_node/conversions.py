@@ -12,6 +12,7 @@ The message classes are imported on first use, so the offline converter, which
 reads and prints x, y, z, w through this module too, needs no ROS installed.
 """
 
+import array
 import functools
 import importlib
 
@@ -29,7 +30,9 @@ __all__ = [
     'euler_parameters_from_msg',
     'vector3_from_msg', 'vector3_to_msg', 'points_from_msgs', 'points_to_msgs',
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
-    'quaternion_from_xyzw', 'quaternion_to_xyzw',
+    'quaternion_from_xyzw', 'quaternion_to_xyzw', 'imu_from_msg', 'fill_imu',
+    'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
+    'cloud_layout_from_msg', 'cloud_like',
 ]
 
 
@@ -146,6 +149,13 @@ def pose_to_msg(pose, msg=None):
     return msg
 
 
+def transform_from_msg(msg):
+    """Return ``((x, y, z), (w, x, y, z))`` of a geometry_msgs/Transform."""
+    t = msg.translation
+    r = msg.rotation
+    return (t.x, t.y, t.z), (r.w, r.x, r.y, r.z)
+
+
 def transform_to_msg(pose, msg):
     """Fill a geometry_msgs/Transform from ``((px, py, pz), (w, x, y, z))``."""
     position, q = pose
@@ -180,3 +190,70 @@ def fill_orientation(msg, q, sequence):
     msg.euler_angles.angles = r.euler_angles
     msg.gimbal_lock = r.gimbal_lock
     return msg
+
+
+# ---------------------------------------------------------------- sensor_msgs
+
+def imu_from_msg(msg):
+    """
+    Return the readings of a sensor_msgs/Imu as plain tuples.
+
+    ``(orientation (w, x, y, z), orientation_covariance, angular_velocity,
+    angular_velocity_covariance, linear_acceleration, linear_acceleration_covariance)``,
+    each covariance 9 numbers row-major (the order of :class:`.reframe.ImuData`).
+    """
+    o = msg.orientation
+    a = msg.angular_velocity
+    la = msg.linear_acceleration
+    return ((o.w, o.x, o.y, o.z), tuple(msg.orientation_covariance.tolist()),
+            (a.x, a.y, a.z), tuple(msg.angular_velocity_covariance.tolist()),
+            (la.x, la.y, la.z), tuple(msg.linear_acceleration_covariance.tolist()))
+
+
+def fill_imu(msg, data):
+    """Fill the readings of a sensor_msgs/Imu from the tuples :func:`imu_from_msg` returns."""
+    (q, q_cov, angular, angular_cov, linear, linear_cov) = data
+    quaternion_to_msg(q, msg.orientation)
+    msg.orientation_covariance = q_cov
+    vector3_to_msg(angular, msg.angular_velocity)
+    msg.angular_velocity_covariance = angular_cov
+    vector3_to_msg(linear, msg.linear_acceleration)
+    msg.linear_acceleration_covariance = linear_cov
+    return msg
+
+
+def magnetic_field_from_msg(msg):
+    """Return ``((x, y, z) [T], covariance 9 numbers)`` of a sensor_msgs/MagneticField."""
+    b = msg.magnetic_field
+    return (b.x, b.y, b.z), tuple(msg.magnetic_field_covariance.tolist())
+
+
+def fill_magnetic_field(msg, field, cov):
+    """Fill a sensor_msgs/MagneticField's field [T] and covariance."""
+    vector3_to_msg(field, msg.magnetic_field)
+    msg.magnetic_field_covariance = cov
+    return msg
+
+
+def cloud_layout_from_msg(msg):
+    """
+    Return what locates the points of a sensor_msgs/PointCloud2 in its buffer.
+
+    ``(fields, point_step, row_step, width, height, is_bigendian, len(data))``, the
+    fields as ``(name, offset, datatype, count)`` tuples (the arguments of
+    :func:`orientation_node.cloud.layout`).
+    """
+    fields = [(f.name, f.offset, f.datatype, f.count) for f in msg.fields]
+    return (fields, msg.point_step, msg.row_step, msg.width, msg.height, msg.is_bigendian,
+            len(msg.data))
+
+
+def cloud_like(msg, header, data):
+    """Return a sensor_msgs/PointCloud2 like ``msg`` with ``header`` and the bytes ``data``."""
+    out = type(msg)(header=header, height=msg.height, width=msg.width, fields=msg.fields,
+                    is_bigendian=msg.is_bigendian, point_step=msg.point_step,
+                    row_step=msg.row_step, is_dense=msg.is_dense)
+    buffer = array.array('B')
+    buffer.frombytes(data)
+    out.data = buffer
+    return out

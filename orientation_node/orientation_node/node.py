@@ -50,6 +50,7 @@ from orientation_node import rotation as rot
 from orientation_node import stop
 from orientation_node.parameters import declare_parameters
 from orientation_node.policy import InputError
+from orientation_node.streams import SensorStreams
 
 #: Seconds between two warnings from the same place about bad topic input.
 WARN_THROTTLE_SEC = 1.0
@@ -150,6 +151,9 @@ class OrientationNode(Node):
             EulerParameters, 'euler_parameters', self.euler_parameters_callback, input_qos)
         self.euler_angles_sub = self.create_subscription(
             EulerAngles, 'euler_angles', self.euler_angles_callback, input_qos)
+        # Imu, MagneticField and PointCloud2 streams re-framed through a mount, one per
+        # name in the streams parameter; none by default (orientation_node.streams).
+        self.sensor_streams = SensorStreams(self)
 
         self.service_handles = [
             self.create_service(ConvertAxisAngle, '~/convert_axis_angle',

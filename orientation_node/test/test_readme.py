@@ -60,6 +60,36 @@ def fill(msg, values, where):
             setattr(msg, key, value)
 
 
+def _stream_inputs():
+    """Return ``{'/input': type}`` of the streams in the README's params-file snippet."""
+    for block in re.findall(r'```yaml\n(.*?)```', TEXT, re.S):
+        node = yaml.safe_load(block)['/**']['ros__parameters']
+        if 'streams' in node:
+            from orientation_node.stream_config import STREAM_TYPES
+            return {'/' + node[n]['input']: 'sensor_msgs/msg/' + STREAM_TYPES[node[n]['type']]
+                    for n in node['streams']}
+    return {}
+
+
+STREAM_INPUTS = _stream_inputs()
+
+
+def test_readme_stream_snippet_is_a_valid_configuration():
+    from orientation_node import stream_config
+    block = next(b for b in re.findall(r'```yaml\n(.*?)```', TEXT, re.S) if 'streams:' in b)
+    node = yaml.safe_load(block)['/**']['ros__parameters']
+    assert node['streams'] == ['imu0', 'mag0']
+    for name in stream_config.check_names(node['streams']):
+        values = {s.name: s.default for s in stream_config.STREAM_PARAMETERS}
+        flat = dict(node[name])
+        for key, value in flat.pop('mount', {}).items():
+            flat['mount.' + key] = value
+        assert set(flat) <= set(values), set(flat) - set(values)
+        values.update(flat)
+        stream = stream_config.parse_stream(name, values)
+        assert stream.frame_id == 'base_link'
+
+
 def test_readme_has_the_contract_examples():
     for expected in [
         'ros2 topic pub --once /axis_angle orientation_interfaces/msg/AxisAngle "{axis: {x: 1.0, '
@@ -82,7 +112,7 @@ def test_payload_fits_the_message(command):
     if words[1] == 'topic':
         args = [w for w in words[3:] if not w.startswith('--')]
         name, type_name = args[0], args[1]
-        assert name in TOPICS and TOPICS[name] == type_name, name
+        assert TOPICS.get(name, STREAM_INPUTS.get(name)) == type_name, name
     else:
         name, type_name = words[3], words[4]
         service = name.rsplit('/', 1)[1]

@@ -1,0 +1,252 @@
+"""
+The sensor streams on the node: one subscription and one publisher per configured stream.
+
+:class:`SensorStreams` declares the ``streams`` parameter and each stream's block
+(:mod:`orientation_node.stream_config`), creates one :class:`Stream` per name, and
+keeps the mounts current when a parameter changes at run time (a bad value is
+refused with the reason, the old mount stays). The re-framing is
+:mod:`orientation_node.reframe` (Imu, MagneticField) and :mod:`orientation_node.cloud`
+(PointCloud2); the messages are read and filled by :mod:`orientation_node.conversions`.
+With no stream configured nothing is created (not even the /tf_static subscription).
+
+A message that cannot be re-framed is dropped with a throttled warning that names
+the stream, the topic and the field; the node keeps running.
+"""
+
+import traceback
+
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.exceptions import InvalidParameterValueException, ParameterUninitializedException
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import Imu, MagneticField, PointCloud2
+from std_msgs.msg import Header
+from tf2_msgs.msg import TFMessage
+
+from orientation_node import cloud
+from orientation_node import conversions as conv
+from orientation_node import reframe
+from orientation_node import stream_config as config
+from orientation_node.parameters import descriptor
+from orientation_node.policy import InputError
+
+__all__ = ['SensorStreams', 'Stream', 'StaticTransforms', 'TF_STATIC_QOS']
+
+#: Seconds between two warnings of one stream (the node's topic throttle).
+WARN_THROTTLE_SEC = 1.0
+#: The QoS of tf2_ros's static listener: reliable, transient local, keep last 100.
+TF_STATIC_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                           reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
+_MESSAGES = {'imu': Imu, 'magnetic_field': MagneticField, 'point_cloud2': PointCloud2}
+
+
+class StaticTransforms:
+    """Every transform seen on /tf_static, by child frame, and chains composed from them."""
+
+    def __init__(self, node, on_change):
+        """Subscribe to /tf_static (absolute, as tf2 expects); call ``on_change()`` per message."""
+        self.transforms = {}
+        self._on_change = on_change
+        self.subscription = node.create_subscription(TFMessage, '/tf_static', self._callback,
+                                                     TF_STATIC_QOS)
+
+    def _callback(self, msg):
+        for t in msg.transforms:
+            # tf2 strips a leading '/' from frame ids
+            self.transforms[t.child_frame_id.lstrip('/')] = (
+                t.header.frame_id.lstrip('/'), conv.transform_from_msg(t.transform))
+        self._on_change()
+
+    def lookup(self, target, source):
+        """Return the pose of ``source`` in ``target`` (raises :class:`reframe.ChainError`)."""
+        return reframe.static_chain(self.transforms, target, source)
+
+
+class Stream:
+    """One configured stream: re-frames each message from ``input`` onto ``output``."""
+
+    def __init__(self, node, stream, static_tf, orientation_listeners):
+        """Create the publisher and the subscription of ``stream`` (a StreamConfig)."""
+        self.node = node
+        self.config = stream
+        self.logger = node.get_logger().get_child(stream.name)
+        self._static_tf = static_tf
+        self._listeners = orientation_listeners
+        self.mount = stream.mount
+        self.dropped = 0
+        msg_type = _MESSAGES[stream.type]
+        reliability = (ReliabilityPolicy.BEST_EFFORT if stream.reliability == 'best_effort'
+                       else ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=node.settings.qos_depth, history=HistoryPolicy.KEEP_LAST,
+                         reliability=reliability)
+        self.reframe = {'imu': self._imu, 'magnetic_field': self._magnetic_field,
+                        'point_cloud2': self._cloud}[stream.type]
+        self.publisher = node.create_publisher(msg_type, stream.output, qos)
+        self.subscription = node.create_subscription(msg_type, stream.input, self.callback,
+                                                     qos)
+
+    def reconfigure(self, stream):
+        """Take a changed configuration (frame_id, mount) of the same stream."""
+        self.config = stream
+        self.mount = stream.mount
+        if stream.mount is None:
+            self.update_mount()
+
+    def update_mount(self):
+        """Read the mount from /tf_static again (a stream whose mount comes from there)."""
+        if self.config.mount is not None:
+            return
+        try:
+            position, q = self._static_tf.lookup(self.config.frame_id, self.config.sensor_frame)
+        except reframe.ChainError:
+            self.mount = None
+            return
+        translation = position if self.config.type == 'point_cloud2' else (0.0, 0.0, 0.0)
+        self.mount = reframe.Mount(body=q, translation=translation)
+
+    def _current_mount(self):
+        if self.mount is None:
+            c = self.config
+            try:
+                self._static_tf.lookup(c.frame_id, c.sensor_frame)
+            except reframe.ChainError as error:
+                raise InputError(f'the mount from {c.frame_id!r} to {c.sensor_frame!r} is not '
+                                 f'known: {error}') from None
+            self.update_mount()
+        return self.mount
+
+    def _header(self, msg):
+        return Header(stamp=msg.header.stamp, frame_id=self.config.frame_id)
+
+    def _imu(self, msg):
+        mount = self._current_mount()
+        data, note = reframe.reframe_imu(reframe.ImuData(*conv.imu_from_msg(msg)), mount,
+                                         self.node.settings, prefix='')
+        if note:
+            self.logger.warning(f'{self.config.input}: {note}',
+                                throttle_duration_sec=WARN_THROTTLE_SEC)
+        out = conv.fill_imu(Imu(header=self._header(msg)), data)
+        if self._listeners and data.orientation_covariance[0] != reframe.UNKNOWN:
+            for listener in self._listeners:
+                listener(self.config.name, out.header, data.orientation)
+        return out
+
+    def _magnetic_field(self, msg):
+        mount = self._current_mount()
+        field, cov = reframe.reframe_magnetic_field(*conv.magnetic_field_from_msg(msg), mount,
+                                                    prefix='')
+        return conv.fill_magnetic_field(MagneticField(header=self._header(msg)), field, cov)
+
+    def _cloud(self, msg):
+        mount = self._current_mount()
+        layout = cloud.layout(*conv.cloud_layout_from_msg(msg))
+        data = cloud.transform(msg.data, layout, mount.matrix, mount.translation)
+        return conv.cloud_like(msg, self._header(msg), data)
+
+    def callback(self, msg):
+        """Re-frame one message and publish it, or drop it with a throttled warning."""
+        try:
+            out = self.reframe(msg)
+        except InputError as error:
+            self.dropped += 1
+            self.logger.warning(f'dropped a message on {self.config.input}: {error}',
+                                throttle_duration_sec=WARN_THROTTLE_SEC)
+            return
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            self.dropped += 1
+            self.logger.error(f'{self.config.name} failed: {error!r}\n{traceback.format_exc()}',
+                              throttle_duration_sec=WARN_THROTTLE_SEC)
+            return
+        self.publisher.publish(out)
+
+
+class SensorStreams:
+    """
+    The streams named by the ``streams`` parameter, declared and created at start-up.
+
+    ``orientation_listeners`` is a list of ``f(stream name, header, (w, x, y, z))``
+    called with each re-framed Imu orientation that is known (for other outputs of
+    the node, such as Euler angles).
+    """
+
+    def __init__(self, node):
+        """
+        Declare the stream parameters on ``node`` and create the streams they configure.
+
+        :raises rclpy.exceptions.ParameterException: (InvalidParameterValueException)
+            with the reason, for a stream parameter that is not valid at start-up
+        """
+        self.node = node
+        self.streams = {}
+        self.orientation_listeners = []
+        self.static_tf = None
+        self._pending = {}
+        self._declared = False
+        node.add_on_set_parameters_callback(self._check)
+        node.add_post_set_parameters_callback(self._commit)
+        spec = config.STREAMS
+        node.declare_parameter(spec.name, Parameter.Type.STRING_ARRAY, descriptor(spec))
+        try:
+            names = node.get_parameter(spec.name).value
+        except ParameterUninitializedException:
+            names = []
+        try:
+            names = config.check_names(names)
+        except ValueError as error:
+            raise InvalidParameterValueException(spec.name, names, str(error)) from None
+        self._names = names
+        for name in names:
+            for s in config.STREAM_PARAMETERS:
+                node.declare_parameter(f'{name}.{s.name}', s.default, descriptor(s))
+        self._declared = True
+        configs = {}
+        for name in names:
+            try:
+                configs[name] = config.parse_stream(name, self._values(name))
+            except ValueError as error:
+                raise InvalidParameterValueException(name, '', str(error)) from None
+        if any(c.mount is None for c in configs.values()):
+            self.static_tf = StaticTransforms(node, self._static_changed)
+        for name, stream in configs.items():
+            self.streams[name] = Stream(node, stream, self.static_tf, self.orientation_listeners)
+
+    def _values(self, name, changes=None):
+        changes = changes or {}
+        values = {}
+        for s in config.STREAM_PARAMETERS:
+            full = f'{name}.{s.name}'
+            values[s.name] = changes[full] if full in changes else (
+                self.node.get_parameter(full).value)
+        return values
+
+    def _stream_of(self, parameter_name):
+        head = parameter_name.split('.', 1)[0]
+        return head if head in self._names and '.' in parameter_name else None
+
+    def _check(self, parameters):
+        """Refuse a run-time change that makes a stream's configuration invalid."""
+        if not self._declared:
+            return SetParametersResult(successful=True)
+        changes = {}
+        for p in parameters:
+            if self._stream_of(p.name):
+                changes[p.name] = p.value
+        pending = {}
+        for name in {self._stream_of(n) for n in changes}:
+            try:
+                pending[name] = config.parse_stream(name, self._values(name, changes))
+            except (TypeError, ValueError) as error:
+                return SetParametersResult(successful=False, reason=str(error))
+        self._pending = pending
+        return SetParametersResult(successful=True)
+
+    def _commit(self, parameters):
+        pending, self._pending = self._pending, {}
+        for name, stream in pending.items():
+            if name in self.streams:
+                self.streams[name].reconfigure(stream)
+
+    def _static_changed(self):
+        for stream in self.streams.values():
+            stream.update_mount()
