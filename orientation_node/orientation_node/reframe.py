@@ -142,10 +142,6 @@ ImuData = collections.namedtuple('ImuData', [
     'angular_velocity_covariance', 'linear_acceleration', 'linear_acceleration_covariance'])
 
 
-def _field(prefix, name):
-    return f'{prefix}.{name}' if prefix else name
-
-
 def _covariance(cov, field):
     for value in cov:
         if not math.isfinite(value):
@@ -183,17 +179,17 @@ def reframe_imu(data, mount, settings, prefix='imu'):
     if data.orientation_covariance[0] == UNKNOWN:
         orientation, orientation_cov = data.orientation, data.orientation_covariance
     else:
-        q, note = policy.unit(data.orientation, _field(prefix, 'orientation'), settings)
+        q, note = policy.unit(data.orientation, policy._join(prefix, 'orientation'), settings)
         orientation = reframe_orientation(q, mount)
         orientation_cov = _covariance(data.orientation_covariance,
-                                      _field(prefix, 'orientation_covariance'))
+                                      policy._join(prefix, 'orientation_covariance'))
         if mount.world != rot.IDENTITY:
             orientation_cov = rotate_covariance(mount.world_matrix, orientation_cov)
     angular, angular_cov = _vector(m, data.angular_velocity, data.angular_velocity_covariance,
-                                   _field(prefix, 'angular_velocity'))
+                                   policy._join(prefix, 'angular_velocity'))
     linear, linear_cov = _vector(m, data.linear_acceleration,
                                  data.linear_acceleration_covariance,
-                                 _field(prefix, 'linear_acceleration'))
+                                 policy._join(prefix, 'linear_acceleration'))
     return ImuData(orientation, orientation_cov, angular, angular_cov, linear, linear_cov), note
 
 
@@ -205,7 +201,7 @@ def reframe_magnetic_field(field_value, cov, mount, prefix='magnetic_field'):
 
     :raises InputError: naming ``<prefix>.magnetic_field`` or its covariance if not finite
     """
-    return _vector(mount.matrix, field_value, cov, _field(prefix, 'magnetic_field'))
+    return _vector(mount.matrix, field_value, cov, policy._join(prefix, 'magnetic_field'))
 
 
 # ---------------------------------------------------------------- static transform chains

@@ -32,7 +32,7 @@ import re
 
 from orientation_node import reframe
 from orientation_node import rotation as rot
-from orientation_node.conversions import quaternion_from_xyzw
+from orientation_node.conversions import EULER_PARAMETERS, quaternion_from_xyzw, XYZW
 from orientation_node.parameters import PARAMETERS, Spec
 
 __all__ = ['STREAMS', 'STREAM_TYPES', 'REPRESENTATIONS', 'STREAM_PARAMETERS', 'StreamConfig',
@@ -55,6 +55,7 @@ REPRESENTATIONS = {
     'rotation_matrix': (9, 'row-major, orthonormal, det +1'),
     'euler_angles': (3, 'angles [rad] in the order of mount.euler_sequence'),
 }
+_LAYOUTS = {'quaternion': XYZW, 'euler_parameters': EULER_PARAMETERS}
 _IDENTITY_XYZW = [0.0, 0.0, 0.0, 1.0]
 _ZERO3 = [0.0, 0.0, 0.0]
 
@@ -181,6 +182,9 @@ def _rotation(name, representation, values, sequence):
             raise ValueError(f'{name}.mount.euler_sequence {error.detail}') from None
         return rot.euler_to_quaternion(values, sequence)
     except rot.RotationError as error:
+        if representation in _LAYOUTS:   # the quaternion quoted in the order it was given
+            raise ValueError(f'{field} {error.detail_in(_LAYOUTS[representation])} (as '
+                             f'{representation})') from None
         raise ValueError(f'{field} {values} ({representation}): {error}') from None
 
 

@@ -352,7 +352,7 @@ def test_flood_leaves_the_stream_working(streams_node, imu_pipe):
     ('imu0: {type: imu, input: a, output: a, frame_id: f}',
      "imu0.output 'a' must differ from imu0.input"),
     ('imu0: {type: imu, input: a, output: b, frame_id: f, mount: {rotation: [0.0, 0.0, 0.0, '
-     '0.0]}}', 'imu0.mount.rotation [0.0, 0.0, 0.0, 0.0] (quaternion): quaternion'),
+     '0.0]}}', 'imu0.mount.rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero (as quaternion)'),
     ('imu0: {type: imu, input: a, output: b, frame_id: f, preset: ned_to_enu, mount: '
      '{rotation: [1.0, 0.0, 0.0, 0.0]}}',
      "imu0.preset 'ned_to_enu' is the mount: leave imu0.mount.rotation unset"),

@@ -1,0 +1,111 @@
+"""The stream parameter layout: names, each block's checks and refusal texts, no DDS."""
+
+import math
+
+import pytest
+
+from orientation_node import rotation as rot
+from orientation_node import stream_config as config
+
+from helpers import same_rotation  # noqa: I100
+
+S = math.sqrt(0.5)
+
+
+def values(**changes):
+    v = {s.name: s.default for s in config.STREAM_PARAMETERS}
+    v.update(type='imu', input='imu/data_raw', output='imu/data', frame_id='base_link')
+    v.update({k.replace('__', '.'): value for k, value in changes.items()})
+    return v
+
+
+def test_names_are_checked():
+    assert config.check_names(['imu0', '', 'cloud_front']) == ['imu0', 'cloud_front']
+    for bad, text in [(['imu0', 'imu0'], "'imu0' is given twice"),
+                      (['0imu'], "'0imu' is not a name"), (['a.b'], "'a.b' is not a name"),
+                      (['frame_id'], "'frame_id' is the name of a node parameter"),
+                      (['initial_pose'], 'node parameter'), (['streams'], 'node parameter')]:
+        with pytest.raises(ValueError, match=text):
+            config.check_names(bad)
+
+
+@pytest.mark.parametrize('representation,rotation,sequence', [
+    ('quaternion', [0.0, 0.0, S, S], 'xyz'),
+    ('quaternion', [0.0, 0.0, 2.0, 2.0], 'xyz'),            # normalized, as initial_pose
+    ('euler_parameters', [S, 0.0, 0.0, S], 'xyz'),
+    ('axis_angle', [0.0, 0.0, 3.0, math.pi / 2], 'xyz'),
+    ('rotation_vector', [0.0, 0.0, math.pi / 2], 'xyz'),
+    ('rotation_matrix', [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], 'xyz'),
+    ('euler_angles', [0.0, 0.0, math.pi / 2], 'xyz'),
+    ('euler_angles', [math.pi / 2, 0.0, 0.0], 'ZYX'),       # intrinsic: yaw first
+])
+def test_every_representation_gives_the_same_yaw_90_mount(representation, rotation, sequence):
+    stream = config.parse_stream('imu0', values(mount__representation=representation,
+                                                mount__rotation=rotation,
+                                                mount__euler_sequence=sequence))
+    assert same_rotation(stream.mount.body, (S, 0.0, 0.0, S))
+    assert stream.mount.world == rot.IDENTITY and stream.sensor_frame == ''
+
+
+def test_presets_and_sensor_frames():
+    stream = config.parse_stream('mag0', values(type='magnetic_field', preset='ned_to_enu'))
+    assert stream.mount.body == (0.0, 1.0, 0.0, 0.0)
+    assert same_rotation(stream.mount.world, (0.0, S, S, 0.0))
+    stream = config.parse_stream('imu0', values(mount__sensor_frame='imu_link'))
+    assert stream.mount is None and stream.sensor_frame == 'imu_link'
+    stream = config.parse_stream('c', values(type='point_cloud2',
+                                             mount__translation=[0.0, 0.0, 1.5]))
+    assert stream.mount.translation == (0.0, 0.0, 1.5)
+
+
+@pytest.mark.parametrize('changes,text', [
+    ({'type': 'Imu'}, "imu0.type 'Imu' is not one of 'imu', 'magnetic_field', 'point_cloud2'"),
+    ({'input': ''}, 'imu0.input must not be empty'),
+    ({'output': ''}, 'imu0.output must not be empty'),
+    ({'output': 'imu/data_raw'}, "imu0.output 'imu/data_raw' must differ from imu0.input"),
+    ({'frame_id': ''}, 'imu0.frame_id must not be empty'),
+    ({'reliability': 'sometimes'}, "imu0.reliability 'sometimes' is not one of 'reliable', "
+                                   "'best_effort'"),
+    ({'preset': 'nwu'}, "imu0.preset 'nwu' is not one of 'ned_to_enu', 'enu_to_ned', "
+                        "'frd_to_flu'"),
+    ({'mount__representation': 'dcm'}, "imu0.mount.representation 'dcm' is not one of"),
+    ({'mount__rotation': [0.0, 0.0, 0.0, 0.0]},
+     'imu0.mount.rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero (as quaternion)'),
+    ({'mount__rotation': [0.0, 0.0, 1.0]},
+     'imu0.mount.rotation must have 4 numbers for quaternion (x, y, z, w (geometry_msgs '
+     'order)), got 3'),
+    ({'mount__representation': 'euler_parameters', 'mount__rotation': [math.nan, 0.0, 0.0, 1.0]},
+     'imu0.mount.rotation (e0=nan, e1=0.0, e2=0.0, e3=1.0) is not finite (as euler_parameters)'),
+    ({'mount__representation': 'axis_angle', 'mount__rotation': [0.0, 0.0, 0.0, 1.0]},
+     'imu0.mount.rotation [0.0, 0.0, 0.0, 1.0] (axis_angle): axis (0.0, 0.0, 0.0) is zero'),
+    ({'mount__representation': 'rotation_matrix', 'mount__rotation': [1.0] * 9},
+     'imu0.mount.rotation [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0] (rotation_matrix): '
+     'matrix is not orthonormal'),
+    ({'mount__representation': 'euler_angles', 'mount__rotation': [0.0, 0.0, 0.0],
+      'mount__euler_sequence': 'xyy'}, "imu0.mount.euler_sequence 'xyy' is not one of"),
+    ({'mount__translation': [0.0, 0.0, 0.1]},
+     'imu0.mount.translation [0.0, 0.0, 0.1] applies to point_cloud2 streams only (lever-arm '
+     'terms of imu data are out of scope)'),
+    ({'type': 'point_cloud2', 'mount__translation': [0.0, math.inf, 0.0]},
+     'imu0.mount.translation (0.0, inf, 0.0) is not finite'),
+    ({'preset': 'ned_to_enu', 'mount__rotation': [1.0, 0.0, 0.0, 0.0]},
+     "imu0.preset 'ned_to_enu' is the mount: leave imu0.mount.rotation unset"),
+    ({'mount__sensor_frame': 'imu_link', 'preset': 'frd_to_flu'},
+     "imu0.mount.sensor_frame 'imu_link' reads the mount from /tf_static: leave imu0.preset "
+     'unset'),
+    ({'mount__sensor_frame': 'imu_link', 'mount__representation': 'rotation_vector'},
+     "imu0.mount.sensor_frame 'imu_link' reads the mount from /tf_static: leave "
+     'imu0.mount.representation unset'),
+    ({'mount__sensor_frame': 'base_link'},
+     "imu0.mount.sensor_frame 'base_link' must differ from imu0.frame_id"),
+])
+def test_bad_blocks_are_refused_naming_the_parameter(changes, text):
+    with pytest.raises(ValueError) as info:
+        config.parse_stream('imu0', values(**changes))
+    assert str(info.value).startswith(text), str(info.value)
+
+
+def test_parameter_names_follow_the_table():
+    names = config.parameter_names('imu0')
+    assert names[:4] == ['imu0.type', 'imu0.input', 'imu0.output', 'imu0.frame_id']
+    assert 'imu0.mount.rotation' in names and len(names) == len(config.STREAM_PARAMETERS)
