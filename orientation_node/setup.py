@@ -17,6 +17,9 @@ setup(
         ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
         ('share/' + package_name + '/rviz', glob('rviz/*.rviz')),
         ('share/' + package_name + '/systemd', glob('systemd/*.service') + glob('systemd/*.env')),
+        # command-line tools on PATH: colcon's setup adds <prefix>/bin to PATH when it
+        # exists (console_scripts land in lib/<package>, for `ros2 run`, only)
+        ('bin', glob('bin/*')),
     ],
     scripts=['scripts/orientation_node'],
     install_requires=['setuptools'],

@@ -8,71 +8,134 @@ Offline converter: one rotation in, every representation out; no ROS needed.
 Inputs (exactly one): ``--axis-angle X Y Z ANGLE``, ``--quaternion X Y Z W``
 (geometry_msgs order), ``--euler-parameters E0 E1 E2 E3`` (scalar first),
 ``--euler SEQ A B C``, ``--matrix`` nine values row-major, ``--rotation-vector X Y Z``.
-``--degrees`` reads and prints angles in degrees; ``--sequence`` picks the Euler
-sequence of the output (default ``xyz``); ``--json`` prints JSON. A bad input is
-one line on stderr and exit code 1 (2 for a malformed command line).
+``--degrees`` reads every input angle (the axis-angle angle, the Euler angles, the
+rotation vector) and prints every output angle in degrees; ``--sequence`` picks the
+Euler sequence of the output (default ``xyz``); ``--json`` prints JSON.
+
+Inputs are read through :mod:`orientation_node.policy`, the node's own input rules: a
+quaternion or Euler parameters off unit by more than ``--tolerance`` (default 1e-6, the
+node's ``normalize_tolerance``) are normalized with a note on stderr (exit 0), or
+refused with ``--strict``; a matrix is accepted when ``|R Rᵀ - I|`` is within
+``--tolerance``. Exit codes: 0 converted; 1 an invalid value (one line on stderr,
+naming it); 2 a malformed command line (one line on stderr, the argparse convention:
+a missing or extra value, no input or two, a word where a number belongs).
 """
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
 
 from orientation_node import conversions as conv
+from orientation_node import policy
 from orientation_node import rotation as rot
 
 PROG = 'orientation-convert'
+#: The default ``--tolerance``: the node's ``normalize_tolerance`` default, which is also
+#: the library's ORTHONORMAL_TOLERANCE for matrices.
+DEFAULT_TOLERANCE = policy.NORMALIZE_TOLERANCE
+
+
+@dataclasses.dataclass(frozen=True)
+class Rules:
+    """The settings :mod:`orientation_node.policy` reads, from the command line."""
+
+    normalize_tolerance: float = DEFAULT_TOLERANCE
+    strict: bool = False
+    euler_sequence: str = 'xyz'
+    #: how a refusal names the two options (policy names the node's parameters otherwise)
+    tolerance_name: str = '--tolerance'
+    strict_phrase: str = '--strict is given'
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line (``PROG: error: ...``), exit 2."""
+
+    def error(self, message):
+        """Print one line naming what is wrong with the command line; exit 2."""
+        self.exit(2, f'{self.prog}: error: {message} (see --help)\n')
+
+
+def _number(text):
+    """Return ``float(text)``; an argparse type whose refusal names the word."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'{text!r} is not a number') from None
+
+
+def _tolerance(text):
+    value = _number(text)
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f'{text!r} is not in [0, 1]')
+    return value
 
 
 def _parser():
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog=PROG, description='Convert a rotation to every representation '
-        '(radians unless --degrees; quaternions printed x y z w).')
+        '(radians unless --degrees; quaternions printed x y z w). Exit 0 converted, '
+        '1 invalid value, 2 malformed command line.')
     group = parser.add_mutually_exclusive_group(required=True)
-    group.add_argument('--axis-angle', nargs=4, type=float, metavar=('X', 'Y', 'Z', 'ANGLE'))
-    group.add_argument('--quaternion', nargs=4, type=float, metavar=('X', 'Y', 'Z', 'W'))
-    group.add_argument('--euler-parameters', nargs=4, type=float,
+    group.add_argument('--axis-angle', nargs=4, type=_number,
+                       metavar=('X', 'Y', 'Z', 'ANGLE'))
+    group.add_argument('--quaternion', nargs=4, type=_number, metavar=('X', 'Y', 'Z', 'W'))
+    group.add_argument('--euler-parameters', nargs=4, type=_number,
                        metavar=('E0', 'E1', 'E2', 'E3'))
     group.add_argument('--euler', nargs=4, metavar=('SEQ', 'A', 'B', 'C'))
-    group.add_argument('--matrix', nargs=9, type=float, metavar='M')
-    group.add_argument('--rotation-vector', nargs=3, type=float, metavar=('X', 'Y', 'Z'))
-    parser.add_argument('--degrees', action='store_true', help='angles in and out in degrees')
+    group.add_argument('--matrix', nargs=9, type=_number, metavar='M')
+    group.add_argument('--rotation-vector', nargs=3, type=_number, metavar=('X', 'Y', 'Z'))
+    parser.add_argument('--degrees', action='store_true',
+                        help='every angle in and out in degrees (axis-angle angle, Euler '
+                        'angles, rotation vector)')
     parser.add_argument('--sequence', default='xyz', help='Euler sequence of the output')
+    parser.add_argument('--tolerance', type=_tolerance, default=DEFAULT_TOLERANCE,
+                        help='how far from a rotation an input may be: a quaternion or Euler '
+                        'parameters off unit by more are normalized (with a note), a matrix '
+                        f'with |R Rt - I| above it is refused (default {DEFAULT_TOLERANCE:g})')
+    parser.add_argument('--strict', action='store_true',
+                        help='refuse a quaternion or Euler parameters off unit by more than '
+                        '--tolerance instead of normalizing them')
     parser.add_argument('--json', action='store_true', help='print JSON')
     return parser
 
 
-def _labelled(function, q, field, layout):
-    """Return ``function(q)``; its error quotes ``q`` in the order the user typed it."""
-    try:
-        return function(q)
-    except rot.RotationError as error:
-        raise rot.RotationError(field, error.detail_in(layout)) from None
-
-
-def _input_quaternion(args):
-    """Return the canonical unit quaternion (w, x, y, z) of the chosen input."""
-    scale = math.pi / 180.0 if args.degrees else 1.0
-    if args.axis_angle:
-        x, y, z, angle = args.axis_angle
-        return rot.axis_angle_to_quaternion((x, y, z), angle * scale)
-    if args.quaternion:
-        q = conv.quaternion_from_xyzw(args.quaternion)
-        return rot.canonical(_labelled(rot.normalize, q, 'quaternion', conv.XYZW))
-    if args.euler_parameters:
-        return rot.canonical(_labelled(rot.normalize, args.euler_parameters,
-                                       'euler_parameters', conv.EULER_PARAMETERS))
+def _parse(argv):
+    """Return the parsed arguments; a malformed command line exits 2 with one line."""
+    parser = _parser()
+    args = parser.parse_args(argv)
     if args.euler:
         sequence, *values = args.euler
         try:
-            angles = [float(v) * scale for v in values]
-        except ValueError:
-            raise rot.RotationError('angles', f'{values} are not numbers') from None
-        return rot.euler_to_quaternion(angles, sequence)
+            args.euler = [sequence, *(_number(v) for v in values)]
+        except argparse.ArgumentTypeError as error:
+            parser.error(f'argument --euler: {error}')
+    return args
+
+
+def read_input(args, rules):
+    """
+    Return ``(q, note)``: the canonical unit quaternion of the chosen input, read by policy.
+
+    :raises orientation_node.policy.InputError: naming the invalid value
+    """
+    scale = math.pi / 180.0 if args.degrees else 1.0
+    if args.axis_angle:
+        x, y, z, angle = args.axis_angle
+        return policy.from_axis_angle((x, y, z), angle * scale, ''), ''
+    if args.quaternion:
+        return policy.unit(conv.quaternion_from_xyzw(args.quaternion), 'quaternion', rules)
+    if args.euler_parameters:
+        return policy.unit(tuple(args.euler_parameters), 'euler_parameters', rules,
+                           conv.EULER_PARAMETERS)
+    if args.euler:
+        sequence, *angles = args.euler
+        return policy.from_euler_angles(sequence, [a * scale for a in angles], '', rules), ''
     if args.matrix:
-        m = args.matrix
-        return rot.matrix_to_quaternion((m[0:3], m[3:6], m[6:9]))
-    return rot.rotation_vector_to_quaternion([v * scale for v in args.rotation_vector])
+        return policy.from_matrix(args.matrix, 'matrix', rules.normalize_tolerance), ''
+    return policy.from_rotation_vector([v * scale for v in args.rotation_vector],
+                                       'rotation_vector'), ''
 
 
 def representations(q, sequence, degrees=False):
@@ -112,15 +175,18 @@ def _text(rep):
 
 
 def main(argv=None):
-    """Run the converter; return the exit code."""
-    args = _parser().parse_args(argv)
+    """Run the converter; return the exit code (0 converted, 1 invalid value)."""
+    args = _parse(argv)
+    rules = Rules(normalize_tolerance=args.tolerance, strict=args.strict)
     try:
-        rot.check_sequence(args.sequence)
-        q = _input_quaternion(args)
-    except rot.RotationError as error:
+        sequence = policy.sequence(args.sequence, 'sequence', rules)
+        q, note = read_input(args, rules)
+    except policy.InputError as error:
         print(f'{PROG}: error: {error}', file=sys.stderr)
         return 1
-    rep = representations(q, args.sequence, args.degrees)
+    if note:
+        print(f'{PROG}: {note}', file=sys.stderr)
+    rep = representations(q, sequence, args.degrees)
     print(json.dumps(rep, indent=2) if args.json else _text(rep))
     return 0
 

@@ -22,6 +22,7 @@ from rclpy.exceptions import InvalidParameterValueException
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
+from orientation_node.policy import NORMALIZE_TOLERANCE
 
 __all__ = ['Settings', 'validate', 'declare_parameters', 'PARAMETERS', 'Spec', 'DEFAULTS',
            'EXECUTORS']
@@ -109,7 +110,7 @@ PARAMETERS = (
          'Orientation x, y, z, w (geometry_msgs order) of the composed pose at start and '
          'after ~/reset; non-zero, normalized. Changes take effect at the next ~/reset.',
          constraints='4 finite numbers x, y, z, w, not all zero', check=_orientation),
-    Spec('normalize_tolerance', 1e-6,
+    Spec('normalize_tolerance', NORMALIZE_TOLERANCE,
          'Quaternion or Euler-parameter inputs whose norm differs from 1 by more than this are '
          'normalized and the caller is told (topics: a throttled warning), or refused when '
          'strict is true.', value_range=(0.0, 1.0)),

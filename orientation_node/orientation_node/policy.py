@@ -7,6 +7,13 @@ rclpy, so every refusal message is unit-tested without a ROS graph. Each functio
 returns the accepted value or raises :class:`InputError`, whose text names the
 request or message field (``axis_angle.axis``, ``poses[3].orientation``, ...) and
 the value, and says what was wrong.
+
+``settings`` is the node's :class:`~orientation_node.parameters.Settings` or any object
+with the fields a function reads (``normalize_tolerance``, ``strict``,
+``euler_sequence``, ``composition``, ``max_request_elements``); the offline converter
+passes its own (:class:`orientation_node.convert.Rules`), whose optional
+``tolerance_name`` and ``strict_phrase`` say how a refusal names the first two (by
+default the node's ``normalize_tolerance`` and ``strict is true``).
 """
 
 import math
@@ -15,9 +22,14 @@ from orientation_node import rotation as rot
 from orientation_node.conversions import XYZW
 from orientation_node.rotation import RotationError
 
-__all__ = ['InputError', 'field_error', 'unit', 'sequence', 'frame', 'check_size',
+__all__ = ['NORMALIZE_TOLERANCE', 'InputError', 'field_error', 'unit', 'sequence', 'frame',
+           'check_size',
            'from_axis_angle', 'from_euler_angles', 'from_matrix', 'from_rotation_vector',
            'poses', 'compose', 'rotate_points', 'interpolate', 'summarize']
+
+#: The default of the node's ``normalize_tolerance`` and the converter's ``--tolerance``:
+#: a quaternion input whose norm is off 1 by more is normalized with a note.
+NORMALIZE_TOLERANCE = 1e-6
 
 # the math's names of whole arguments: the message field is then the prefix itself
 _WHOLE = ('quaternion', 'matrix', 'rotation_vector', 'point', 'angles', 'q1', 'q2')
@@ -66,8 +78,10 @@ def unit(q, field, settings, layout=XYZW):
     except RotationError as error:
         raise field_error(field, error, layout) from None
     if settings.strict:
-        raise InputError(f'{field} has norm {n:.9g}, not 1 within normalize_tolerance '
-                         f'{settings.normalize_tolerance:g}, and strict is true')
+        tolerance = getattr(settings, 'tolerance_name', 'normalize_tolerance')
+        strict = getattr(settings, 'strict_phrase', 'strict is true')
+        raise InputError(f'{field} has norm {n:.9g}, not 1 within {tolerance} '
+                         f'{settings.normalize_tolerance:g}, and {strict}')
     shown = f'{n:.9g}' if n < math.inf else 'above 1.8e308'
     return rot.canonical(u), f'{field} was normalized (its norm was {shown})'
 
@@ -118,12 +132,16 @@ def from_euler_angles(sequence_value, angles, field, settings):
         raise field_error(_join(field, 'angles'), error) from None
 
 
-def from_matrix(values, field):
-    """Return the quaternion of a row-major 3×3 rotation matrix given as nine numbers."""
+def from_matrix(values, field, tol=rot.ORTHONORMAL_TOLERANCE):
+    """
+    Return the quaternion of a row-major 3×3 rotation matrix given as nine numbers.
+
+    ``tol`` is the accepted ``|R Rᵀ - I|`` (the library's ``ORTHONORMAL_TOLERANCE``).
+    """
     if len(values) != 9:
         raise InputError(f'{field} must have 9 elements (row-major 3x3), got {len(values)}')
     try:
-        return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]))
+        return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]), tol)
     except RotationError as error:
         raise field_error(field, error) from None
 

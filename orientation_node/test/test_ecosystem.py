@@ -1,8 +1,6 @@
-"""The launch file, the offline converter and the cube picture (no ROS graph needed)."""
+"""The launch file, RViz config, systemd unit and cube picture (no ROS graph needed)."""
 
 import ast
-import json
-import math
 import os
 from pathlib import Path
 import shutil
@@ -12,7 +10,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from orientation_node import convert, cube_svg
+from orientation_node import cube_svg
 
 PKG = Path(__file__).resolve().parents[1]
 REPO = PKG.parent
@@ -212,77 +210,6 @@ def test_launch_and_config_are_installed():
     share = Path(get_package_share_directory('orientation_node'))
     assert (share / 'launch' / 'orientation_node.launch.py').read_text() == LAUNCH.read_text()
     assert (share / 'config' / 'orientation_node.yaml').is_file()
-
-
-def run_convert(*args):
-    env = dict(os.environ, PYTHONPATH=str(PKG))
-    return subprocess.run([sys.executable, '-m', 'orientation_node.convert', *args],
-                          capture_output=True, text=True, timeout=60, env=env)
-
-
-def test_convert_json_every_representation():
-    out = run_convert('--axis-angle', '1', '1', '1', str(2 * math.pi / 3), '--json')
-    assert out.returncode == 0, out.stderr
-    rep = json.loads(out.stdout)
-    assert rep['quaternion_xyzw'] == pytest.approx([0.5, 0.5, 0.5, 0.5])
-    assert rep['euler_parameters'] == pytest.approx([0.5, 0.5, 0.5, 0.5])
-    assert rep['axis_angle']['angle'] == pytest.approx(2 * math.pi / 3)
-    flat = [v for row in rep['rotation_matrix'] for v in row]
-    assert flat == pytest.approx([0, 0, 1, 1, 0, 0, 0, 1, 0], abs=1e-12)
-    assert rep['euler_angles']['sequence'] == 'xyz'
-
-
-def test_convert_degrees_and_sequences():
-    rep = convert.representations((S, 0.0, S, 0.0), 'xyz', degrees=True)
-    assert rep['euler_angles']['angles'] == pytest.approx([0.0, 90.0, 0.0])
-    assert rep['gimbal_lock'] is True
-    out = run_convert('--euler', 'ZYX', '90', '0', '0', '--degrees', '--json')
-    rep = json.loads(out.stdout)
-    assert rep['quaternion_xyzw'] == pytest.approx([0, 0, S, S])
-    assert rep['axis_angle']['angle'] == pytest.approx(90.0)
-    out = run_convert('--matrix', '0', '-1', '0', '1', '0', '0', '0', '0', '1')
-    assert out.returncode == 0
-    assert 'quaternion (x y z w): 0 0 0.707106781 0.707106781' in out.stdout
-    out = run_convert('--quaternion', '0', '0', '0', '2', '--sequence', 'zxz')
-    assert 'euler angles zxz [rad]' in out.stdout
-    assert run_convert('--euler-parameters', '1', '0', '0', '0').returncode == 0
-    assert run_convert('--rotation-vector', '0', '0', '0').returncode == 0
-
-
-S = math.sqrt(0.5)
-
-
-@pytest.mark.parametrize('args,code,text', [
-    (['--quaternion', '0', '0', '0', '0'], 1, 'quaternion (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
-    (['--quaternion', 'nan', '0', '0', '1'], 1,
-     'quaternion (x=nan, y=0.0, z=0.0, w=1.0) is not finite'),
-    (['--euler-parameters', '1', 'inf', '0', '0'], 1,
-     'euler_parameters (e0=1.0, e1=inf, e2=0.0, e3=0.0) is not finite'),
-    (['--axis-angle', '0', '0', '0', '1'], 1, 'axis (0.0, 0.0, 0.0) is zero'),
-    (['--euler', 'xxy', '0', '0', '0'], 1, "sequence 'xxy' is not one of"),
-    (['--matrix', '1', '0', '0', '0', '1', '0', '0', '0', '-1'], 1, 'reflection'),
-    (['--axis-angle', '1', '0', '0', 'nan'], 1, 'angle nan is not finite'),
-    (['--euler', 'xyz', 'a', '0', '0'], 1, 'are not numbers'),
-    (['--axis-angle', '1', '0', '0'], 2, 'expected 4 arguments'),
-    ([], 2, 'one of the arguments'),
-])
-def test_convert_errors_are_one_line(args, code, text):
-    out = run_convert(*args)
-    assert out.returncode == code
-    assert text in out.stderr
-    if code == 1:
-        assert out.stderr.count('\n') == 1 and out.stdout == ''
-        assert out.stderr.startswith('orientation-convert: error: ')
-
-
-def test_convert_console_script_installed():
-    from ament_index_python.packages import get_package_prefix
-    script = Path(get_package_prefix('orientation_node')) / 'lib' / 'orientation_node' / \
-        'orientation-convert'
-    out = subprocess.run([str(script), '--rotation-vector', '0', '0', '3.14159', '--json'],
-                         capture_output=True, text=True, timeout=60)
-    assert out.returncode == 0, out.stderr
-    assert json.loads(out.stdout)['axis_angle']['axis'] == [0.0, 0.0, 1.0]
 
 
 def test_cube_svg_is_committed_current_and_valid():

@@ -1,0 +1,285 @@
+"""
+The offline converter (orientation-convert): inputs, exit codes, messages, PATH.
+
+Most cases call ``convert.main`` in this process (the same code the console script
+runs); the ones about what a user's shell sees run it as a subprocess: on PATH after
+``. ./env.sh``, installed for ``ros2 run``, and ``python -m`` with only the package
+on PYTHONPATH.
+"""
+
+import json
+import math
+import os
+import shlex
+from pathlib import Path
+import subprocess
+import sys
+
+import pytest
+
+from orientation_node import convert, policy
+from orientation_node import rotation as rot
+
+PKG = Path(__file__).resolve().parents[1]
+REPO = PKG.parent
+S = math.sqrt(0.5)
+D = 180.0 / math.pi
+
+
+def run(capsys, *args):
+    """Return ``(exit code, stdout, stderr)`` of ``orientation-convert args`` in process."""
+    try:
+        code = convert.main(list(args))
+    except SystemExit as done:
+        code = done.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def rep(capsys, *args):
+    code, out, err = run(capsys, *args, '--json')
+    assert code == 0, err
+    return json.loads(out)
+
+
+def near(a, b, tol=1e-9):
+    return all(abs(x - y) <= tol for x, y in zip(a, b, strict=True))
+
+
+# ----------------------------------------------------------------------------- PATH
+
+def test_on_path_after_sourcing_env_sh():
+    # a shell as a user starts one: nothing of this test's environment, then `. ./env.sh`
+    env = {'HOME': os.environ.get('HOME', '/tmp'), 'PATH': '/usr/local/bin:/usr/bin:/bin'}
+    script = ('. ./env.sh && command -v orientation-convert && '
+              'orientation-convert --quaternion 0 0 0.7071068 0.7071068 --json')
+    out = subprocess.run(['bash', '-c', script], cwd=REPO, env=env, capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    where, _, printed = out.stdout.partition('\n')
+    # colcon's setup put the workspace's install/orientation_node/bin on PATH
+    assert Path(where) == REPO / 'install' / 'orientation_node' / 'bin' / 'orientation-convert'
+    assert near(json.loads(printed)['quaternion_xyzw'], [0.0, 0.0, S, S], 1e-7)
+
+
+def test_ros2_run_location_still_installed():
+    # `ros2 run orientation_node orientation-convert` runs lib/orientation_node/orientation-convert
+    from ament_index_python.packages import get_package_prefix
+    script = Path(get_package_prefix('orientation_node')) / 'lib' / 'orientation_node' / \
+        'orientation-convert'
+    out = subprocess.run([str(script), '--rotation-vector', '0', '0', '3.14159', '--json'],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)['axis_angle']['axis'] == [0.0, 0.0, 1.0]
+
+
+def test_python_m_with_only_the_package_on_pythonpath():
+    env = dict(os.environ, PYTHONPATH=str(PKG))
+    out = subprocess.run([sys.executable, '-m', 'orientation_node.convert', '--quaternion',
+                          '0', '0', '0', '0'], capture_output=True, text=True, timeout=60,
+                         env=env)
+    assert (out.returncode, out.stdout) == (1, '')
+    assert out.stderr == ('orientation-convert: error: quaternion (x=0.0, y=0.0, z=0.0, w=0.0) '
+                          'is zero\n')
+
+
+# ----------------------------------------------------------------------------- outputs
+
+def test_json_has_every_representation(capsys):
+    r = rep(capsys, '--axis-angle', '1', '1', '1', str(2 * math.pi / 3))
+    assert near(r['quaternion_xyzw'], [0.5, 0.5, 0.5, 0.5])
+    assert near(r['euler_parameters'], [0.5, 0.5, 0.5, 0.5])
+    assert r['axis_angle']['angle'] == pytest.approx(2 * math.pi / 3)
+    flat = [v for row in r['rotation_matrix'] for v in row]
+    assert near(flat, [0, 0, 1, 1, 0, 0, 0, 1, 0], 1e-12)
+    assert r['euler_angles']['sequence'] == 'xyz' and r['angle_unit'] == 'rad'
+
+
+def test_text_output_and_output_sequence(capsys):
+    code, out, err = run(capsys, '--matrix', '0', '-1', '0', '1', '0', '0', '0', '0', '1')
+    assert (code, err) == (0, '')
+    assert 'quaternion (x y z w): 0 0 0.707106781 0.707106781' in out
+    code, out, _ = run(capsys, '--quaternion', '0', '0', '0', '1', '--sequence', 'zxz')
+    assert code == 0 and 'euler angles zxz [rad]' in out
+    r = convert.representations((S, 0.0, S, 0.0), 'xyz', degrees=True)
+    assert r['euler_angles']['angles'] == pytest.approx([0.0, 90.0, 0.0])
+    assert r['gimbal_lock'] is True
+
+
+# ----------------------------------------------------------------------------- --degrees
+
+def test_degrees_axis_angle(capsys):
+    rad = rep(capsys, '--axis-angle', '0', '0', '1', str(math.pi / 2))
+    deg = rep(capsys, '--axis-angle', '0', '0', '1', '90', '--degrees')
+    assert near(rad['quaternion_xyzw'], [0, 0, S, S])
+    assert near(deg['quaternion_xyzw'], [0, 0, S, S])
+    assert rad['axis_angle']['angle'] == pytest.approx(math.pi / 2)
+    assert deg['axis_angle']['angle'] == pytest.approx(90.0)
+    # without --degrees, 90 is 90 rad (= 90 - 28π, about 2.035 rad about z)
+    r = rep(capsys, '--axis-angle', '0', '0', '1', '90')
+    assert r['axis_angle']['angle'] == pytest.approx(90.0 - 28 * math.pi)
+
+
+def test_degrees_euler(capsys):
+    rad = rep(capsys, '--euler', 'ZYX', str(math.pi / 2), '0', '0')
+    deg = rep(capsys, '--euler', 'ZYX', '90', '0', '0', '--degrees')
+    assert near(rad['quaternion_xyzw'], [0, 0, S, S])
+    assert near(deg['quaternion_xyzw'], [0, 0, S, S])
+    assert deg['euler_angles']['angles'] == pytest.approx([0.0, 0.0, 90.0])
+    assert rad['euler_angles']['angles'] == pytest.approx([0.0, 0.0, math.pi / 2])
+
+
+def test_degrees_rotation_vector(capsys):
+    # the vector's length is an angle: 90° about z
+    rad = rep(capsys, '--rotation-vector', '0', '0', str(math.pi / 2))
+    deg = rep(capsys, '--rotation-vector', '0', '0', '90', '--degrees')
+    assert near(rad['quaternion_xyzw'], [0, 0, S, S])
+    assert near(deg['quaternion_xyzw'], [0, 0, S, S])
+    assert near(deg['rotation_vector'], [0.0, 0.0, 90.0])
+    assert near(rad['rotation_vector'], [0.0, 0.0, math.pi / 2])
+    r = rep(capsys, '--rotation-vector', '0', '0', '90')      # 90 rad
+    assert r['axis_angle']['angle'] == pytest.approx(abs(90.0 - 28 * math.pi))
+
+
+@pytest.mark.parametrize('args', [
+    ['--quaternion', '0', '0', str(S), str(S)],
+    ['--euler-parameters', str(S), '0', '0', str(S)],
+    ['--matrix', '0', '-1', '0', '1', '0', '0', '0', '0', '1'],
+])
+def test_degrees_inputs_without_angles_print_degrees(capsys, args):
+    # no angle goes in; every angle that comes out follows --degrees
+    rad = rep(capsys, *args)
+    deg = rep(capsys, *args, '--degrees')
+    assert rad['quaternion_xyzw'] == deg['quaternion_xyzw']
+    assert (rad['angle_unit'], deg['angle_unit']) == ('rad', 'deg')
+    assert rad['axis_angle']['angle'] == pytest.approx(math.pi / 2)
+    assert deg['axis_angle']['angle'] == pytest.approx(90.0)
+    assert near(deg['rotation_vector'], [c * D for c in rad['rotation_vector']])
+    assert near(deg['euler_angles']['angles'], [a * D for a in rad['euler_angles']['angles']])
+
+
+# ----------------------------------------------------------------------------- policy
+
+def test_normalized_input_is_noted_on_stderr_like_the_node(capsys):
+    code, out, err = run(capsys, '--quaternion', '0', '0', '0', '2')
+    assert code == 0 and out.startswith('quaternion (x y z w): 0 0 0 1')
+    assert err == 'orientation-convert: quaternion was normalized (its norm was 2)\n'
+    code, out, err = run(capsys, '--euler-parameters', '0', '0', '0', '-3', '--json')
+    assert code == 0 and json.loads(out)['quaternion_xyzw'] == [0.0, 0.0, 1.0, 0.0]
+    assert err == 'orientation-convert: euler_parameters was normalized (its norm was 3)\n'
+    # within the tolerance: no note (as the node: normalized all the same)
+    code, _, err = run(capsys, '--quaternion', '0', '0', '0', '1.0000005')
+    assert (code, err) == (0, '')
+
+
+def test_strict_and_tolerance(capsys):
+    code, out, err = run(capsys, '--quaternion', '0', '0', '0', '2', '--strict')
+    assert (code, out) == (1, '')
+    assert err == ('orientation-convert: error: quaternion has norm 2, not 1 within '
+                   '--tolerance 1e-06, and --strict is given\n')
+    # a wider tolerance accepts it without a note, also with --strict
+    code, _, err = run(capsys, '--quaternion', '0', '0', '0', '1.2', '--tolerance', '0.5',
+                       '--strict')
+    assert (code, err) == (0, '')
+    # a matrix typed to 4 digits: refused at the default tolerance, accepted with a wider one
+    m4 = ['0.7071', '-0.7071', '0', '0.7071', '0.7071', '0', '0', '0', '1']
+    code, _, err = run(capsys, '--matrix', *m4)
+    assert code == 1 and 'matrix is not orthonormal' in err
+    r = rep(capsys, '--matrix', *m4, '--tolerance', '1e-3')
+    assert near(r['quaternion_xyzw'], [0, 0, math.sin(math.pi / 8), math.cos(math.pi / 8)], 1e-4)
+    # the default is the node's normalize_tolerance default and the library's matrix one
+    assert convert.DEFAULT_TOLERANCE == policy.NORMALIZE_TOLERANCE == rot.ORTHONORMAL_TOLERANCE
+
+
+def test_inputs_go_through_the_policy(capsys, monkeypatch):
+    # no second copy of the input rules: a rule changed in policy changes the converter
+    calls = []
+    real = policy.unit
+
+    def spy(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(policy, 'unit', spy)
+    run(capsys, '--quaternion', '0', '0', '0', '1')
+    run(capsys, '--euler-parameters', '1', '0', '0', '0')
+    assert calls == ['quaternion', 'euler_parameters']
+
+
+# ----------------------------------------------------------------------------- exit codes
+
+@pytest.mark.parametrize('args,text', [
+    (['--quaternion', '0', '0', '0', '0'], 'quaternion (x=0.0, y=0.0, z=0.0, w=0.0) is zero'),
+    (['--quaternion', 'nan', '0', '0', '1'],
+     'quaternion (x=nan, y=0.0, z=0.0, w=1.0) is not finite'),
+    (['--euler-parameters', '1', 'inf', '0', '0'],
+     'euler_parameters (e0=1.0, e1=inf, e2=0.0, e3=0.0) is not finite'),
+    (['--axis-angle', '0', '0', '0', '1'], 'axis (0.0, 0.0, 0.0) is zero'),
+    (['--axis-angle', '1', '0', '0', 'nan'], 'angle nan is not finite'),
+    (['--axis-angle', '1', '0', '0', 'inf', '--degrees'], 'angle inf is not finite'),
+    (['--euler', 'xxy', '0', '0', '0'], "sequence 'xxy' is not one of the 24 Euler sequences"),
+    (['--euler', 'xyz', '0', 'nan', '0'], 'angles (0.0, nan, 0.0) is not finite'),
+    (['--matrix', '1', '0', '0', '0', '1', '0', '0', '0', '-1'],
+     'matrix is a reflection, not a rotation'),
+    (['--rotation-vector', 'inf', '0', '0'], 'rotation_vector (inf, 0.0, 0.0) is not finite'),
+    (['--quaternion', '0', '0', '0', '1', '--sequence', 'abc'], "sequence 'abc' is not one of"),
+])
+def test_value_errors_are_one_line_exit_1(capsys, args, text):
+    code, out, err = run(capsys, *args)
+    assert (code, out) == (1, '')
+    assert err.startswith('orientation-convert: error: ' + text) and err.count('\n') == 1
+
+
+@pytest.mark.parametrize('args,text', [
+    (['--axis-angle', '1', '0', '0'], 'argument --axis-angle: expected 4 arguments'),
+    ([], 'one of the arguments --axis-angle'),
+    (['--axis-angle', '1', '0', '0', '1', '--quaternion', '0', '0', '0', '1'],
+     'argument --quaternion: not allowed with argument --axis-angle'),
+    (['--quaternion', '0', '0', 'a', '1'], "argument --quaternion: 'a' is not a number"),
+    (['--euler', 'xyz', '0', 'b', '0'], "argument --euler: 'b' is not a number"),
+    (['--matrix', *'100010001'[:-1], 'x'], "argument --matrix: 'x' is not a number"),
+    (['--rotation-vector', '0', 'one', '0'], "argument --rotation-vector: 'one' is not a number"),
+    (['--quaternion', '0', '0', '0', '1', '--tolerance', 'big'],
+     "argument --tolerance: 'big' is not a number"),
+    (['--quaternion', '0', '0', '0', '1', '--tolerance', '2'],
+     "argument --tolerance: '2' is not in [0, 1]"),
+    (['--quaternion', '0', '0', '0', '1', '--bogus'], 'unrecognized arguments: --bogus'),
+])
+def test_usage_errors_are_one_line_exit_2(capsys, args, text):
+    code, out, err = run(capsys, *args)
+    assert (code, out) == (2, '')
+    assert err.startswith('orientation-convert: error: ' + text) and err.count('\n') == 1
+    assert err.endswith(' (see --help)\n')
+
+
+# ----------------------------------------------------------------------------- README
+
+def _readme_blocks():
+    text = (REPO / 'README.md').read_text()
+    section = text[text.index('**Offline converter**'):text.index('## The tf tree')]
+    return section.split('```')[1::2]
+
+
+def test_readme_commands_run(capsys):
+    commands, _ = _readme_blocks()
+    lines = commands.strip().splitlines()
+    assert lines[0] == '. ./env.sh' and len(lines) == 4
+    for line in lines[1:]:
+        words = shlex.split(line)
+        assert words[0] == 'orientation-convert'
+        code, out, err = run(capsys, *words[1:])
+        assert (code, err) == (0, ''), line
+        assert out
+
+
+def test_readme_transcript_is_what_a_user_sees(capsys):
+    _, transcript = _readme_blocks()
+    runs = transcript.lstrip('\n').split('$ ')[1:]
+    assert len(runs) == 6
+    for one in runs:
+        command, _, expected = one.partition('\n')
+        words = shlex.split(command)
+        assert words[0] == 'orientation-convert'
+        code, out, err = run(capsys, *words[1:])
+        assert err + out == expected, command
+        assert code == (2 if 'not a number' in expected else 1 if 'error:' in expected else 0)
