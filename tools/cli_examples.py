@@ -1,5 +1,5 @@
 """
-Print what the README's ``ros2`` examples print, by doing the same over DDS.
+Talk to a running node without the ``ros2`` CLI: the README's ``ros2`` examples, over DDS.
 
 ``ros2`` (ros2cli) cannot be installed from PyPI, so this performs each README
 example with rclpy against a running node (``make run`` in another shell, same
@@ -9,12 +9,18 @@ not complete, ``requester: making request: <repr(request)>``, then ``response:``
 ``<repr(response)>``; ``ros2 topic pub --once`` prints ``publisher: beginning loop``
 and ``publishing #1: <repr(msg)>``; ``ros2 topic echo`` prints each message
 as YAML followed by ``---``. Run: ``. ./env.sh && python tools/cli_examples.py``.
+
+Every wait is bounded (``--timeout``, default 10 s): when no node answers, it prints
+one line saying so, with the ROS_DOMAIN_ID it looked in, and exits with code 1.
 """
 
-from geometry_msgs.msg import Point, Quaternion
-from orientation_interfaces.msg import AxisAngle
-from geometry_msgs.msg import Pose
-from orientation_interfaces.msg import EulerAngles, EulerParameters
+import argparse
+import os
+import sys
+import time
+
+from geometry_msgs.msg import Point, Pose, Quaternion
+from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertRotationMatrix, Interpolate, RotatePoints)
 import rclpy
@@ -25,34 +31,80 @@ def _yaml(msg):
     return '\n'.join(f'{name}: {getattr(msg, name)}' for name in msg.get_fields_and_field_types())
 
 
-def main():
+class NoAnswer(Exception):
+    """Nothing answered within the timeout; the argument says what was awaited."""
+
+
+def where():
+    """Return the DDS domain and discovery range this process looks in, as text."""
+    return (f"ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID', '0 (unset)')}, "
+            f"ROS_AUTOMATIC_DISCOVERY_RANGE="
+            f"{os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'SUBNET (unset)')}")
+
+
+def no_answer_line(what, timeout):
+    """Return the one line printed when the node does not answer."""
+    return (f'cli_examples: {what} within {timeout:g} s on {where()}: start the node with '
+            '`make run` in another shell with the same ROS_DOMAIN_ID')
+
+
+def main(argv=None):
+    """Run every example; return the exit code (0, or 1 when the node did not answer)."""
+    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
+    parser.add_argument('--timeout', type=float, default=10.0, metavar='SECONDS',
+                        help='longest wait for the node and for each answer (default 10)')
+    args = parser.parse_args(argv)
+    if not args.timeout > 0:
+        parser.error(f'--timeout {args.timeout:g} must be more than 0 seconds')
     rclpy.init()
     node = rclpy.create_node('cli_examples')
+    try:
+        run(node, args.timeout)
+    except NoAnswer as error:
+        print(no_answer_line(error, args.timeout), file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def run(node, timeout):
+    """Perform the examples against /orientation_node; raise NoAnswer if it does not answer."""
+    def wait(what, predicate):
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                raise NoAnswer(what)
+            rclpy.spin_once(node, timeout_sec=0.05)
+
+    # the node first: one bounded wait for any of its services, then every example
+    wait('no orientation_node on the graph',
+         lambda: '/orientation_node/convert_axis_angle' in dict(
+             node.get_service_names_and_types()))
     got = []
     node.create_subscription(Quaternion, '/quaternion', got.append, 10)
     pub = node.create_publisher(AxisAngle, '/axis_angle', 10)
-    while pub.get_subscription_count() == 0:
-        rclpy.spin_once(node, timeout_sec=0.1)
+    wait('nothing subscribes to /axis_angle', lambda: pub.get_subscription_count() > 0)
     msg = AxisAngle()
     msg.axis.x = msg.axis.y = msg.axis.z = 1.0
     msg.angle = 2.0943951
     print('$ ros2 topic pub --once /axis_angle ...')
     print(f'publisher: beginning loop\npublishing #1: {msg!r}\n')
     pub.publish(msg)
-    while not got:
-        rclpy.spin_once(node, timeout_sec=0.1)
+    wait('nothing arrived on /quaternion', lambda: bool(got))
     print('$ ros2 topic echo /quaternion')
     print(_yaml(got[0]) + '\n---\n')
     for topic, msg in (
             ('/euler_parameters', EulerParameters(e0=0.7071068, e1=0.0, e2=0.0, e3=0.7071068)),
             ('/euler_angles', EulerAngles(sequence='ZYX', angles=[1.5707963, 0.0, 0.0]))):
         other = node.create_publisher(type(msg), topic, 10)
-        while other.get_subscription_count() == 0:
-            rclpy.spin_once(node, timeout_sec=0.1)
+        wait(f'nothing subscribes to {topic}', lambda: other.get_subscription_count() > 0)
         n = len(got)
         other.publish(msg)
-        while len(got) == n:
-            rclpy.spin_once(node, timeout_sec=0.1)
+        wait('nothing arrived on /quaternion', lambda: len(got) > n)
         print(f'$ ros2 topic pub --once {topic} ...')
         print(f'publisher: beginning loop\npublishing #1: {msg!r}\n')
         print('$ ros2 topic echo /quaternion')
@@ -64,10 +116,10 @@ def main():
         # as ros2cli: the line appears when discovery has not found the service yet
         if not client.wait_for_service(timeout_sec=0.0):
             print('waiting for service to become available...')
-            client.wait_for_service()
+            if not client.wait_for_service(timeout_sec=timeout):
+                raise NoAnswer(f'{name} is not available')
         future = client.call_async(request)
-        while not future.done():
-            rclpy.spin_once(node, timeout_sec=0.1)
+        wait(f'{name} did not answer', future.done)
         print(f'requester: making request: {request!r}\n\nresponse:\n{future.result()!r}\n')
 
     req = ConvertAxisAngle.Request()
@@ -96,9 +148,7 @@ def main():
         start=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0),
         end=Quaternion(x=0.0, y=0.0, z=0.7071068, w=0.7071068), fractions=[0.0, 0.5, 1.0]))
     call(Trigger, '/orientation_node/reset', Trigger.Request())
-    node.destroy_node()
-    rclpy.try_shutdown()
 
 
 if __name__ == '__main__':
-    main()
+    sys.exit(main())

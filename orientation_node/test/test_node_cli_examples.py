@@ -1,0 +1,92 @@
+"""
+tools/cli_examples.py: the README's ros2 examples without the ros2 CLI, over real DDS.
+
+With no node it must end with one line naming the domain it looked in, not hang; with
+the node up it prints what the README shows for each example.
+"""
+
+import os
+from pathlib import Path
+import re
+import subprocess
+import sys
+
+from ros_harness import NodeProcess
+
+REPO = Path(__file__).resolve().parents[2]
+TOOL = REPO / 'tools' / 'cli_examples.py'
+README = (REPO / 'README.md').read_text()
+
+
+def run_tool(*args):
+    # the subprocess timeout only guards against the hang this test is about
+    return subprocess.run([sys.executable, str(TOOL), *args], capture_output=True, text=True,
+                          timeout=180, env=os.environ)
+
+
+def test_no_node_is_one_clear_line_and_exit_1(harness):
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    out = run_tool('--timeout', '2')
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert out.stdout == ''
+    assert out.stderr == (
+        'cli_examples: no orientation_node on the graph within 2 s on '
+        f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}, ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: '
+        'start the node with `make run` in another shell with the same ROS_DOMAIN_ID\n')
+
+
+def test_bad_timeout_is_a_usage_error():
+    out = run_tool('--timeout', '0')
+    assert out.returncode == 2
+    assert out.stderr.endswith('error: --timeout 0 must be more than 0 seconds\n')
+
+
+def readme_outputs():
+    """Return the README's output blocks of ros2 topic pub/echo and ros2 service call."""
+    blocks, current = [], None
+    for line in README.splitlines(keepends=True):
+        if line.startswith('```'):
+            if current is None:
+                current = []
+            else:
+                blocks.append(''.join(current))
+                current = None
+        elif current is not None:
+            current.append(line)
+    outputs = []
+    for block in blocks:
+        # discovery decides whether ros2cli prints this line; the rest is the answer
+        block = block.replace('waiting for service to become available...\n', '')
+        if block.startswith(('publisher: beginning loop', 'requester: making request')) or \
+                re.match(r'x: .*\ny: .*\nz: .*\nw: .*\n---\n$', block):
+            outputs.append(block)
+    return outputs
+
+
+def test_with_the_node_it_prints_what_the_readme_shows(harness):
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess()
+    try:
+        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+        out = run_tool('--timeout', '30')
+    finally:
+        assert proc.stop() == 0, proc.output()
+        harness.wait_gone()
+    assert out.returncode == 0, out.stderr
+    assert out.stderr == ''
+    outputs = readme_outputs()
+    assert len(outputs) >= 12     # 3 pub + 3 echo + 7 service calls in the README
+    for block in outputs:
+        assert block in out.stdout, block
+
+
+def test_readme_shows_the_no_answer_line(monkeypatch):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location('cli_examples', TOOL)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    monkeypatch.delenv('ROS_DOMAIN_ID')
+    monkeypatch.delenv('ROS_AUTOMATIC_DISCOVERY_RANGE')
+    line = tool.no_answer_line('no orientation_node on the graph', 10.0)
+    assert '\n' + line + '\n' in README
+    assert 'python tools/cli_examples.py\n' in README
