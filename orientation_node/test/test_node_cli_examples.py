@@ -54,11 +54,16 @@ def readme_outputs():
         elif current is not None:
             current.append(line)
     outputs = []
-    for block in blocks:
+    for before, block in zip([''] + blocks, blocks):
         # discovery decides whether ros2cli prints this line; the rest is the answer
         block = block.replace('waiting for service to become available...\n', '')
-        if block.startswith(('publisher: beginning loop', 'requester: making request')) or \
-                re.match(r'x: .*\ny: .*\nz: .*\nw: .*\n---\n$', block):
+        if block.startswith('requester: making request') or block.startswith(
+                'publisher: beginning loop\npublishing #1: orientation_interfaces.msg.'):
+            outputs.append(block)
+        # what `ros2 topic echo /quaternion` prints, after that command or after an input
+        elif re.match(r'x: .*\ny: .*\nz: .*\nw: .*\n---\n$', block) and (
+                before == 'ros2 topic echo /quaternion\n' or
+                before.startswith('publisher: beginning loop')):
             outputs.append(block)
     return outputs
 
