@@ -10,6 +10,7 @@ SHELL := /bin/bash
 VENV := .venv
 VENV_STAMP := $(VENV)/.bootstrap-stamp
 BENCH_STAMP := $(VENV)/.bench-stamp
+MUTATION_STAMP := $(VENV)/.mutation-stamp
 BUILD_STAMP := install/.build-stamp
 PARAMS ?= install/orientation_node/share/orientation_node/config/orientation_node.yaml
 ARGS ?=
@@ -23,7 +24,7 @@ PKG_SOURCES := $(shell find orientation_interfaces orientation_node \
 	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
 	-name '*.egg-info' -prune -o -type f -print 2>/dev/null)
 
-.PHONY: venv build run test test-fast bench bench-docs clean distclean
+.PHONY: venv build run test test-fast bench bench-docs mutation clean distclean
 
 venv: $(VENV_STAMP)
 
@@ -75,6 +76,18 @@ bench: build $(BENCH_STAMP)
 
 bench-docs: build $(BENCH_STAMP)
 	. ./env.sh && python bench/run_bench.py --write-docs
+
+$(MUTATION_STAMP): $(VENV_STAMP) requirements-mutation.txt
+	_ROS_WHEELS_BOOTSTRAP_COMPLETE=1 $(VENV)/bin/python -m pip install \
+		--disable-pip-version-check -q -r requirements-mutation.txt -c requirements.txt
+	touch $@
+
+# Mutation testing of the library modules, each against the tests that cover it
+# (tools/mutation.py); writes docs/mutation.md. Not part of `make test`.
+# MUTATION_ARGS="policy.py" runs a subset and prints instead; --jobs N sets the workers.
+MUTATION_ARGS ?=
+mutation: build $(MUTATION_STAMP)
+	. ./env.sh && nice -n 10 python tools/mutation.py $(MUTATION_ARGS)
 
 clean:
 	rm -rf build install log

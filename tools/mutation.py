@@ -1,0 +1,314 @@
+"""
+``make mutation``: mutation testing of the library modules with mutmut.
+
+Each module is mutated against the tests that cover it (not the whole suite): the
+module's files are copied with the package into ``build/mutation/<module>/`` and
+mutmut (pinned in requirements-mutation.txt) runs there, so the work tree is never
+touched. mutmut records which of the named tests reach each function and runs only
+those for that function's mutants. The score is killed / (mutants - skipped): a
+surviving mutant and one that no named test reaches both count against it.
+
+The per-module scores and every surviving mutant (its diff, and for the ones that
+are equivalent the reason, from tools/mutation_equivalents.py) go to
+docs/mutation.md. Exit status 1 when a module scores below the threshold or a
+survivor has no recorded reason; the report is written either way.
+
+Run inside ``. ./env.sh`` (parameters.py and conversions.py import rclpy):
+
+    python tools/mutation.py                  # every module, writes docs/mutation.md
+    python tools/mutation.py policy.py        # just these (prints, docs untouched)
+"""
+
+import argparse
+from concurrent.futures import ThreadPoolExecutor
+from datetime import datetime
+import json
+import os
+from pathlib import Path
+import shutil
+import subprocess
+import sys
+import time
+
+REPO = Path(__file__).resolve().parents[1]
+PKG = REPO / 'orientation_node'
+WORK = REPO / 'build' / 'mutation'
+REPORT = REPO / 'docs' / 'mutation.md'
+THRESHOLD = 95.0
+
+sys.path.insert(0, str(REPO / 'tools'))
+from mutation_equivalents import EQUIVALENT  # noqa: E402
+
+# module: (the files mutmut mutates, relative to the package directory; the tests run)
+MODULES = {
+    'rotation/': (['orientation_node/rotation/*.py'],
+                  ['test/test_rotation.py', 'test/test_rotation_edges.py',
+                   'test/test_rotation_properties.py', 'test/test_doctests.py']),
+    'policy.py': (['orientation_node/policy.py'],
+                  ['test/test_policy.py', 'test/test_doctests.py']),
+    'conversions.py': (['orientation_node/conversions.py'], ['test/test_conversions.py']),
+    'parameters.py': (['orientation_node/parameters.py'], ['test/test_parameters.py']),
+    'convert.py': (['orientation_node/convert.py'], ['test/test_ecosystem.py']),
+    'transformations.py': (['orientation_node/transformations.py'],
+                           ['test/test_transformations.py', 'test/test_doctests.py']),
+}
+# These start a bare interpreter (no venv), which cannot import mutmut's trampoline in a
+# mutated module; what they check (imports only the standard library) is not behaviour.
+BARE_PYTHON_TESTS = ['test/test_rotation.py::test_imports_without_ros_or_numpy',
+                     'test/test_conversions.py::test_converter_runs_without_ros']
+FRESH = 'killed in a fresh process'
+KILLED = {'killed', 'timeout', 'caught by type check', 'segfault', FRESH}
+# Read by the tests at the package's parent (README.md, docs/): copied next to it.
+REPO_FILES = ['README.md', 'docs']
+
+
+def _deselect_args():
+    return [arg for test in BARE_PYTHON_TESTS for arg in ('--deselect', test)]
+
+
+def _ignore(directory, names):
+    return [n for n in names if n in ('__pycache__', '.pytest_cache', '.hypothesis')
+            or n.endswith('.egg-info')]
+
+
+def _prepare(root, name, only, tests):
+    """Copy the package into a fresh work directory with mutmut's configuration."""
+    work = root / name.rstrip('/').replace('.py', '')
+    shutil.rmtree(work, ignore_errors=True)
+    shutil.copytree(PKG, work, ignore=_ignore)
+    for entry in REPO_FILES:
+        source = REPO / entry
+        if source.is_dir():
+            shutil.copytree(source, work / entry, ignore=_ignore)
+        else:
+            shutil.copy2(source, work / entry)
+    also = sorted(p.name for p in work.iterdir() if p.name not in ('orientation_node', 'test'))
+
+    def toml_list(values):
+        return '[' + ', '.join(f'"{v}"' for v in values) + ']'
+    # one order, the bare-interpreter tests left out
+    pytest_args = ['-p', 'no:randomly', '-p', 'no:cacheprovider', '-q', *_deselect_args()]
+    (work / 'pyproject.toml').write_text(
+        '[tool.mutmut]\n'
+        'source_paths = ["orientation_node"]\n'
+        f'only_mutate = {toml_list(only)}\n'
+        f'also_copy = {toml_list(also)}\n'
+        f'pytest_add_cli_args_test_selection = {toml_list(tests)}\n'
+        f'pytest_add_cli_args = {toml_list(pytest_args)}\n')
+    return work
+
+
+def _run(work, jobs):
+    """Run mutmut in ``work``; return its exit code and its output."""
+    out = subprocess.run([sys.executable, '-m', 'mutmut', 'run', '--max-children', str(jobs)],
+                         cwd=work, capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONDONTWRITEBYTECODE='1'))
+    return out.returncode, out.stdout + out.stderr
+
+
+_IMPORT_TIME = r"""
+import importlib, json, os, sys
+os.environ['MUTANT_UNDER_TEST'] = 'stats'
+sys.path.insert(0, 'mutants')
+from mutmut.state import state
+for name in sys.argv[1:]:
+    importlib.import_module(name)
+print(json.dumps(sorted(state()._stats)))
+"""
+
+
+def _import_time_functions(work, modules):
+    """Return the functions of ``modules`` that run while they are imported (mutmut names)."""
+    out = subprocess.run([sys.executable, '-c', _IMPORT_TIME, *modules], cwd=work,
+                         capture_output=True, text=True, check=True)
+    return set(json.loads(out.stdout))
+
+
+def _recheck(work, names, tests, jobs):
+    """
+    Run each mutant in ``names`` in a fresh process against all of ``tests``.
+
+    mutmut forks each mutant from a process that has already imported the module, so a
+    mutant of a function that runs only at import (a table built once) is never
+    executed there; a fresh process imports the mutated module with the mutant active.
+    Return {name: True if a test failed}.
+    """
+    args = [sys.executable, '-m', 'pytest', '-x', '-q', '-p', 'no:randomly',
+            '-p', 'no:cacheprovider', *_deselect_args(), *tests]
+
+    def one(name):
+        env = dict(os.environ, MUTANT_UNDER_TEST=name, PYTHONDONTWRITEBYTECODE='1')
+        out = subprocess.run(args, cwd=work / 'mutants', env=env, capture_output=True)
+        return name, out.returncode != 0
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        return dict(pool.map(one, names))
+
+
+def _results(work):
+    """Return [(file, mutant name, status, diff)] read from mutmut's records in ``work``."""
+    here = os.getcwd()
+    os.chdir(work)
+    try:
+        from mutmut.configuration import reset_config
+        from mutmut.mutation.data import SourceFileMutationData
+        from mutmut.mutation.diff_apply import get_diff_for_mutant
+        from mutmut.stats import status_by_exit_code
+        from mutmut.utils.file_utils import walk_mutatable_files
+        reset_config()
+        rows = []
+        for path in sorted(walk_mutatable_files()):
+            data = SourceFileMutationData(path=path)
+            data.load()
+            for key, code in sorted(data.exit_code_by_key.items(), key=_natural):
+                status = status_by_exit_code[code]
+                diff = '' if status in KILLED else get_diff_for_mutant(key, path=path)
+                rows.append((str(path), key, status, diff))
+        return rows
+    finally:
+        os.chdir(here)
+
+
+def _rechecked(work, rows, tests, jobs):
+    """Return ``rows`` with the import-time survivors rerun in a fresh process (_recheck)."""
+    modules = sorted({path[:-3].replace('/', '.').removesuffix('.__init__')
+                      for path, *_ in rows})
+    at_import = _import_time_functions(work, modules)
+    again = [key for _, key, status, _ in rows
+             if status not in KILLED and status != 'skipped'
+             and key.rpartition('__mutmut_')[0] in at_import]
+    verdict = _recheck(work, again, tests, jobs) if again else {}
+    return [(path, key, FRESH if verdict.get(key) else status, '' if verdict.get(key) else diff)
+            for path, key, status, diff in rows]
+
+
+def _natural(item):
+    name = item[0]
+    base, _, number = name.rpartition('__mutmut_')
+    return (base, int(number) if number.isdigit() else 0)
+
+
+def _changed_lines(diff):
+    """Return the (removed, added) source lines of a unified diff, stripped."""
+    lines = [line for line in diff.splitlines() if not line.startswith(('---', '+++', '@@'))]
+    removed = tuple(line[1:].strip() for line in lines if line.startswith('-'))
+    added = tuple(line[1:].strip() for line in lines if line.startswith('+'))
+    return removed, added
+
+
+def _function(key):
+    """Return the function a mutant belongs to, as mutmut names it (x_name, xǁClassǁname)."""
+    return key.rpartition('.')[2].rpartition('__mutmut_')[0]
+
+
+def _reason(path, key, diff):
+    removed, added = _changed_lines(diff)
+    for entry in EQUIVALENT:
+        if (entry['file'] == path and entry['function'] == _function(key)
+                and tuple(entry['before']) == removed and tuple(entry['after']) == added):
+            return entry['why']
+    return None
+
+
+def _score(rows):
+    counted = [r for r in rows if r[2] != 'skipped']
+    killed = sum(1 for r in counted if r[2] in KILLED)
+    return killed, len(counted), (100.0 * killed / len(counted) if counted else 100.0)
+
+
+def _report(results, seconds, jobs):
+    """Return docs/mutation.md's text."""
+    commit = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=REPO,
+                            capture_output=True, text=True).stdout.strip() or 'unknown'
+    lines = [
+        '# Mutation testing',
+        '',
+        'Written by `make mutation` (tools/mutation.py, mutmut '
+        f'{_mutmut_version()}); do not edit by hand. Last run: '
+        f'{datetime.now():%Y-%m-%d %H:%M} on commit {commit}, {jobs} workers, '
+        f'{seconds / 60:.1f} min.',
+        '',
+        'Each module is mutated against the tests that cover it (listed below); a mutant',
+        'counts as killed when one of those tests fails. Score = killed / mutants; a',
+        'surviving mutant and one that no listed test reaches both count against it.',
+        f'The bar is {THRESHOLD:g} % per module. Every survivor is listed with its diff; the',
+        'ones that change no observable result within the documented accuracy say why',
+        '(reasons are kept in tools/mutation_equivalents.py, matched by function and',
+        'changed lines).',
+        '',
+        '| module | tests | mutants | killed | survived | score |',
+        '|---|---|---|---|---|---|',
+    ]
+    for name, (rows, tests) in results.items():
+        killed, total, score = _score(rows)
+        tests_text = ', '.join(f'`{t[5:]}`' for t in tests)
+        lines.append(f'| `{name}` | {tests_text} | {total} | {killed} | {total - killed} | '
+                     f'{score:.1f} % |')
+    for name, (rows, _) in results.items():
+        survivors = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped']
+        lines += ['', f'## `{name}`: {len(survivors)} surviving', '']
+        if not survivors:
+            lines.append('No survivors.')
+        for path, key, status, diff in survivors:
+            why = _reason(path, key, diff)
+            lines += [f'### `{key.rpartition(".")[2]}` ({path}, {status})', '',
+                      '```diff', diff.strip('\n'), '```', '',
+                      f'Equivalent: {why}' if why else 'NOT EXPLAINED: a test should kill it.',
+                      '']
+    return '\n'.join(lines).rstrip('\n') + '\n'
+
+
+def _mutmut_version():
+    from importlib.metadata import version
+    return version('mutmut')
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog='tools/mutation.py', description=__doc__.split('\n')[1])
+    parser.add_argument('modules', nargs='*', metavar='MODULE',
+                        help=f'subset of {", ".join(MODULES)} (then docs/mutation.md is kept)')
+    parser.add_argument('--jobs', type=int, default=2, help='mutants tested at once')
+    parser.add_argument('--work', type=Path, default=WORK,
+                        help=f'where the copies are made (default {WORK.relative_to(REPO)})')
+    args = parser.parse_args(argv)
+    unknown = [m for m in args.modules if m not in MODULES]
+    if unknown:
+        parser.error(f'unknown module {unknown[0]!r}; choose from {", ".join(MODULES)}')
+    chosen = args.modules or list(MODULES)
+    start = time.monotonic()
+    results = {}
+    failed = []
+    for name in chosen:
+        only, tests = MODULES[name]
+        began = time.monotonic()
+        work = _prepare(args.work, name, only, tests)
+        code, output = _run(work, args.jobs)
+        if code != 0:
+            print(output[-4000:], file=sys.stderr)
+            print(f'mutation: mutmut failed on {name} (exit {code}); output above',
+                  file=sys.stderr)
+            return 1
+        rows = _rechecked(work, _results(work), tests, args.jobs)
+        results[name] = (rows, tests)
+        killed, total, score = _score(rows)
+        unexplained = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped'
+                       and _reason(r[0], r[1], r[3]) is None]
+        print(f'{name:20} {killed:5}/{total:<5} killed  {score:5.1f} %  '
+              f'{len(unexplained)} unexplained  ({time.monotonic() - began:.0f} s)', flush=True)
+        if score < THRESHOLD or unexplained:
+            failed.append(name)
+    report = _report(results, time.monotonic() - start, args.jobs)
+    if args.modules:
+        print(report)
+    else:
+        REPORT.write_text(report)
+        print(f'mutation: wrote {REPORT.relative_to(REPO)}')
+    if failed:
+        print(f'mutation: below {THRESHOLD:g} % or with unexplained survivors: '
+              f'{", ".join(failed)} (see the report)', file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
