@@ -8,5 +8,19 @@ observable result changes within the documented accuracy. tools/mutation.py
 matches survivors against these; one that matches none is reported as a gap.
 """
 
+_FALSY_PREFIX = ("field_error only tests its prefix for truth (`prefix or ...`, `_join`), so "
+                 "None and '' name the same field")
+
 EQUIVALENT = [
+    # policy.py
+    {'file': 'orientation_node/policy.py', 'function': 'x_compose',
+     'before': ["raise field_error('', error) from None"],
+     'after': ['raise field_error(None, error) from None'], 'why': _FALSY_PREFIX},
+    {'file': 'orientation_node/policy.py', 'function': 'x_rotate_points',
+     'before': ["raise field_error('', error) from None"],
+     'after': ['raise field_error(None, error) from None'], 'why': _FALSY_PREFIX},
+    {'file': 'orientation_node/policy.py', 'function': 'x_from_matrix',
+     'before': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]))'],
+     'after': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:10]))'],
+     'why': 'the length is checked to be 9 just above, so the slice [6:10] is [6:9]'},
 ]

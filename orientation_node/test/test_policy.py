@@ -128,3 +128,40 @@ def test_summarize():
     assert policy.summarize([]) == ''
     assert policy.summarize(['a', 'b']) == 'a; b'
     assert policy.summarize(list('abcde')) == 'a; b; c; and 2 more normalized'
+
+
+def test_summarize_lists_exactly_limit_notes_in_full():
+    assert policy.summarize(list('abc')) == 'a; b; c'
+    assert policy.summarize(list('abcd')) == 'a; b; c; and 1 more normalized'
+    assert policy.summarize(list('ab'), limit=1) == 'a; and 1 more normalized'
+
+
+def test_euler_angles_use_the_given_sequence_or_the_parameter():
+    angles = [0.5, 0.2, 0.0]
+    zyx = rot.euler_to_quaternion(angles, 'ZYX')
+    assert zyx != rot.euler_to_quaternion(angles, 'xyz')
+    assert policy.from_euler_angles('ZYX', angles, 'euler_angles', S) == zyx
+    # an empty sequence means the euler_sequence parameter, whatever it is set to
+    assert policy.from_euler_angles('', angles, 'euler_angles',
+                                    dataclasses.replace(S, euler_sequence='ZYX')) == zyx
+    assert refused(policy.from_euler_angles, 'xxy', angles, 'euler_angles', S).startswith(
+        "euler_angles.sequence 'xxy' is not one of the 24 Euler sequences")
+    assert refused(policy.from_euler_angles, 'xxy', angles, '', S).startswith(
+        "sequence 'xxy' is not one of")
+
+
+def test_compose_follows_the_frame_and_names_an_overflow():
+    turn = ((0.0, 0.0, 0.0), (H, 0.0, 0.0, H))     # a quarter turn about z
+    step = ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))  # then 1 m along x
+    quarter = pytest.approx((H, 0.0, 0.0, H), abs=1e-15)
+    assert policy.compose([turn, step], 'fixed') == ((1.0, 0.0, 0.0), quarter)
+    position, q = policy.compose([turn, step], 'moving')   # along the turned x: +y
+    assert position == pytest.approx((0.0, 1.0, 0.0), abs=1e-15) and q == quarter
+    big = ((1e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    assert refused(policy.compose, [big, big], 'fixed') == (
+        'poses compose to a position that overflows: (inf, 0.0, 0.0)')
+
+
+def test_a_rotation_vector_refusal_names_the_callers_field():
+    assert refused(policy.from_rotation_vector, (0.0, math.nan, 0.0), 'request.vector') == (
+        'request.vector (0.0, nan, 0.0) is not finite')
