@@ -135,8 +135,9 @@ PARAMETERS = (
          'child_frame_id of the broadcast transform (the frame of the composed pose); not '
          'empty, not equal to frame_id.', check=_not_empty_frame),
     Spec('tf_rate', 20.0,
-         'Rate [Hz] at which the transform on /tf is re-stamped with the current time, so a '
-         'tf2 lookup at "now" never extrapolates; 0 = only on change.',
+         'Rate [Hz] at which the transform on /tf is re-stamped with the current time: the '
+         'newest one is at most 1/tf_rate old, so a tf2 lookup at "now" succeeds with a '
+         'timeout of at least 1/tf_rate; 0 = only on change.',
          value_range=(0.0, 10000.0)),
     Spec('executor', 'single_threaded',
          "Executor that spins the node: 'single_threaded' (rclpy's SingleThreadedExecutor, "

@@ -200,3 +200,13 @@ def test_fresh_machine_prerequisites_are_what_the_build_uses():
     cache = (README.parent / 'build' / 'orientation_interfaces' / 'CMakeCache.txt').read_text()
     assert re.search(r'^CMAKE_CXX_COMPILER:\w+=.*\+\+$', cache, re.M)
     assert 'PYTHON=python3.11 make test' in TEXT and 'PYTHON=${PYTHON:-python3}' in bootstrap
+
+
+def test_tf_lookup_claims_are_the_true_ones():
+    """test_node_tf_lookup.py checks both statements; no 'never extrapolates' is left."""
+    from orientation_node.parameters import PARAMETERS
+    (tf_rate,) = [s for s in PARAMETERS if s.name == 'tf_rate']
+    for text in (TEXT, tf_rate.description):
+        assert 'never extrapolates' not in text
+        assert 'succeeds with a timeout of at least 1/tf_rate' in ' '.join(text.split())
+    assert 'tf2 may also hand back −q for the published q' in ' '.join(TEXT.split())
