@@ -7,6 +7,7 @@ generated message class: every field must exist, nested fields must be mappings,
 arrays lists, floats written with a decimal point. Names must be the node's.
 """
 
+import math
 from pathlib import Path
 import re
 import shlex
@@ -155,14 +156,73 @@ def test_readme_has_python_examples():
     assert len(PYTHON_BLOCKS) >= 2
 
 
+def _flat(value):
+    if isinstance(value, (tuple, list)) or hasattr(value, 'tolist'):
+        value = value.tolist() if hasattr(value, 'tolist') else value
+        return [x for item in value for x in _flat(item)]
+    return [value]
+
+
 @pytest.mark.parametrize('index', range(len(PYTHON_BLOCKS)))
-def test_python_example_runs(index):
+def test_python_example_runs_and_shows_its_results(index):
+    """Each block runs as written; each ``# -> result`` is what its line gives (6 digits)."""
+    import ast
     block = PYTHON_BLOCKS[index]
-    if 'from tf_transformations import' in block:
-        # the "before" line needs tf_transformations, which is not installed: run the "after"
-        block = '\n'.join(line for line in block.splitlines()
-                          if not line.startswith('from tf_transformations import'))
     exec(compile(block, f'README python block {index}', 'exec'), {})
+    namespace = {}
+    checked = 0
+    for number, line in enumerate(block.splitlines(), 1):
+        code, arrow, shown = line.partition('  # -> ')
+        if not arrow:
+            exec(line, namespace)
+            continue
+        statement = ast.parse(code).body[0]
+        if isinstance(statement, ast.Assign):
+            exec(code, namespace)
+            value = eval(ast.unparse(statement.targets[0]), namespace)
+        else:
+            value = eval(code, namespace)
+        expected = ast.literal_eval(shown)
+        assert _flat(value) == pytest.approx(_flat(expected), abs=5e-7), (number, line)
+        checked += 1
+    code_lines = [ln for ln in block.splitlines()
+                  if ln and not ln.startswith(('#', 'import ', 'from '))]
+    assert checked == len(code_lines), 'every example line shows its result'
+
+
+def test_no_ros_example_runs_as_written_in_a_plain_python():
+    import subprocess
+    blocks = re.findall(r'```\n(PYTHONPATH=orientation_node python3 .*?)\n```\n```\n(.*?)\n```',
+                        TEXT, re.S)
+    assert len(blocks) == 1
+    command, shown = blocks[0]
+    # a Python with no ROS and no venv, from the repository root
+    out = subprocess.run(['bash', '-c', command], cwd=README.parent, capture_output=True,
+                         text=True, timeout=60, env={'PATH': '/usr/bin:/bin'})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout == shown + '\n'
+
+
+def test_worked_examples_are_explained_and_hold():
+    import orientation_node.rotation as rot
+    words = TEXT
+    for name in ('seed_cube.svg', 'randomly-seed', 'seed is printed', 'seeded', 'seedable'):
+        words = words.replace(name, '')
+    assert 'seed' not in words.lower(), 'the seed: a word a newcomer cannot know'
+    m = rot.axis_angle_to_matrix((1, 1, 1), math.pi / 4)
+    assert ('[[0.804738, -0.310617, 0.505879], [0.505879, 0.804738, -0.310617], '
+            '[-0.310617, 0.505879, 0.804738]]') in TEXT
+    assert _flat(m) == pytest.approx([0.804738, -0.310617, 0.505879, 0.505879, 0.804738,
+                                      -0.310617, -0.310617, 0.505879, 0.804738], abs=5e-7)
+    g, f = (1.0, 1.0, 1.0), (1.0, 0.0, 1.0)
+    q = rot.axis_angle_to_quaternion((1, 1, 1), math.pi / 4)
+    assert rot.rotate(q, g) == pytest.approx(g)
+    assert 'F = (1, 0, 1) goes to (1.310617, 0.195262, 0.494121)' in ' '.join(TEXT.split())
+    assert rot.rotate(q, f) == pytest.approx((1.310617, 0.195262, 0.494121), abs=5e-7)
+    assert 'p = (1, 0, 0) rotated by 2π/3 about the axis (1, 1, 1) goes to (0, 1, 0)' in (
+        ' '.join(TEXT.split()))
+    p = rot.rotate(rot.axis_angle_to_quaternion((1, 1, 1), 2 * math.pi / 3), (1, 0, 0))
+    assert p == pytest.approx((0, 1, 0), abs=1e-12)
 
 
 def test_systemd_install_commands_copy_installed_files_where_the_unit_reads_them():
