@@ -669,3 +669,119 @@ def test_representations_of_any_norm_are_unit_and_canonical(scale):
     assert same_rotation(r.quaternion, rot.normalize(q), 1e-15)
     # (1e-320 scales into subnormals: the input itself keeps only ~4 digits of 2.5 rad)
     assert r.angle == rot.quaternion_to_axis_angle(q)[1] and r.sequence == 'ZYX'
+
+
+# ------------------------------------------------- found by make mutation (docs/mutation.md)
+
+NOT_A_SEQUENCE = (" is not one of the 24 Euler sequences: three letters from 'xyz', no letter "
+                  "twice in a row, all lower case (extrinsic) or all upper case (intrinsic), "
+                  "e.g. 'xyz', 'ZYX', 'zxz'")
+
+
+@pytest.mark.parametrize('call,text', [
+    (lambda: rot.finite3([1.0, 2.0]), 'vector must have 3 elements, got 2'),
+    (lambda: rot.finite3([1.0, 2.0], 'position'), 'position must have 3 elements, got 2'),
+    (lambda: rot.finite3(None, 'position'),
+     'position must be a sequence of 3 numbers, got None'),
+    (lambda: rot.finite3((math.nan, 0.0, 1.0), 'position'),
+     'position (nan, 0.0, 1.0) is not finite'),
+    (lambda: rot.conjugate((1.0, 2.0, 3.0)), 'quaternion must have 4 elements, got 3'),
+    (lambda: rot.conjugate(None), 'quaternion must be a sequence of 4 numbers, got None'),
+    (lambda: rot.inverse((1.0, 2.0, 3.0)), 'quaternion must have 4 elements, got 3'),
+    (lambda: rot.inverse(5), 'quaternion must be a sequence of 4 numbers, got 5'),
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0))),
+     'matrix must be 3 rows of 3 numbers, got ((1, 0, 0), (0, 1, 0))'),
+    (lambda: rot.check_matrix(((1, 0, 0), (0, math.nan, 0), (0, 0, 1))),
+     'matrix has a non-finite entry nan'),
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, -1))),
+     'matrix is a reflection, not a rotation: det = -1 (|R Rᵀ - I| = 0)'),
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, 2))),
+     'matrix is not orthonormal: |R Rᵀ - I| = 3 > tolerance 1e-06 (det = 2)'),
+    (lambda: rot.check_matrix(((0, 0, 0), (0, 0, 0), (0, 0, 0))),
+     'matrix is not orthonormal: |R Rᵀ - I| = 1.73 > tolerance 1e-06 (det = 0)'),
+    (lambda: rot.compose_poses(5, ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))),
+     'pose1 must be (position, quaternion), got 5'),
+    (lambda: rot.compose_poses(((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)), 5),
+     'pose2 must be (position, quaternion), got 5'),
+    (lambda: rot.invert_pose(5), 'pose must be (position, quaternion), got 5'),
+    (lambda: rot.pose_axes(5), 'pose must be (position, quaternion), got 5'),
+    (lambda: rot.compose_pose_list([((1e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))] * 2),
+     'poses compose to a position that overflows: (inf, 0.0, 0.0)'),
+    (lambda: rot.axis_angle_to_matrix((1.0, 0.0, 0.0), math.nan), 'angle nan is not finite'),
+    (lambda: rot.slerp((1.0, 0, 0, 0), (0.0, 0, 0, 0), 0.5),
+     'q2 (w=0.0, x=0.0, y=0.0, z=0.0) is zero'),
+    (lambda: rot.slerp((1.0, 0, 0, 0), (1.0, 0, 0, 0), 1.5), 't 1.5 is outside [0, 1]'),
+    (lambda: rot.slerp((1.0, 0, 0, 0), (1.0, 0, 0, 0), math.nan), 't nan is not finite'),
+    (lambda: rot.rotation_vector_to_quaternion((math.inf, 0.0, 0.0)),
+     'rotation_vector (inf, 0.0, 0.0) is not finite'),
+    (lambda: rot.check_sequence('x' * 100),
+     "sequence 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx..." + NOT_A_SEQUENCE),
+    # a value whose repr is exactly the 40-character limit is quoted whole
+    (lambda: rot.check_sequence('x' * 38), f"sequence {'x' * 38!r}" + NOT_A_SEQUENCE),
+])
+def test_error_messages_in_full(call, text):
+    """The whole message: the field, the value as given, and what is wrong."""
+    with pytest.raises(RotationError) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_inverse_values_in_and_out_of_the_fast_range():
+    assert rot.inverse((2.0, 0.0, 1.0, 0.0)) == (0.4, -0.0, -0.2, -0.0)
+    # |q|² overflows: computed through the unit direction
+    assert rot.inverse((1e200, 1e200, 0.0, 0.0)) == (5e-201, -5e-201, -0.0, -0.0)
+    assert rot.inverse((1e-200, 0.0, -1e-200, 0.0)) == pytest.approx(
+        (5e199, -0.0, 5e199, -0.0), rel=1e-15)
+
+
+def test_rotation_vector_below_and_above_the_safe_norm_range():
+    # |v| below SAFE_NORM_MIN: the half vector, exactly, and no negative zero
+    q = rot.rotation_vector_to_quaternion((-0.0, 1e-170, -0.0))
+    assert q == (1.0, 0.0, 5e-171, 0.0)
+    assert all(math.copysign(1.0, c) > 0 for c in q)
+    assert rot.rotation_vector_to_quaternion((0.0, -0.0, 0.0)) == (1.0, 0.0, 0.0, 0.0)
+    assert rot.rotation_vector_to_quaternion((3e-170, -4e-170, 0.0)) == (
+        1.0, 1.5e-170, -2e-170, 0.0)
+    # |v| above SAFE_NORM_MAX: the angle taken modulo 2π about the vector's direction
+    big = rot.rotation_vector_to_quaternion((0.0, 1e200, 0.0))
+    assert big == rot.axis_angle_to_quaternion((0.0, 1.0, 0.0), 1e200)
+    assert abs(math.hypot(*big) - 1.0) <= 4e-16 and big[2] != 0.0
+
+
+def test_pose_axes_inverse_and_composition_values():
+    quarter_z = (S, 0.0, 0.0, S)
+    origin, tips = rot.pose_axes(((1.0, 2.0, 3.0), quarter_z))
+    assert origin == (1.0, 2.0, 3.0)
+    assert [pytest.approx(t, abs=1e-15) for t in tips] == [
+        (1.0, 3.0, 3.0), (0.0, 2.0, 3.0), (1.0, 2.0, 4.0)]
+    p, q = rot.invert_pose(((1.0, 2.0, 3.0), quarter_z))
+    assert p == pytest.approx((-2.0, 1.0, -3.0), abs=1e-15)
+    assert q == pytest.approx((S, 0.0, 0.0, -S), abs=1e-16)
+    a = ((1.0, 2.0, 3.0), quarter_z)
+    b = ((4.0, 5.0, 6.0), (S, S, 0.0, 0.0))
+    fixed = rot.compose_poses(a, b, 'fixed')
+    assert fixed == rot.compose_poses(a, b)          # fixed is the default frame
+    assert fixed[0] == pytest.approx((5.0, 2.0, 8.0), abs=1e-14)
+    assert fixed[1] == pytest.approx((0.5, 0.5, -0.5, 0.5), abs=1e-15)
+    moving = rot.compose_poses(a, b, 'moving')
+    assert moving[0] == pytest.approx((-4.0, 6.0, 9.0), abs=1e-14)
+    assert moving[1] == pytest.approx((0.5, 0.5, 0.5, 0.5), abs=1e-15)
+
+
+def test_is_unit_includes_its_tolerance():
+    assert rot.is_unit((1.5, 0.0, 0.0, 0.0), 0.5)
+    assert not rot.is_unit((1.5, 0.0, 0.0, 0.0), 0.4999)
+
+
+@pytest.mark.parametrize('q1,q2,t', [
+    # inputs where the arc's weighted sum is off unit by more than two units in the
+    # last place (slerp_arc: "unit up to rounding, not normalized")
+    ((-0.647, -0.645, 0.197, -0.536), (0.77, -0.577, 0.074, 0.448), 0.484),
+    ((0.233, 0.56, 0.143, -0.556), (-0.115, 0.66, 0.133, 0.506), 0.364),
+    ((-0.57, -0.468, -0.929, -0.728), (-0.188, -0.158, -0.844, 0.165), 0.942),
+    ((0.154, -0.242, -0.408, 0.522), (0.233, -0.336, 0.086, 0.857), 0.567),
+    ((-0.222, -0.664, -0.292, -0.696), (-0.115, -0.679, 0.296, -0.739), 0.088),
+])
+def test_slerp_result_is_unit_to_two_ulp(q1, q2, t):
+    """slerp normalizes what the arc gives: |q| within 4e-16 of 1, the README's bound."""
+    assert abs(math.hypot(*rot.slerp(q1, q2, t)) - 1.0) <= 4e-16
