@@ -16,6 +16,7 @@
   <url type="bugtracker">https://orientation-node.invalid/issues</url>
 
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
@@ -30,7 +31,6 @@
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_index_python</test_depend>
-  <test_depend>python3-yaml</test_depend>
   <test_depend>rosidl_adapter</test_depend>
   <test_depend>domain_coordinator</test_depend>
   <test_depend>ament_pep257</test_depend>

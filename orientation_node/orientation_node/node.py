@@ -32,7 +32,6 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
 import rclpy
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
-from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.signals import SignalHandlerOptions
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
@@ -47,8 +46,9 @@ from orientation_node import conversions as conv
 from orientation_node import markers
 from orientation_node import policy
 from orientation_node import rotation as rot
+from orientation_node import startup
 from orientation_node import stop
-from orientation_node.parameters import declare_parameters
+from orientation_node.parameters import declare_parameters, given_parameters, watch_parameters
 from orientation_node.policy import InputError
 from orientation_node.streams import SensorStreams
 
@@ -112,9 +112,18 @@ class OrientationNode(Node):
     """Convert, compose, rotate and interpolate rotations over topics and services."""
 
     def __init__(self, **kwargs):
-        """Declare the parameters, then create the publishers, subscriptions and services."""
-        super().__init__('orientation_node', **kwargs)
-        self.settings = declare_parameters(self, self._on_settings_changed)
+        """
+        Declare the parameters, create every entity, and only then watch parameter changes.
+
+        One order: the values given at start are checked as a whole and declared; the
+        publishers, subscriptions, services and the first pose follow; the parameter
+        services and the change callback come last, so a change only ever meets a
+        complete node.
+
+        :raises orientation_node.startup.StartupError: if a value given at start is invalid
+        """
+        super().__init__('orientation_node', start_parameter_services=False, **kwargs)
+        self.settings = declare_parameters(self)
         s = self.settings
         self._composed = s.initial_pose
 
@@ -174,6 +183,7 @@ class OrientationNode(Node):
             self.create_service(Trigger, '~/reset', self.reset_callback),
         ]
         self.publish_pose()
+        self.parameter_service = watch_parameters(self, s, self._on_settings_changed)
         self.get_logger().info(
             f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
             f'frame_id={s.frame_id}')
@@ -181,10 +191,7 @@ class OrientationNode(Node):
     # ------------------------------------------------------------------ settings
 
     def _on_settings_changed(self, settings):
-        old = getattr(self, 'settings', None)
-        self.settings = settings
-        if old is None or not hasattr(self, 'tf_pub'):
-            return   # still declaring the parameters: __init__ sets up tf afterwards
+        old, self.settings = self.settings, settings
         if settings.tf_rate != old.tf_rate:
             self._schedule_tf(settings.tf_rate)
         if (settings.publish_tf, settings.frame_id, settings.child_frame_id) != (
@@ -379,37 +386,45 @@ class OrientationNode(Node):
         return response
 
 
-def _security_unavailable():
-    """Return why DDS security was requested but cannot work here, or ''."""
-    if os.environ.get('ROS_SECURITY_ENABLE', '').lower() != 'true':
-        return ''
-    keystore = os.environ.get('ROS_SECURITY_KEYSTORE', '')
-    if not keystore or not os.path.isdir(keystore):
-        return (f'ROS_SECURITY_ENABLE is true but ROS_SECURITY_KEYSTORE {keystore!r} is not '
-                "a directory (create one with 'ros2 security create_keystore')")
-    return ''
-
-
 def main(args=None):
     """Run the node until SIGINT or SIGTERM; exit 1 with one clear line on bad start-up."""
     stop.install()   # also when started as `python -m orientation_node.node`
-    reason = _security_unavailable()
-    if reason:
-        print(f'[orientation_node] cannot start: {reason}', file=sys.stderr)
-        return 1
-    # rclpy's own signal handlers raise KeyboardInterrupt inside its C++ code on a
-    # second SIGINT (see orientation_node.stop); ours only set a flag.
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = None
     code = 0
     try:
-        if stop.requested:
-            return 0
-        with warnings.catch_warnings():
-            # rclpy warns 'Failed to fini rosout publisher' after a node it could not
-            # create (e.g. no DDS security); the error itself is reported below
-            warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
-            node = OrientationNode()
+        # rcl and the middleware print their own lines about a refused start; the one
+        # line below replaces them (they are written out when the node does start)
+        with startup.held_stderr():
+            secured = startup.security_enabled(os.environ)
+            if secured:
+                startup.fail_closed(os.environ)
+            try:
+                # rclpy's own signal handlers raise KeyboardInterrupt inside its C++ code
+                # on a second SIGINT (see orientation_node.stop); ours only set a flag.
+                rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+            except RuntimeError as error:   # rcl refused the command line or the keystore
+                if secured:
+                    raise startup.StartupError(
+                        startup.security_failure(os.environ, error)) from None
+                raise startup.StartupError(startup.argument_failure(
+                    sys.argv if args is None else args, error)) from None
+            if stop.requested:
+                return 0
+            with warnings.catch_warnings():
+                # rclpy warns 'Failed to fini rosout publisher' after a node it could not
+                # create (e.g. no DDS security); the error itself is reported below
+                warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
+                try:
+                    node = OrientationNode()
+                except RuntimeError as error:
+                    if not secured:
+                        raise
+                    raise startup.StartupError(startup.security_failure(
+                        os.environ, error, middleware=True)) from None
+        unknown = startup.unknown_parameters(given_parameters(node),
+                                             node.list_parameters([], 0).names)
+        if unknown:
+            node.get_logger().warning(unknown)
         # Everything made so far lives as long as the node: keep it out of the
         # garbage collector's scans, so collections stay short under load.
         gc.collect()
@@ -423,18 +438,9 @@ def main(args=None):
             executor.spin_once(timeout_sec=0.1)
     except ExternalShutdownException:
         pass
-    except ParameterException as error:
-        print(f'[orientation_node] invalid parameter: {error}', file=sys.stderr)
+    except (startup.StartupError, ParameterException) as error:
+        print(f'{startup.PREFIX}{error}', file=sys.stderr)
         code = 1
-    except _rclpy.RCLError as error:
-        text = str(error).splitlines()[0] if str(error) else repr(error)
-        if 'security' in text.lower() or os.environ.get('ROS_SECURITY_ENABLE') == 'true':
-            print('[orientation_node] cannot start: DDS security was requested '
-                  '(ROS_SECURITY_ENABLE=true) but the middleware could not create a secure '
-                  f'participant: {text}', file=sys.stderr)
-            code = 1
-        else:
-            raise
     finally:
         stop.ignore_further()
         if node is not None:

@@ -7,10 +7,16 @@ read-only flag, accepted choices or range, and its check; the declarations, the
 config/orientation_node.yaml and of the README's table all read it. The callbacks
 read the cached :class:`Settings` instead of the parameter server.
 
-Validation is registered before the parameters are declared, so defaults and
-``--params-file`` overrides are checked the same way as a later ``ros2 param set``.
-An invalid value is refused with a reason naming the parameter and the value;
-the old value stays.
+One start-up order (:func:`declare_parameters`, then :func:`watch_parameters` once the
+node is complete): the values given at start (``--params-file``, ``-p``) are checked
+as a whole by the same :func:`validate_all` as a later ``ros2 param set``, before
+anything is declared; an invalid one ends the start with
+:class:`~orientation_node.startup.StartupError` (the reason alone). Changes are
+watched, and the parameter services offered, only from the end of the node's
+construction, so a change never meets a half-built node. A request that sets several
+parameters is checked as a whole (frame_id and child_frame_id can be swapped in one
+call); an invalid value is refused with a reason naming the parameter and the value,
+and the old value stays.
 """
 
 import dataclasses
@@ -18,14 +24,17 @@ import math
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
-from rclpy.exceptions import InvalidParameterValueException
+from rclpy.exceptions import ParameterNotDeclaredException
+from rclpy.parameter import Parameter
+from rclpy.parameter_service import ParameterService
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
 from orientation_node.policy import NORMALIZE_TOLERANCE
+from orientation_node.startup import StartupError
 
-__all__ = ['Settings', 'validate', 'declare_parameters', 'PARAMETERS', 'Spec', 'DEFAULTS',
-           'EXECUTORS']
+__all__ = ['Settings', 'validate', 'validate_all', 'declare_parameters', 'watch_parameters',
+           'given_parameters', 'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
@@ -45,21 +54,22 @@ class Spec:
     value_range: tuple = ()
     #: extra text for ``additional_constraints`` (choices and ranges write their own)
     constraints: str = ''
-    #: ``check(spec, value, settings, cross) -> {Settings field: value}``; None: store as is
+    #: ``check(spec, value) -> {Settings field: value}``; None: store as is
     check: object = None
 
 
-def _not_empty_frame(spec, value, settings, cross):
+def _frame(spec, value):
     if not value:
         raise ValueError(f'{spec.name} must not be empty')
-    other = 'child_frame_id' if spec.name == 'frame_id' else 'frame_id'
-    if cross and value == getattr(settings, other):
-        raise ValueError(f'{spec.name} {value!r} must differ from {other} (a transform from a '
-                         'frame to itself)')
+    if value.startswith('/'):
+        # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
+        # '/map' and 'map' would be one frame to tf2 and two to us
+        raise ValueError(f'{spec.name} {value!r} must not start with \'/\' (tf2 refuses such '
+                         f'frame ids; write {value.lstrip("/")!r})')
     return {spec.name: value}
 
 
-def _sequence(spec, value, settings, cross):
+def _sequence(spec, value):
     try:
         rot.check_sequence(value)
     except rot.RotationError as error:
@@ -77,11 +87,11 @@ def _finite_list(name, value, length):
     return values
 
 
-def _position(spec, value, settings, cross):
+def _position(spec, value):
     return {'initial_position': tuple(_finite_list(spec.name, value, 3))}
 
 
-def _orientation(spec, value, settings, cross):
+def _orientation(spec, value):
     xyzw = _finite_list(spec.name, value, 4)
     try:
         q = rot.normalize(quaternion_from_xyzw(xyzw))
@@ -93,8 +103,8 @@ def _orientation(spec, value, settings, cross):
 #: Every parameter of the node, in declaration order.
 PARAMETERS = (
     Spec('frame_id', 'world',
-         'header.frame_id of the published pose, markers and /tf transform; not empty, not '
-         'equal to child_frame_id.', check=_not_empty_frame),
+         'header.frame_id of the published pose, markers and /tf transform; not empty, no '
+         "leading '/' (tf2 refuses it), not equal to child_frame_id.", check=_frame),
     Spec('composition', 'fixed',
          "How input rotations compose into the pose: 'fixed' (q = q_new q, about the world "
          "axes) or 'moving' (q = q q_new, about the pose's own axes). Also the default frame "
@@ -133,7 +143,7 @@ PARAMETERS = (
          'child_frame_id: at start, on every change, and re-stamped at tf_rate.'),
     Spec('child_frame_id', 'orientation',
          'child_frame_id of the broadcast transform (the frame of the composed pose); not '
-         'empty, not equal to frame_id.', check=_not_empty_frame),
+         "empty, no leading '/' (tf2 refuses it), not equal to frame_id.", check=_frame),
     Spec('tf_rate', 20.0,
          'Rate [Hz] at which the transform on /tf is re-stamped with the current time: the '
          'newest one is at most 1/tf_rate old, so a tf2 lookup at "now" succeeds with a '
@@ -153,27 +163,82 @@ PARAMETERS = (
 _BY_NAME = {spec.name: spec for spec in PARAMETERS}
 #: Default value of every parameter (the same as config/orientation_node.yaml).
 DEFAULTS = {spec.name: spec.default for spec in PARAMETERS}
+_FRAMES = ('frame_id', 'child_frame_id')
+_KINDS = {bool: 'true or false', int: 'an integer', str: 'a string',
+          float: 'a floating-point number (with a decimal point, e.g. 1.0)'}
+
+
+def _check_type(spec, value):
+    """Raise ValueError unless ``value`` has the type of the parameter's default."""
+    kind = type(spec.default)
+    if kind is list:
+        what = (f'a list of {len(spec.default)} floating-point numbers (each with a decimal '
+                'point, e.g. 0.0)')
+        ok = not isinstance(value, (str, bytes)) and hasattr(value, '__iter__') and all(
+            type(v) is float for v in value)
+    else:
+        what = _KINDS[kind]
+        ok = type(value) is kind
+    if not ok:
+        raise ValueError(f'{spec.name} must be {what}, got {value!r}')
+
+
+def _fields(spec, value):
+    """Return the :class:`Settings` fields of one parameter value, or raise ValueError."""
+    _check_type(spec, value)
+    if spec.choices and value not in spec.choices:
+        raise ValueError(f'{spec.name} {value!r} is not one of {_one_of(spec)}')
+    if spec.value_range:
+        low, high = spec.value_range
+        if not (math.isfinite(value) and low <= value <= high):
+            raise ValueError(
+                f'{spec.name} {value!r} is outside {range_text(spec)} (or not finite)')
+    if spec.check is not None:
+        return spec.check(spec, value)
+    return {spec.name: value}
+
+
+def _check_together(before, after):
+    """Raise ValueError if ``after`` breaks a rule between parameters; name what changed."""
+    if after.frame_id == after.child_frame_id:
+        changed = [name for name in _FRAMES if getattr(after, name) != getattr(before, name)]
+        if len(changed) == 1:
+            other = _FRAMES[1 - _FRAMES.index(changed[0])]
+            raise ValueError(f'{changed[0]} {after.frame_id!r} must differ from {other} (a '
+                             'transform from a frame to itself)')
+        raise ValueError(f'frame_id and child_frame_id are both {after.frame_id!r}: they '
+                         'must differ (a transform from a frame to itself)')
+
+
+#: The Settings of every default, through the same checks as any other value.
+_DEFAULT_FIELDS = {k: v for spec in PARAMETERS for k, v in _fields(spec, spec.default).items()}
 
 
 @dataclasses.dataclass(frozen=True)
 class Settings:
-    """The validated parameter values, cached for the callbacks."""
+    """
+    The validated parameter values, cached for the callbacks.
 
-    frame_id: str = DEFAULTS['frame_id']
-    composition: str = DEFAULTS['composition']
-    euler_sequence: str = DEFAULTS['euler_sequence']
-    initial_position: tuple = (0.0, 0.0, 0.0)
-    initial_orientation: tuple = (1.0, 0.0, 0.0, 0.0)   # (w, x, y, z), unit
-    normalize_tolerance: float = DEFAULTS['normalize_tolerance']
-    strict: bool = DEFAULTS['strict']
-    qos_depth: int = DEFAULTS['qos_depth']
-    max_request_elements: int = DEFAULTS['max_request_elements']
-    publish_markers: bool = DEFAULTS['publish_markers']
-    publish_tf: bool = DEFAULTS['publish_tf']
-    child_frame_id: str = DEFAULTS['child_frame_id']
-    tf_rate: float = DEFAULTS['tf_rate']
-    executor: str = DEFAULTS['executor']
-    input_history: str = DEFAULTS['input_history']
+    ``Settings()`` holds the defaults of :data:`PARAMETERS`, passed through the same
+    checks as any value (so ``initial_orientation`` is the table's x, y, z, w default
+    as a unit ``(w, x, y, z)``).
+    """
+
+    frame_id: str = _DEFAULT_FIELDS['frame_id']
+    composition: str = _DEFAULT_FIELDS['composition']
+    euler_sequence: str = _DEFAULT_FIELDS['euler_sequence']
+    initial_position: tuple = _DEFAULT_FIELDS['initial_position']
+    initial_orientation: tuple = _DEFAULT_FIELDS['initial_orientation']   # (w, x, y, z), unit
+    normalize_tolerance: float = _DEFAULT_FIELDS['normalize_tolerance']
+    strict: bool = _DEFAULT_FIELDS['strict']
+    qos_depth: int = _DEFAULT_FIELDS['qos_depth']
+    max_request_elements: int = _DEFAULT_FIELDS['max_request_elements']
+    publish_markers: bool = _DEFAULT_FIELDS['publish_markers']
+    publish_tf: bool = _DEFAULT_FIELDS['publish_tf']
+    child_frame_id: str = _DEFAULT_FIELDS['child_frame_id']
+    tf_rate: float = _DEFAULT_FIELDS['tf_rate']
+    executor: str = _DEFAULT_FIELDS['executor']
+    input_history: str = _DEFAULT_FIELDS['input_history']
 
     @property
     def initial_pose(self):
@@ -181,28 +246,32 @@ class Settings:
         return (self.initial_position, self.initial_orientation)
 
 
-def validate(settings, name, value, cross=True):
+def validate_all(settings, values):
     """
-    Return ``settings`` with parameter ``name`` set to ``value``, or raise ValueError.
+    Return ``settings`` with every parameter of ``values`` (name -> value) set, or raise.
 
-    A pure function: no ROS, no side effects. The message names the parameter
-    and the refused value. ``cross=False`` skips the checks against other
-    parameters (frame_id != child_frame_id), for start-up, where they are made
-    once all parameters are declared.
+    A pure function: no ROS, no side effects. Each value is checked alone (type,
+    choices, range, its own rule), then the result as a whole (frame_id differs from
+    child_frame_id), so values given together (a params file, one request) are judged
+    on the state they make together, never on a half-applied one. The ValueError
+    names the parameter and the refused value; a broken rule between parameters
+    names the ones ``values`` changes (at start: those given other than their
+    default). Names not in :data:`PARAMETERS` (use_sim_time, ...) are others'
+    to check and are skipped.
     """
-    spec = _BY_NAME.get(name)
-    if spec is None:
-        return settings   # parameters of others (use_sim_time, ...) are not ours to check
-    if spec.choices and value not in spec.choices:
-        raise ValueError(f'{name} {value!r} is not one of {_one_of(spec)}')
-    if spec.value_range:
-        low, high = spec.value_range
-        if not (math.isfinite(value) and low <= value <= high):
-            raise ValueError(f'{name} {value!r} is outside {range_text(spec)} (or not finite)')
-        value = type(spec.default)(value)
-    if spec.check is not None:
-        return dataclasses.replace(settings, **spec.check(spec, value, settings, cross))
-    return dataclasses.replace(settings, **{name: value})
+    fields = {}
+    for name, value in values.items():
+        spec = _BY_NAME.get(name)
+        if spec is not None:
+            fields.update(_fields(spec, value))
+    result = dataclasses.replace(settings, **fields)
+    _check_together(settings, result)
+    return result
+
+
+def validate(settings, name, value):
+    """Return ``settings`` with parameter ``name`` set to ``value``, or raise ValueError."""
+    return validate_all(settings, {name: value})
 
 
 def _one_of(spec):
@@ -238,42 +307,80 @@ def descriptor(spec):
     return d
 
 
-def declare_parameters(node, on_change):
-    """
-    Declare every parameter on ``node`` and keep a validated :class:`Settings` current.
+def given_parameters(node):
+    """Return ``{name: value}`` of the parameters given to ``node`` at start (files, -p)."""
+    # rclpy 7.1 has no public accessor; the node handle hands out what rcl parsed for it
+    with node.handle:
+        return {name: p.value for name, p in node.handle.get_parameters(Parameter).items()}
 
-    ``on_change(settings)`` is called after each accepted change. Returns the
-    Settings after declaration.
 
-    :raises rclpy.exceptions.ParameterException: if a default or override is invalid
+def declare_parameters(node):
     """
-    state = {'settings': Settings(), 'pending': None, 'declared': False}
+    Check the values given at start as a whole, then declare every parameter.
+
+    Returns the :class:`Settings`. No callback is registered yet: changes are
+    watched from :func:`watch_parameters` on, at the end of the node's construction.
+
+    :raises StartupError: with the reason alone, if a given value is invalid
+    """
+    try:
+        settings = validate_all(Settings(), given_parameters(node))
+    except ValueError as error:
+        raise StartupError(str(error)) from None
+    for spec in PARAMETERS:
+        node.declare_parameter(spec.name, spec.default, descriptor(spec))
+    return settings
+
+
+class _WholeRequestParameterService(ParameterService):
+    """
+    rclpy's parameter services, where ``set_parameters`` tries a request as a whole first.
+
+    rclpy sets the parameters of one ``set_parameters`` request one at a time, each
+    checked against the state the ones before left, so swapping frame_id and
+    child_frame_id in one ``ros2 param set`` call would be refused. Here a request
+    that is valid as a whole is applied atomically; otherwise each parameter is tried
+    alone, in order, as rclpy does, so the valid ones are kept and each refused one
+    gets its reason.
+    """
+
+    def _set_parameters_callback(self, request, response):
+        if len(request.parameters) > 1:
+            try:
+                whole = self._get_node().set_parameters_atomically(
+                    [Parameter.from_parameter_msg(p) for p in request.parameters])
+            except ParameterNotDeclaredException:
+                whole = SetParametersResult(successful=False)
+            if whole.successful:
+                response.results = [whole] * len(request.parameters)
+                return response
+        return super()._set_parameters_callback(request, response)
+
+
+def watch_parameters(node, settings, on_change):
+    """
+    From now on check every change as a whole, and offer the parameter services.
+
+    Call it last in the node's construction (the node is created with
+    ``start_parameter_services=False``): no change can then reach a half-built node.
+    ``on_change(new_settings)`` is called after each accepted change that changes
+    the Settings. Returns the parameter service object (keep it).
+    """
+    state = {'settings': settings, 'pending': settings}
 
     def check(parameters):
-        settings = state['settings']
         try:
-            for p in parameters:
-                settings = validate(settings, p.name, p.value, cross=state['declared'])
-        except (TypeError, ValueError) as error:
+            state['pending'] = validate_all(state['settings'],
+                                            {p.name: p.value for p in parameters})
+        except ValueError as error:
             return SetParametersResult(successful=False, reason=str(error))
-        state['pending'] = settings
         return SetParametersResult(successful=True)
 
     def commit(parameters):
-        if state['pending'] is not None:
+        if state['pending'] != state['settings']:
             state['settings'] = state['pending']
-            state['pending'] = None
             on_change(state['settings'])
 
     node.add_on_set_parameters_callback(check)
     node.add_post_set_parameters_callback(commit)
-    for spec in PARAMETERS:
-        node.declare_parameter(spec.name, spec.default, descriptor(spec))
-    state['declared'] = True
-    settings = state['settings']
-    try:   # the checks against other parameters, deferred while declaring
-        validate(settings, 'child_frame_id', settings.child_frame_id)
-    except ValueError as error:
-        raise InvalidParameterValueException(
-            'child_frame_id', settings.child_frame_id, str(error)) from None
-    return settings
+    return _WholeRequestParameterService(node)

@@ -1,19 +1,16 @@
 """
-Signals and start-up failures of the real node process.
+Signals to the real node process.
 
 Ctrl-C under ``ros2 launch`` delivers two SIGINTs a few ms apart; any number of
 SIGINT/SIGTERM at any moment (loading, start-up, running, tear-down) must end the
-node with exit code 0 and no traceback. DDS security requested where the
-middleware has none ends it with exit code 1 and one clear line.
+node with exit code 0 and no traceback. (Start-ups that cannot go on, DDS security
+among them: test_node_startup.py.)
 """
 
-import os
 import random
 import signal
 import subprocess
 import time
-
-import pytest
 
 from ros_harness import catches_sigterm, default_params_file, executable
 
@@ -93,36 +90,3 @@ def test_signals_during_tear_down_exit_0():
     code, out = finish(proc)
     assert code == 0, out
     assert not any(text in out for text in BAD_OUTPUT), out
-
-
-@pytest.fixture
-def fake_keystore(tmp_path):
-    """Return a keystore with an enclave for the node (files present, not real certificates)."""
-    enclave = tmp_path / 'keystore' / 'enclaves' / 'orientation_node'
-    enclave.mkdir(parents=True)
-    for name in ('identity_ca.cert.pem', 'cert.pem', 'key.pem', 'permissions_ca.cert.pem',
-                 'governance.p7s', 'permissions.p7s'):
-        (enclave / name).write_text('not a certificate\n')
-    return tmp_path / 'keystore'
-
-
-@pytest.mark.parametrize('strategy', ['Enforce', 'Permissive'])
-def test_security_requested_but_unavailable_exits_1_with_one_line(fake_keystore, strategy):
-    # This Fast DDS is built without DDS security (HAVE_SECURITY 0): the participant cannot
-    # be created. On a real Jazzy install with SROS2 keys the same node starts secured.
-    env = dict(os.environ, ROS_SECURITY_ENABLE='true', ROS_SECURITY_STRATEGY=strategy,
-               ROS_SECURITY_KEYSTORE=str(fake_keystore))
-    code, out = finish(start(env, '--enclave', '/orientation_node'))
-    assert code == 1, out
-    lines = [line for line in out.splitlines() if line.startswith('[orientation_node]')]
-    assert len(lines) == 1 and 'cannot start: DDS security was requested' in lines[0], out
-    assert 'Traceback' not in out
-
-
-def test_security_with_missing_keystore_exits_1(tmp_path):
-    env = dict(os.environ, ROS_SECURITY_ENABLE='true',
-               ROS_SECURITY_KEYSTORE=str(tmp_path / 'missing'))
-    code, out = finish(start(env))
-    assert code == 1
-    assert '[orientation_node] cannot start: ROS_SECURITY_ENABLE is true but' in out
-    assert 'Traceback' not in out

@@ -124,5 +124,4 @@ def test_tf_rate_validation_is_the_policy_not_only_the_descriptor():
     assert validate(Settings(), 'tf_rate', 0.0).tf_rate == 0.0
     with pytest.raises(ValueError, match='must differ from frame_id'):
         validate(Settings(), 'child_frame_id', 'world')
-    # at start-up the pair is checked once all parameters are declared
-    assert validate(Settings(), 'frame_id', 'orientation', cross=False).frame_id == 'orientation'
+    # the pair is checked on the state the values make together (test_parameters.py)

@@ -13,7 +13,10 @@ import re
 import pytest
 import yaml
 
-from orientation_node.parameters import descriptor, PARAMETERS, range_text, Settings, validate
+from orientation_node import rotation as rot
+from orientation_node.conversions import quaternion_from_xyzw
+from orientation_node.parameters import (DEFAULTS, descriptor, PARAMETERS, range_text, Settings,
+                                         validate, validate_all)
 
 PKG = Path(__file__).resolve().parents[1]
 README = (PKG.parent / 'README.md').read_text()
@@ -83,3 +86,85 @@ def test_every_default_validates_and_is_described(spec):
         with pytest.raises(ValueError, match=f"{spec.name} 'nope' is not one of"):
             validate(Settings(), spec.name, 'nope')
     assert descriptor(spec).read_only == spec.read_only
+
+
+def test_settings_defaults_are_the_tables_through_the_same_checks():
+    s = Settings()
+    assert s == validate_all(Settings(), DEFAULTS)
+    assert s.initial_position == tuple(DEFAULTS['initial_pose.position'])
+    # the table's x, y, z, w default, reordered to (w, x, y, z) by conversions alone
+    assert s.initial_orientation == rot.normalize(
+        quaternion_from_xyzw(DEFAULTS['initial_pose.orientation']))
+    for spec in PARAMETERS:
+        if spec.check is None:
+            assert getattr(s, spec.name) == spec.default, spec.name
+
+
+def test_one_request_can_swap_frame_id_and_child_frame_id():
+    s = validate_all(Settings(), {'frame_id': 'orientation', 'child_frame_id': 'world'})
+    assert (s.frame_id, s.child_frame_id) == ('orientation', 'world')
+    # the same values one at a time meet a half-applied state and are refused
+    with pytest.raises(ValueError, match="frame_id 'orientation' must differ from "
+                                         'child_frame_id'):
+        validate(Settings(), 'frame_id', 'orientation')
+
+
+def test_a_frame_clash_names_the_parameter_that_changed():
+    with pytest.raises(ValueError) as caught:
+        validate_all(Settings(), dict(DEFAULTS, frame_id='orientation'))
+    assert str(caught.value) == ("frame_id 'orientation' must differ from child_frame_id (a "
+                                 'transform from a frame to itself)')
+    with pytest.raises(ValueError) as caught:
+        validate_all(Settings(), dict(DEFAULTS, child_frame_id='world'))
+    assert str(caught.value).startswith("child_frame_id 'world' must differ from frame_id")
+    with pytest.raises(ValueError) as caught:
+        validate_all(Settings(), {'frame_id': 'map', 'child_frame_id': 'map'})
+    assert str(caught.value) == ("frame_id and child_frame_id are both 'map': they must differ "
+                                 '(a transform from a frame to itself)')
+
+
+@pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
+def test_a_leading_slash_is_refused_as_tf2_does(name):
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), name, '/base')
+    assert str(caught.value) == (f"{name} '/base' must not start with '/' (tf2 refuses such "
+                                 "frame ids; write 'base')")
+    # tf2 would see '/map' and 'map' as one frame: refused before they are compared
+    with pytest.raises(ValueError, match=f"{name} '/map' must not start with '/'"):
+        validate_all(Settings(), {'frame_id': 'map', 'child_frame_id': 'map', name: '/map'})
+    assert getattr(validate(Settings(), name, 'arm/base'), name) == 'arm/base'   # inner '/'
+
+
+@pytest.mark.parametrize('bad', [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize('index', [0, 1, 2])
+def test_a_non_finite_initial_position_is_refused(bad, index):
+    position = [0.0, 0.0, 0.0]
+    position[index] = bad
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), 'initial_pose.position', position)
+    assert str(caught.value) == (f'initial_pose.position {position} has a non-finite element '
+                                 f'{bad!r}')
+    assert validate(Settings(), 'initial_pose.position', [1e308, -1e308, 0.0]).initial_position \
+        == (1e308, -1e308, 0.0)
+
+
+@pytest.mark.parametrize('name,value,kind', [
+    ('tf_rate', 20, 'a floating-point number (with a decimal point, e.g. 1.0)'),
+    ('qos_depth', 2.5, 'an integer'),
+    ('strict', 'yes', 'true or false'),
+    ('frame_id', 5, 'a string'),
+    ('initial_pose.position', [0, 0, 0],
+     'a list of 3 floating-point numbers (each with a decimal point, e.g. 0.0)'),
+    ('initial_pose.orientation', 'abcd',
+     'a list of 4 floating-point numbers (each with a decimal point, e.g. 0.0)'),
+    ('publish_tf', 1, 'true or false'),
+])
+def test_a_value_of_the_wrong_type_is_refused_in_the_users_terms(name, value, kind):
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), name, value)
+    assert str(caught.value) == f'{name} must be {kind}, got {value!r}'
+
+
+def test_parameters_of_others_are_left_to_them():
+    assert validate_all(Settings(), {'use_sim_time': 'not ours', 'tf_rate': 5.0}) == \
+        Settings(tf_rate=5.0)

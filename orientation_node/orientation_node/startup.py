@@ -1,0 +1,214 @@
+"""
+Start-up rules of the node: why a start cannot go on, in the user's terms.
+
+Every start that cannot go on ends with one line, ``[orientation_node] cannot start:
+<reason>``, on stderr and exit code 1 (``node.main``); the reasons are made here, from
+the environment and the command line, with no ROS (tested without DDS in
+test_startup.py). rcl decides what it accepts; these functions only put its refusal in
+words that name what the user gave: the ``-p`` rule, the ``--params-file``, the
+keystore.
+
+Security is decided once, as rcl decides it: DDS security is on exactly when
+``ROS_SECURITY_ENABLE`` is ``true`` (:func:`security_enabled`). A value plausibly
+meant as on (``True``, ``1``, ``yes``, ...) is refused, since rcl would run the node
+unsecured; with security on the node runs secured or not at all (rcl is started with
+``ROS_SECURITY_STRATEGY=Enforce``, because ``Permissive`` would run it unsecured when
+the keystore lacks its enclave).
+"""
+
+import contextlib
+import difflib
+import os
+import re
+import sys
+import tempfile
+
+import yaml
+
+__all__ = ['StartupError', 'PREFIX', 'security_enabled', 'fail_closed', 'security_failure',
+           'argument_failure', 'rcl_text', 'unknown_parameters', 'held_stderr']
+
+#: What every start-up failure line starts with.
+PREFIX = '[orientation_node] cannot start: '
+#: Values of ROS_SECURITY_ENABLE a user plausibly meant as on (compared in lower case).
+_MEANT_ON = ('true', '1', 'yes', 'on', 'y', 'enable', 'enabled')
+
+
+class StartupError(Exception):
+    """The node cannot start; ``str(error)`` is the reason, in the user's terms."""
+
+
+def security_enabled(environ):
+    """
+    Return whether rcl enables DDS security (``ROS_SECURITY_ENABLE`` exactly ``true``).
+
+    :raises StartupError: for a value plausibly meant as on that rcl takes as off
+    """
+    value = environ.get('ROS_SECURITY_ENABLE', '')
+    if value == 'true':
+        return True
+    if value.strip().lower() in _MEANT_ON:
+        raise StartupError(
+            f"ROS_SECURITY_ENABLE is {value!r}, but rcl enables DDS security only when it is "
+            "exactly 'true' (lower case), so the node would run unsecured: set "
+            'ROS_SECURITY_ENABLE=true, or unset it to run without security')
+    return False
+
+
+def fail_closed(environ):
+    """Make rcl refuse to run unsecured once security is on (ROS_SECURITY_STRATEGY=Enforce)."""
+    environ['ROS_SECURITY_STRATEGY'] = 'Enforce'
+
+
+def rcl_text(error):
+    """Return the first line of an rcl error, without rcl's source locations."""
+    text = str(error).strip().splitlines()[0] if str(error).strip() else repr(error)
+    text = re.sub(r', at \S+:\d+', '', text)
+    return text.replace('failed to initialize rcl: ', '').rstrip('., ')
+
+
+def security_failure(environ, error, middleware=False):
+    """
+    Return why a start with DDS security on failed, naming the keystore or enclave.
+
+    ``error`` is what rcl raised (``middleware=False``: it refused the keystore or
+    enclave) or what the middleware raised creating the participant; it is quoted
+    when the keystore itself looks right.
+    """
+    head = 'DDS security is on (ROS_SECURITY_ENABLE=true) but '
+    keystore = environ.get('ROS_SECURITY_KEYSTORE', '')
+    create = f"create one with 'ros2 security create_keystore {keystore or '<dir>'}'"
+    if not keystore:
+        return head + f'ROS_SECURITY_KEYSTORE is not set ({create} and export its path)'
+    if not os.path.isdir(keystore):
+        return head + f'ROS_SECURITY_KEYSTORE {keystore!r} is not a directory ({create})'
+    if not os.path.isdir(os.path.join(keystore, 'enclaves')):
+        return (head + f'the keystore {keystore!r} has no enclaves/ folder, so it is not a '
+                f'keystore ({create})')
+    if middleware:
+        return (head + 'the middleware could not create a secure participant with the '
+                f'keystore {keystore!r}: {rcl_text(error)}')
+    return (head + f'rcl refused the keystore {keystore!r}: {rcl_text(error)} (an enclave is '
+            f"made with 'ros2 security create_enclave {keystore} <enclave>' and chosen with "
+            '--ros-args --enclave <enclave>)')
+
+
+def _ros_arguments(args):
+    """Yield ``(flag, value)`` of the ``--ros-args`` sections of ``args``."""
+    inside = False
+    tokens = iter(args)
+    for token in tokens:
+        if token == '--ros-args':
+            inside = True
+        elif token == '--':
+            inside = False
+        elif inside and token in ('-p', '--param', '--params-file'):
+            yield token, next(tokens, None)
+
+
+def _params_file_problem(path):
+    """Return why ``--params-file path`` cannot be read as ROS parameters YAML, or ''."""
+    if path is None:
+        return '--params-file is not followed by a file'
+    if not os.path.exists(path):
+        return f'--params-file {path!r} does not exist'
+    if not os.path.isfile(path):
+        return f'--params-file {path!r} is not a file'
+    try:
+        with open(path, encoding='utf-8') as handle:
+            tree = yaml.safe_load(handle)
+    except (OSError, UnicodeDecodeError) as error:
+        return f'--params-file {path!r} cannot be read: {error}'
+    except yaml.YAMLError as error:
+        mark = getattr(error, 'problem_mark', None)
+        where = f' (line {mark.line + 1})' if mark is not None else ''
+        problem = getattr(error, 'problem', None) or 'a syntax error'
+        return f'--params-file {path!r} is not YAML: {problem}{where}'
+    if not isinstance(tree, dict) or not all(
+            isinstance(v, dict) and 'ros__parameters' in v for v in tree.values()):
+        return (f'--params-file {path!r} is not a ROS parameters file: it must map node names '
+                "(or '/**') to 'ros__parameters:'")
+    return ''
+
+
+def _rule_problem(flag, rule):
+    """Return why ``-p rule`` is not a parameter rule rcl accepts, or ''."""
+    if rule is None:
+        return f'{flag} is not followed by a name:=value rule'
+    name, sep, value = rule.partition(':=')
+    if not sep:
+        return (f'{flag} {rule} is not a parameter rule: it is name:=value, with \':=\' '
+                'between the name and the value')
+    if not name:
+        return f'{flag} {rule} names no parameter (a rule is name:=value)'
+    if not value.strip():
+        return (f'{flag} {rule} gives {name} no value (a rule is name:=value; an empty string '
+                f"is written {flag} {name}:=\"''\")")
+    try:
+        yaml.safe_load(value)
+    except yaml.YAMLError:
+        return f'{flag} {rule}: the value {value!r} is not YAML'
+    return ''
+
+
+def argument_failure(args, error):
+    """
+    Return why rcl refused the command line: the first bad ``-p`` rule or params file.
+
+    Falls back to rcl's own words (``error``) when no rule or file looks wrong.
+    """
+    for flag, value in _ros_arguments(args):
+        if flag == '--params-file':
+            problem = _params_file_problem(value)
+        else:
+            problem = _rule_problem(flag, value)
+        if problem:
+            return problem
+    return f'rcl refused the command line: {rcl_text(error)}'
+
+
+def unknown_parameters(given, known):
+    """
+    Return the warning for parameters given at start that the node does not have, or ''.
+
+    ``given``: the names given (params files, -p); ``known``: every name the node
+    declared once its construction was complete. Each unknown name is listed with the
+    closest known name (difflib), when one is close.
+    """
+    known = sorted(known)
+    parts = []
+    for name in sorted(set(given) - set(known)):
+        close = difflib.get_close_matches(name, known, n=1)
+        parts.append(f'{name!r} (did you mean {close[0]!r}?)' if close else f'{name!r}')
+    if not parts:
+        return ''
+    return ('ignored parameters this node does not have: ' + ', '.join(parts))
+
+
+@contextlib.contextmanager
+def held_stderr():
+    """
+    Hold what is written to stderr (fd 2, also by rcl and the middleware) in the block.
+
+    Written out when the block ends, except when it ends with :class:`StartupError`:
+    then the caller's one line replaces rcl's own lines about the same failure.
+    """
+    sys.stderr.flush()
+    saved = os.dup(2)
+    held = tempfile.TemporaryFile()
+    os.dup2(held.fileno(), 2)
+    keep = True
+    try:
+        yield
+    except StartupError:
+        keep = False
+        raise
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved, 2)
+        os.close(saved)
+        if keep:
+            held.seek(0)
+            with os.fdopen(os.dup(2), 'wb') as out:
+                out.write(held.read())
+        held.close()

@@ -1,0 +1,266 @@
+"""
+Start-up of the real node process: one line and exit 1 when it cannot go on, never a traceback.
+
+Each refused start runs the installed executable in its own process (as
+test_node_graph.py does) with stderr apart from stdout, and checks that stderr is
+exactly ``[orientation_node] cannot start: <reason>``. The security cases are real
+here although this Fast DDS has no DDS Security: rcl checks the keystore and the
+enclave before the middleware. (That exactly ``true`` starts the node secured where
+the middleware supports it is checked with Cyclone DDS elsewhere; see the README.)
+Then what a start accepts: unknown parameters are named in one warning, and the
+rules refused at start are refused at run time too.
+"""
+
+import os
+import signal
+import subprocess
+
+import pytest
+from tf2_msgs.msg import TFMessage
+
+from ros_harness import default_params_file, executable, NodeProcess
+
+PREFIX = '[orientation_node] cannot start: '
+FILES = ('identity_ca.cert.pem', 'cert.pem', 'key.pem', 'permissions_ca.cert.pem',
+         'governance.p7s', 'permissions.p7s')
+
+
+def start(*ros_args, env=None, params_file=None):
+    """Run the node with ``ros_args`` and return (exit code, stdout, stderr)."""
+    proc = subprocess.Popen([executable(), '--ros-args', '--params-file',
+                             params_file or default_params_file(), *ros_args],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            stdin=subprocess.DEVNULL, env=env)
+    try:
+        out, err = proc.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        out, err = proc.communicate(5)
+        raise AssertionError(f'the node did not stop:\n{out}\n{err}')
+    return proc.returncode, out, err
+
+
+def assert_refused(result, reason):
+    """Exit 1 and exactly one line on stderr, the reason given; nothing else anywhere."""
+    code, out, err = result
+    assert code == 1, (out, err)
+    assert err == f'{PREFIX}{reason}\n', (out, err)
+    assert out == ''
+
+
+def security_env(keystore, **values):
+    """Return the environment with DDS security on and ``keystore``."""
+    env = dict(os.environ, ROS_SECURITY_ENABLE='true', ROS_SECURITY_KEYSTORE=str(keystore))
+    env.pop('ROS_SECURITY_STRATEGY', None)
+    env.update(values)
+    return env
+
+
+@pytest.fixture
+def keystore(tmp_path):
+    """Return a keystore with the enclave /orientation_node (files, not real certificates)."""
+    enclave = tmp_path / 'keystore' / 'enclaves' / 'orientation_node'
+    enclave.mkdir(parents=True)
+    for name in FILES:
+        (enclave / name).write_text('not a certificate\n')
+    return tmp_path / 'keystore'
+
+
+# ---------------------------------------------------------------- the command line
+
+def test_missing_params_file(tmp_path):
+    path = str(tmp_path / 'nowhere.yaml')
+    assert_refused(start(params_file=path), f'--params-file {path!r} does not exist')
+
+
+def test_params_file_that_is_not_yaml(tmp_path):
+    path = tmp_path / 'broken.yaml'
+    path.write_text('/**:\n  ros__parameters:\n    composition: [fixed\n')
+    assert_refused(start(params_file=str(path)),
+                   f"--params-file {str(path)!r} is not YAML: expected ',' or ']', but got "
+                   "'<stream end>' (line 4)")
+
+
+def test_p_rule_without_a_value():
+    assert_refused(start('-p', 'frame_id:='),
+                   '-p frame_id:= gives frame_id no value (a rule is name:=value; an empty '
+                   "string is written -p frame_id:=\"''\")")
+
+
+def test_p_rule_with_equals_instead_of_colon_equals():
+    assert_refused(start('-p', 'composition=moving'),
+                   "-p composition=moving is not a parameter rule: it is name:=value, with "
+                   "':=' between the name and the value")
+
+
+# ---------------------------------------------------------------- the values
+
+@pytest.mark.parametrize('rules,reason', [
+    (['composition:=diagonal'], "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    (['frame_id:=orientation'],
+     "frame_id 'orientation' must differ from child_frame_id (a transform from a frame to "
+     'itself)'),
+    (['frame_id:=/map', 'child_frame_id:=map'],
+     "frame_id '/map' must not start with '/' (tf2 refuses such frame ids; write 'map')"),
+    (['child_frame_id:=/base'],
+     "child_frame_id '/base' must not start with '/' (tf2 refuses such frame ids; write "
+     "'base')"),
+    (['initial_pose.position:=[.nan,0.0,0.0]'],
+     'initial_pose.position [nan, 0.0, 0.0] has a non-finite element nan'),
+    (['initial_pose.position:=[0.0,-.inf,0.0]'],
+     'initial_pose.position [0.0, -inf, 0.0] has a non-finite element -inf'),
+    (['tf_rate:=20'],
+     'tf_rate must be a floating-point number (with a decimal point, e.g. 1.0), got 20'),
+], ids=lambda v: v if isinstance(v, str) else None)
+def test_invalid_value_reads_as_the_reason_alone(rules, reason):
+    args = [a for rule in rules for a in ('-p', rule)]
+    assert_refused(start(*args), reason)
+
+
+def test_invalid_value_in_a_params_file(tmp_path):
+    path = tmp_path / 'typo.yaml'
+    path.write_text('/**:\n  ros__parameters:\n    frame_id: orientation\n')
+    assert_refused(start(params_file=str(path)),
+                   "frame_id 'orientation' must differ from child_frame_id (a transform from a "
+                   'frame to itself)')
+
+
+# ---------------------------------------------------------------- security
+
+def test_keystore_without_enclaves_folder(tmp_path):
+    # the default strategy (Permissive) would let rcl run the node unsecured: fail closed
+    assert_refused(start(env=security_env(tmp_path)),
+                   f'DDS security is on (ROS_SECURITY_ENABLE=true) but the keystore '
+                   f"{str(tmp_path)!r} has no enclaves/ folder, so it is not a keystore (create "
+                   f"one with 'ros2 security create_keystore {tmp_path}')")
+
+
+@pytest.mark.parametrize('strategy', ['Enforce', 'Permissive'])
+def test_enclave_missing_from_the_keystore(keystore, strategy):
+    env = security_env(keystore, ROS_SECURITY_STRATEGY=strategy)
+    assert_refused(start('--enclave', '/arm/orientation_node', env=env),
+                   f"DDS security is on (ROS_SECURITY_ENABLE=true) but rcl refused the keystore "
+                   f"{str(keystore)!r}: SECURITY ERROR: directory '{keystore}/enclaves/arm/"
+                   "orientation_node' does not exist (an enclave is made with 'ros2 security "
+                   f"create_enclave {keystore} <enclave>' and chosen with --ros-args --enclave "
+                   '<enclave>)')
+
+
+def test_keystore_that_does_not_exist(tmp_path):
+    missing = tmp_path / 'missing'
+    assert_refused(start(env=security_env(missing)),
+                   f'DDS security is on (ROS_SECURITY_ENABLE=true) but ROS_SECURITY_KEYSTORE '
+                   f"{str(missing)!r} is not a directory (create one with 'ros2 security "
+                   f"create_keystore {missing}')")
+
+
+@pytest.mark.parametrize('strategy', ['Enforce', 'Permissive'])
+def test_exactly_true_reaches_the_middleware(keystore, strategy):
+    # rcl found the enclave; this Fast DDS has no DDS Security, so the participant
+    # cannot be created. On a middleware with security the same start runs secured.
+    env = security_env(keystore, ROS_SECURITY_STRATEGY=strategy)
+    assert_refused(start('--enclave', '/orientation_node', env=env),
+                   'DDS security is on (ROS_SECURITY_ENABLE=true) but the middleware could not '
+                   f'create a secure participant with the keystore {str(keystore)!r}: error '
+                   "creating node: This Fast DDS version doesn't have the security libraries")
+
+
+@pytest.mark.parametrize('value', ['True', 'TRUE', '1', 'yes', 'on'])
+def test_security_values_meant_as_on_are_refused(keystore, value):
+    env = security_env(keystore, ROS_SECURITY_ENABLE=value)
+    assert_refused(start('--enclave', '/orientation_node', env=env),
+                   f"ROS_SECURITY_ENABLE is {value!r}, but rcl enables DDS security only when it "
+                   "is exactly 'true' (lower case), so the node would run unsecured: set "
+                   'ROS_SECURITY_ENABLE=true, or unset it to run without security')
+
+
+# ---------------------------------------------------------------- what a start accepts
+
+def test_unknown_parameters_are_named_once_and_the_node_runs(harness, tmp_path):
+    path = tmp_path / 'typos.yaml'
+    path.write_text('/**:\n  ros__parameters:\n    compositon: moving\n'
+                    '    initial_pose:\n      orientaton: [0.0, 0.0, 0.0, 1.0]\n')
+    assert harness.wait_gone()
+    # use_sim_time is declared by rclpy's Node, the others by the node: all known
+    proc = NodeProcess('--params-file', str(path), '-p', 'tf_rat:=5.0', '-p',
+                       'use_sim_time:=false', '-p', 'composition:=moving')
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+        assert harness.get_parameters('composition') == ['moving']
+    finally:
+        code = proc.stop(signal.SIGINT)
+    out = proc.output()
+    assert code == 0, out
+    warnings = [line for line in out.splitlines() if 'ignored parameters' in line]
+    assert len(warnings) == 1, out
+    assert warnings[0].startswith('[WARN]')
+    assert warnings[0].endswith(
+        "[orientation_node]: ignored parameters this node does not have: 'compositon' (did you "
+        "mean 'composition'?), 'initial_pose.orientaton' (did you mean "
+        "'initial_pose.orientation'?), 'tf_rat' (did you mean 'tf_rate'?)"), warnings[0]
+    assert 'Traceback' not in out
+    harness.wait_gone()
+
+
+def test_no_warning_without_unknown_parameters(harness):
+    assert harness.wait_gone()
+    proc = NodeProcess()
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+    finally:
+        code = proc.stop(signal.SIGINT)
+    assert code == 0, proc.output()
+    assert 'ignored parameters' not in proc.output()
+    assert 'ready:' in proc.output()
+    harness.wait_gone()
+
+
+@pytest.fixture
+def running(harness):
+    """Start a node of its own for the test (no other node of this module is then up)."""
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess()
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+        yield proc
+    finally:
+        code = proc.stop(signal.SIGINT)
+        harness.wait_gone()
+    assert code == 0, proc.output()
+
+
+@pytest.mark.parametrize('name,value,reason', [
+    ('frame_id', '/world',
+     "frame_id '/world' must not start with '/' (tf2 refuses such frame ids; write 'world')"),
+    ('child_frame_id', '/orientation', "child_frame_id '/orientation' must not start with '/'"),
+    ('initial_pose__position', [float('nan'), 0.0, 0.0],
+     'initial_pose.position [nan, 0.0, 0.0] has a non-finite element nan'),
+    ('initial_pose__position', [0.0, 0.0, float('inf')],
+     'initial_pose.position [0.0, 0.0, inf] has a non-finite element inf'),
+])
+def test_refused_at_start_is_refused_at_run_time(running, harness, name, value, reason):
+    before = harness.get_parameters(name.replace('__', '.'))
+    (result,) = harness.set_parameters(**{name: value})
+    assert not result.successful
+    assert result.reason.startswith(reason), result.reason
+    assert harness.get_parameters(name.replace('__', '.')) == before
+
+
+def test_one_request_swaps_frame_id_and_child_frame_id(running, harness):
+    got = harness.collector(TFMessage, '/tf', 100)
+    results = harness.set_parameters(frame_id='orientation', child_frame_id='world')
+    assert [r.successful for r in results] == [True, True], [r.reason for r in results]
+    assert harness.get_parameters('frame_id', 'child_frame_id') == ['orientation', 'world']
+
+    def swapped():
+        return any((t.header.frame_id, t.child_frame_id) == ('orientation', 'world')
+                   for m in got for t in m.transforms)
+    assert harness.spin_until(swapped, 10.0)
+
+
+def test_a_request_invalid_as_a_whole_keeps_its_valid_values(running, harness):
+    # the whole is refused (composition), so each value is tried alone: frame_id is kept
+    results = harness.set_parameters(frame_id='map', composition='diagonal')
+    assert [r.successful for r in results] == [True, False], [r.reason for r in results]
+    assert results[1].reason == "composition 'diagonal' is not one of 'fixed', 'moving'"
+    assert harness.get_parameters('frame_id', 'composition') == ['map', 'fixed']

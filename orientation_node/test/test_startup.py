@@ -1,0 +1,159 @@
+"""
+The start-up rules without DDS: the security decision, the reasons, the unknown names.
+
+The node process itself (one line, exit 1, each case in its own process) is tested in
+test_node_startup.py; here each rule is checked directly, on both sides.
+"""
+
+import os
+
+import pytest
+
+from orientation_node import startup
+from orientation_node.startup import StartupError
+
+
+@pytest.mark.parametrize('value', ['True', 'TRUE', '1', 'yes', 'on', ' true', 'Enabled'])
+def test_values_meant_as_on_are_refused_naming_the_rcl_rule(value):
+    with pytest.raises(StartupError) as caught:
+        startup.security_enabled({'ROS_SECURITY_ENABLE': value})
+    text = str(caught.value)
+    assert text.startswith(f'ROS_SECURITY_ENABLE is {value!r}, but rcl enables DDS security '
+                           "only when it is exactly 'true'"), text
+
+
+def test_exactly_true_is_on_and_other_values_are_off():
+    assert startup.security_enabled({'ROS_SECURITY_ENABLE': 'true'}) is True
+    for value in ('', 'false', 'False', '0', 'no', 'off'):
+        assert startup.security_enabled({'ROS_SECURITY_ENABLE': value}) is False, value
+    assert startup.security_enabled({}) is False
+
+
+def test_fail_closed_makes_rcl_enforce():
+    environ = {'ROS_SECURITY_STRATEGY': 'Permissive'}
+    startup.fail_closed(environ)
+    assert environ == {'ROS_SECURITY_STRATEGY': 'Enforce'}
+
+
+def test_security_failure_names_the_keystore_problem(tmp_path):
+    error = RuntimeError('failed to initialize rcl: error not set, at /x/security.c:202')
+    head = 'DDS security is on (ROS_SECURITY_ENABLE=true) but '
+    assert startup.security_failure({}, error).startswith(
+        head + 'ROS_SECURITY_KEYSTORE is not set')
+    missing = str(tmp_path / 'missing')
+    assert startup.security_failure({'ROS_SECURITY_KEYSTORE': missing}, error) == (
+        head + f"ROS_SECURITY_KEYSTORE {missing!r} is not a directory (create one with "
+        f"'ros2 security create_keystore {missing}')")
+    keystore = tmp_path / 'keystore'
+    keystore.mkdir()
+    environ = {'ROS_SECURITY_KEYSTORE': str(keystore)}
+    assert startup.security_failure(environ, error) == (
+        head + f"the keystore {str(keystore)!r} has no enclaves/ folder, so it is not a "
+        f"keystore (create one with 'ros2 security create_keystore {keystore}')")
+    (keystore / 'enclaves').mkdir()
+    rcl = RuntimeError(f"failed to initialize rcl: SECURITY ERROR: directory '{keystore}/"
+                       "enclaves/orientation_node' does not exist., at /p/src/rcl/security.c:202")
+    assert startup.security_failure(environ, rcl) == (
+        head + f"rcl refused the keystore {str(keystore)!r}: SECURITY ERROR: directory "
+        f"'{keystore}/enclaves/orientation_node' does not exist (an enclave is made with "
+        f"'ros2 security create_enclave {keystore} <enclave>' and chosen with --ros-args "
+        '--enclave <enclave>)')
+    dds = RuntimeError("error creating node: This Fast DDS version doesn't have the security "
+                       'libraries')
+    assert startup.security_failure(environ, dds, middleware=True) == (
+        head + f'the middleware could not create a secure participant with the keystore '
+        f"{str(keystore)!r}: error creating node: This Fast DDS version doesn't have the "
+        'security libraries')
+
+
+def test_rcl_text_is_the_first_line_without_source_locations():
+    error = RuntimeError("failed to initialize rcl: Couldn't parse params file: 'x'. Error: "
+                         'bad\n, at /project/src/parse.c:841, at /project/src/rcl/arguments.c:415')
+    assert startup.rcl_text(error) == "Couldn't parse params file: 'x'. Error: bad"
+    assert startup.rcl_text(RuntimeError('')) == "RuntimeError('')"
+
+
+RULES = [
+    ('frame_id:=', '-p frame_id:= gives frame_id no value (a rule is name:=value; an empty '
+                   "string is written -p frame_id:=\"''\")"),
+    ('composition=moving', "-p composition=moving is not a parameter rule: it is name:=value, "
+                           "with ':=' between the name and the value"),
+    (':=3', '-p :=3 names no parameter (a rule is name:=value)'),
+    ('a:=[1,', "-p a:=[1,: the value '[1,' is not YAML"),
+]
+
+
+@pytest.mark.parametrize('rule,reason', RULES)
+def test_a_bad_p_rule_is_named(rule, reason):
+    error = RuntimeError("failed to initialize rcl: Couldn't parse parameter override rule")
+    args = ['prog', '--ros-args', '-p', 'qos_depth:=3', '-p', rule]
+    assert startup.argument_failure(args, error) == reason
+
+
+def test_p_rules_outside_ros_args_are_not_rcls():
+    error = RuntimeError('failed to initialize rcl: something else')
+    assert startup.argument_failure(['prog', '-p', 'a=b', '--ros-args', '--', '-p', 'c=d'],
+                                    error) == 'rcl refused the command line: something else'
+    assert startup.argument_failure(['prog', '--ros-args', '-p'], error) == (
+        '-p is not followed by a name:=value rule')
+
+
+def test_a_bad_params_file_is_named(tmp_path):
+    error = RuntimeError("failed to initialize rcl: Couldn't parse params file")
+
+    def reason(path):
+        return startup.argument_failure(['prog', '--ros-args', '--params-file', str(path)],
+                                        error)
+
+    assert reason(tmp_path / 'none.yaml') == (
+        f"--params-file {str(tmp_path / 'none.yaml')!r} does not exist")
+    assert reason(tmp_path) == f'--params-file {str(tmp_path)!r} is not a file'
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('/**:\n  ros__parameters:\n    a: [1\n')
+    assert reason(bad) == (f"--params-file {str(bad)!r} is not YAML: expected ',' or ']', but "
+                           "got '<stream end>' (line 4)")
+    flat = tmp_path / 'flat.yaml'
+    flat.write_text('composition: moving\n')
+    assert reason(flat) == (f'--params-file {str(flat)!r} is not a ROS parameters file: it must '
+                            "map node names (or '/**') to 'ros__parameters:'")
+    binary = tmp_path / 'binary.yaml'
+    binary.write_bytes(b'\xff\xfe\x00')
+    assert reason(binary).startswith(f'--params-file {str(binary)!r} cannot be read: ')
+    good = tmp_path / 'good.yaml'
+    good.write_text('/**:\n  ros__parameters:\n    a: 1\n')
+    assert reason(good) == "rcl refused the command line: Couldn't parse params file"
+    assert startup.argument_failure(['prog', '--ros-args', '--params-file'], error) == (
+        '--params-file is not followed by a file')
+
+
+def test_unknown_parameters_are_named_with_the_closest_known_name():
+    known = ['composition', 'frame_id', 'child_frame_id', 'use_sim_time', 'tf_rate']
+    assert startup.unknown_parameters(['composition', 'use_sim_time'], known) == ''
+    assert startup.unknown_parameters(['tf_rat', 'compositon', 'zzzz', 'frame_id'], known) == (
+        "ignored parameters this node does not have: 'compositon' (did you mean "
+        "'composition'?), 'tf_rat' (did you mean 'tf_rate'?), 'zzzz'")
+
+
+def test_held_stderr_writes_out_what_was_held(capfd):
+    with startup.held_stderr():
+        os.write(2, b'from rcl\n')
+        assert capfd.readouterr().err == ''
+    assert capfd.readouterr().err == 'from rcl\n'
+
+
+def test_held_stderr_drops_rcls_lines_when_the_start_is_refused(capfd):
+    with pytest.raises(StartupError):
+        with startup.held_stderr():
+            os.write(2, b'[ERROR] [rcl]: Failed to parse global arguments\n')
+            raise StartupError('reason')
+    assert capfd.readouterr().err == ''
+    os.write(2, b'after\n')     # fd 2 is back
+    assert capfd.readouterr().err == 'after\n'
+
+
+def test_held_stderr_writes_out_before_any_other_error(capfd):
+    with pytest.raises(KeyError):
+        with startup.held_stderr():
+            os.write(2, b'context\n')
+            raise KeyError('bug')
+    assert capfd.readouterr().err == 'context\n'
