@@ -16,7 +16,7 @@ the stream, the topic and the field; the node keeps running.
 import traceback
 
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.exceptions import InvalidParameterValueException, ParameterUninitializedException
+from rclpy.exceptions import ParameterUninitializedException
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, MagneticField, PointCloud2
@@ -29,6 +29,7 @@ from orientation_node import reframe
 from orientation_node import stream_config as config
 from orientation_node.parameters import descriptor
 from orientation_node.policy import InputError
+from orientation_node.startup import StartupError
 
 __all__ = ['SensorStreams', 'Stream', 'StaticTransforms', 'TF_STATIC_QOS']
 
@@ -174,8 +175,8 @@ class SensorStreams:
         """
         Declare the stream parameters on ``node`` and create the streams they configure.
 
-        :raises rclpy.exceptions.ParameterException: (InvalidParameterValueException)
-            with the reason, for a stream parameter that is not valid at start-up
+        :raises orientation_node.startup.StartupError: with the reason alone, for a stream
+            parameter that is not valid at start-up
         """
         self.node = node
         self.streams = {}
@@ -194,7 +195,7 @@ class SensorStreams:
         try:
             names = config.check_names(names)
         except ValueError as error:
-            raise InvalidParameterValueException(spec.name, names, str(error)) from None
+            raise StartupError(str(error)) from None
         self._names = names
         for name in names:
             for s in config.STREAM_PARAMETERS:
@@ -205,7 +206,7 @@ class SensorStreams:
             try:
                 configs[name] = config.parse_stream(name, self._values(name))
             except ValueError as error:
-                raise InvalidParameterValueException(name, '', str(error)) from None
+                raise StartupError(str(error)) from None
         if any(c.mount is None for c in configs.values()):
             self.static_tf = StaticTransforms(node, self._static_changed)
         for name, stream in configs.items():
