@@ -264,3 +264,19 @@ def test_a_request_invalid_as_a_whole_keeps_its_valid_values(running, harness):
     assert [r.successful for r in results] == [True, False], [r.reason for r in results]
     assert results[1].reason == "composition 'diagonal' is not one of 'fixed', 'moving'"
     assert harness.get_parameters('frame_id', 'composition') == ['map', 'fixed']
+
+
+def test_readme_start_up_lines_are_what_the_node_prints(tmp_path):
+    from pathlib import Path
+    from orientation_node.parameters import PARAMETERS
+    from orientation_node.startup import unknown_parameters
+    readme = (Path(__file__).resolve().parents[2] / 'README.md').read_text().splitlines()
+    command = 'ros2 run orientation_node orientation_node --ros-args -p composition:=diagonal'
+    assert command in readme
+    code, out, err = start('-p', 'composition:=diagonal')
+    assert code == 1 and err.rstrip('\n') in readme, err
+    env = security_env(tmp_path, ROS_SECURITY_ENABLE='True')
+    code, out, err = start(env=env)
+    assert code == 1 and err.rstrip('\n') in readme, err
+    warning = unknown_parameters(['compositon'], [s.name for s in PARAMETERS])
+    assert f'[WARN] [...] [orientation_node]: {warning}' in readme
