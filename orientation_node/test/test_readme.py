@@ -270,3 +270,38 @@ def test_tf_lookup_claims_are_the_true_ones():
         assert 'never extrapolates' not in text
         assert 'succeeds with a timeout of at least 1/tf_rate' in ' '.join(text.split())
     assert 'tf2 may also hand back −q for the published q' in ' '.join(TEXT.split())
+
+
+def layout_paths():
+    """Return the repository paths the README's layout block lists (folders end in /)."""
+    block = re.search(r'## Repository layout\n\n```\n(.*?)```', TEXT, re.S).group(1)
+    parents, paths = {}, []
+    for line in block.splitlines():
+        indent = len(line) - len(line.lstrip(' '))
+        spec = re.match(r'(?:\S+, )*\S+', line.strip()).group(0)
+        if indent >= 26 or spec.startswith('('):     # a continued description
+            continue
+        level = indent // 2
+        base = parents[level - 1] if level else ''
+        for name in spec.split(', '):
+            paths.append(base + name)
+            if name.endswith('/'):
+                parents[level] = base + name
+    return paths
+
+
+def test_layout_block_lists_what_exists_where_it_is():
+    repo = README.parent
+    paths = layout_paths()
+    for path in paths:
+        assert (repo / path).exists(), f'the layout lists {path}, which does not exist'
+    assert 'orientation_node/test/' in paths and 'docs/test/' not in paths
+    listed = {p.rstrip('/') for p in paths}
+    wanted = {'Makefile', 'env.sh', '.ci/run', 'LICENSE'}
+    wanted |= {p.name for p in repo.glob('requirements*.txt')}
+    for folder, pattern in (('tools', '*'), ('bench', '*.py'), ('docs', '*'),
+                            ('orientation_node/orientation_node', '*.py'),
+                            ('orientation_node/bin', '*'), ('orientation_node/scripts', '*')):
+        wanted |= {f'{folder}/{p.name}' for p in (repo / folder).glob(pattern)
+                   if p.is_file() and p.name != '__init__.py'}
+    assert not sorted(wanted - listed), 'missing from the README layout'
