@@ -33,6 +33,7 @@ setup(
     entry_points={
         'console_scripts': [
             'orientation-convert = orientation_node.convert:main',
+            'orientation-echo = orientation_node.echo:main',
         ],
     },
 )

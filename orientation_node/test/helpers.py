@@ -81,3 +81,79 @@ def run_bare_python(code):
     return subprocess.run([base, '-I', '-c', f'import sys; sys.path.insert(0, {str(PKG)!r}); '
                            + code], capture_output=True, text=True, timeout=60,
                           env={'PATH': '/usr/bin:/bin', '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1'})
+
+
+# ---------------------------------------------------------------- orientation-echo samples
+
+def stamped(msg, sec=12, nanosec=500_000_000, frame='map'):
+    """Give a message with a header this stamp and frame; return it."""
+    msg.header.stamp.sec = sec
+    msg.header.stamp.nanosec = nanosec
+    msg.header.frame_id = frame
+    return msg
+
+
+def transform(child, q, frame='odom'):
+    """Return a TransformStamped frame -> child rotated by the Quaternion q."""
+    from geometry_msgs.msg import TransformStamped
+    t = stamped(TransformStamped(), frame=frame)
+    t.child_frame_id = child
+    t.transform.rotation = q
+    return t
+
+
+def every_type(q):
+    """Return ``{type name: a message carrying q}`` for every type orientation-echo reads."""
+    from geometry_msgs.msg import (Pose, PoseStamped, PoseWithCovarianceStamped,
+                                   QuaternionStamped)
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import Imu
+    from tf2_msgs.msg import TFMessage
+    imu = stamped(Imu(), frame='imu_link')
+    imu.orientation = q
+    odom = stamped(Odometry(), frame='odom')
+    odom.child_frame_id = 'base_link'
+    odom.pose.pose.orientation = q
+    pose = stamped(PoseStamped())
+    pose.pose.orientation = q
+    pwc = stamped(PoseWithCovarianceStamped())
+    pwc.pose.pose.orientation = q
+    qs = stamped(QuaternionStamped())
+    qs.quaternion = q
+    return {
+        'sensor_msgs/msg/Imu': imu,
+        'nav_msgs/msg/Odometry': odom,
+        'geometry_msgs/msg/PoseStamped': pose,
+        'geometry_msgs/msg/PoseWithCovarianceStamped': pwc,
+        'geometry_msgs/msg/Pose': Pose(orientation=q),
+        'geometry_msgs/msg/Quaternion': q,
+        'geometry_msgs/msg/QuaternionStamped': qs,
+        'geometry_msgs/msg/TransformStamped': transform('base_link', q),
+        'tf2_msgs/msg/TFMessage': TFMessage(transforms=[transform('base_link', q)]),
+    }
+
+
+#: what orientation-echo prints before the angles, for every_type's messages
+WHERE = {
+    'sensor_msgs/msg/Imu': 'stamp 12.500000000  frame imu_link',
+    'nav_msgs/msg/Odometry': 'stamp 12.500000000  frame odom -> base_link',
+    'geometry_msgs/msg/PoseStamped': 'stamp 12.500000000  frame map',
+    'geometry_msgs/msg/PoseWithCovarianceStamped': 'stamp 12.500000000  frame map',
+    'geometry_msgs/msg/Pose': 'stamp -  frame -',
+    'geometry_msgs/msg/Quaternion': 'stamp -  frame -',
+    'geometry_msgs/msg/QuaternionStamped': 'stamp 12.500000000  frame map',
+    'geometry_msgs/msg/TransformStamped': 'stamp 12.500000000  frame odom -> base_link',
+    'tf2_msgs/msg/TFMessage': 'stamp 12.500000000  frame odom -> base_link',
+}
+#: the field of every_type's messages that holds the orientation
+FIELD = {
+    'sensor_msgs/msg/Imu': 'orientation',
+    'nav_msgs/msg/Odometry': 'pose.pose.orientation',
+    'geometry_msgs/msg/PoseStamped': 'pose.orientation',
+    'geometry_msgs/msg/PoseWithCovarianceStamped': 'pose.pose.orientation',
+    'geometry_msgs/msg/Pose': 'orientation',
+    'geometry_msgs/msg/Quaternion': 'quaternion',
+    'geometry_msgs/msg/QuaternionStamped': 'quaternion',
+    'geometry_msgs/msg/TransformStamped': 'transform.rotation',
+    'tf2_msgs/msg/TFMessage': 'transforms[0].transform.rotation',
+}

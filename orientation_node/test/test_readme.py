@@ -305,3 +305,19 @@ def test_layout_block_lists_what_exists_where_it_is():
         wanted |= {f'{folder}/{p.name}' for p in (repo / folder).glob(pattern)
                    if p.is_file() and p.name != '__init__.py'}
     assert not sorted(wanted - listed), 'missing from the README layout'
+
+
+ECHO_COMMANDS = [line.strip().removeprefix('$ ') for line in TEXT.splitlines()
+                 if line.strip().removeprefix('$ ').startswith('orientation-echo /')]
+
+
+def test_readme_shows_orientation_echo():
+    assert len(ECHO_COMMANDS) >= 4
+
+
+@pytest.mark.parametrize('command', ECHO_COMMANDS)
+def test_orientation_echo_commands_are_valid(command):
+    from orientation_node import echo
+    args = echo.parser().parse_args(shlex.split(command)[1:])
+    echo.check_args(args)
+    assert args.topic.startswith('/')

@@ -1,0 +1,292 @@
+r"""
+orientation-echo: the Euler angles of any topic that carries an orientation, one line a message.
+
+Run it (after ``. ./env.sh`` here, or sourcing a workspace)::
+
+    orientation-echo /imu/data
+    orientation-echo /odom --sequence ZYX --radians --once
+    orientation-echo /tf --child base_link --rate 2
+    orientation-echo /pose --axis-angle
+
+The topic's type is found from the graph, as ``ros2 topic echo`` does, and the
+subscription's QoS follows the publishers' (reliable if all are, transient local
+if all are, so a latched topic prints its sample). Types read (:data:`FIELDS`):
+sensor_msgs/Imu, nav_msgs/Odometry, geometry_msgs/PoseStamped,
+PoseWithCovarianceStamped, Pose, Quaternion, QuaternionStamped, TransformStamped
+and tf2_msgs/TFMessage (one line per transform, or the one ``--child FRAME`` names).
+
+A line (stdout)::
+
+    stamp 12.500000000  frame map -> base_link  xyz [deg]  0.0000  0.0000  90.0000  gimbal_lock no
+
+``stamp -  frame -`` for types without a header; ``-> child`` only for types
+that name a child frame. With ``--axis-angle`` the angles are replaced by
+``axis X Y Z  angle [deg] A``. A message whose orientation is zero or not finite
+is reported on stderr in one line and the echo goes on; a topic that is not
+published, or whose type carries no orientation, is one line on stderr and exit
+code 1. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
+
+The reading and formatting below are plain functions on messages (no rclpy); only
+:func:`main` starts ROS.
+"""
+
+import argparse
+import dataclasses
+import math
+import sys
+import time
+
+from orientation_node import conversions as conv
+from orientation_node import policy
+from orientation_node import rotation as rot
+from orientation_node import stop
+
+PROG = 'orientation-echo'
+#: Seconds to wait for a publisher of the topic before giving up (``--wait``).
+DEFAULT_WAIT_SEC = 5.0
+#: Digits after the point of printed angles, degrees and radians.
+DIGITS = {'deg': 4, 'rad': 6}
+#: Digits after the point of a printed rotation axis.
+AXIS_DIGITS = 6
+
+#: Where each readable type keeps its header, child frame and orientation: dotted
+#: attribute paths ('' = the message has none; the orientation path '' = the message
+#: itself is the quaternion). TFMessage is read transform by transform (``transforms``).
+FIELDS = {
+    'sensor_msgs/msg/Imu': ('header', '', 'orientation'),
+    'nav_msgs/msg/Odometry': ('header', 'child_frame_id', 'pose.pose.orientation'),
+    'geometry_msgs/msg/PoseStamped': ('header', '', 'pose.orientation'),
+    'geometry_msgs/msg/PoseWithCovarianceStamped': ('header', '', 'pose.pose.orientation'),
+    'geometry_msgs/msg/Pose': ('', '', 'orientation'),
+    'geometry_msgs/msg/Quaternion': ('', '', ''),
+    'geometry_msgs/msg/QuaternionStamped': ('header', '', 'quaternion'),
+    'geometry_msgs/msg/TransformStamped': ('header', 'child_frame_id', 'transform.rotation'),
+    'tf2_msgs/msg/TFMessage': None,
+}
+TF_TYPE = 'tf2_msgs/msg/TFMessage'
+_TRANSFORM_FIELDS = FIELDS['geometry_msgs/msg/TransformStamped']
+
+
+class EchoError(Exception):
+    """A topic or command line the echo cannot work with; the text says why, in one line."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Record:
+    """One orientation read from a message: where it came from, and its value."""
+
+    stamp: str            # 'sec.nanosec', or '-' without a header
+    frame: str            # header.frame_id, or '-'
+    child: str            # child frame, or '' where the type names none
+    field: str            # the message field the orientation came from
+    quaternion: tuple     # (w, x, y, z) as read, not checked
+
+
+def _get(msg, path):
+    for name in path.split('.') if path else ():
+        msg = getattr(msg, name)
+    return msg
+
+
+def stamp_text(stamp):
+    """Return a builtin_interfaces/Time as ``'sec.nanosec'`` (nine digits after the point)."""
+    return f'{stamp.sec}.{stamp.nanosec:09d}'
+
+
+def _record(msg, fields, prefix=''):
+    header_path, child_path, orientation_path = fields
+    stamp, frame = '-', '-'
+    if header_path:
+        header = _get(msg, header_path)
+        stamp, frame = stamp_text(header.stamp), header.frame_id
+    child = _get(msg, child_path) if child_path else ''
+    q = conv.quaternion_from_msg(_get(msg, orientation_path))
+    return Record(stamp, frame, child, prefix + (orientation_path or 'quaternion'), q)
+
+
+def records(msg, type_name, child=None):
+    """
+    Return the :class:`Record` list of one message of ``type_name`` (a FIELDS key).
+
+    A TFMessage gives one record per transform, or only those whose child frame
+    is ``child`` (a leading '/' ignored on both sides, as tf2 does); every other
+    type gives exactly one.
+    """
+    if type_name != TF_TYPE:
+        return [_record(msg, FIELDS[type_name])]
+    wanted = child.lstrip('/') if child else None
+    return [_record(t, _TRANSFORM_FIELDS, f'transforms[{i}].')
+            for i, t in enumerate(msg.transforms)
+            if wanted is None or t.child_frame_id.lstrip('/') == wanted]
+
+
+def imu_without_orientation(msg, type_name):
+    """Return True for an Imu that says it has no orientation (covariance[0] == -1, REP-145)."""
+    return type_name == 'sensor_msgs/msg/Imu' and msg.orientation_covariance[0] == -1.0
+
+
+@dataclasses.dataclass(frozen=True)
+class Style:
+    """How a line is printed: Euler sequence, unit, or axis-angle instead."""
+
+    sequence: str = 'xyz'
+    radians: bool = False
+    axis_angle: bool = False
+
+
+def _number(value, digits):
+    text = f'{value:.{digits}f}'
+    return text[1:] if text.startswith('-') and float(text) == 0.0 else text
+
+
+def where(record):
+    """Return the ``stamp ...  frame ...`` part of a line."""
+    frame = f'{record.frame} -> {record.child}' if record.child else record.frame
+    return f'stamp {record.stamp}  frame {frame}'
+
+
+def line(record, style, settings=None):
+    """
+    Return the printed line of a record, or raise InputError for a zero or non-finite one.
+
+    A quaternion off unit (beyond the node's default normalize_tolerance) is
+    normalized, and the line ends with a note saying so.
+    """
+    from orientation_node.parameters import Settings
+    q, note = policy.unit(record.quaternion, record.field, settings or Settings())
+    unit = 'rad' if style.radians else 'deg'
+    scale = 1.0 if style.radians else 180.0 / math.pi
+    digits = DIGITS[unit]
+    if style.axis_angle:
+        axis, angle = rot.quaternion_to_axis_angle(q)
+        value = (f'axis {" ".join(_number(c, AXIS_DIGITS) for c in axis)}  '
+                 f'angle [{unit}] {_number(angle * scale, digits)}')
+    else:
+        angles, lock = rot.quaternion_to_euler(q, style.sequence)
+        value = (f'{style.sequence} [{unit}]  '
+                 + '  '.join(_number(a * scale, digits) for a in angles)
+                 + f'  gimbal_lock {"yes" if lock else "no"}')
+    text = f'{where(record)}  {value}'
+    return f'{text}  ({note})' if note else text
+
+
+def message_lines(msg, type_name, style, child=None):
+    """
+    Return ``(lines, problems)`` for one message: what goes to stdout and to stderr.
+
+    Each problem is one line naming the message (stamp, frame) and the field.
+    """
+    lines, problems = [], []
+    if imu_without_orientation(msg, type_name):
+        header = _record(msg, FIELDS[type_name])
+        return [], [f'{where(header)}: no orientation (orientation_covariance[0] is -1: '
+                    'the IMU does not estimate it)']
+    for record in records(msg, type_name, child):
+        try:
+            lines.append(line(record, style))
+        except policy.InputError as error:
+            problems.append(f'{where(record)}: {error}')
+    return lines, problems
+
+
+# --------------------------------------------------------------------------- command line
+
+def parser():
+    """Return the argument parser of orientation-echo."""
+    p = argparse.ArgumentParser(
+        prog=PROG, description='Print the orientation of each message on a topic as Euler '
+        'angles (or axis-angle), one line per message. Types: '
+        + ', '.join(FIELDS) + '.')
+    p.add_argument('topic', help='topic name, e.g. /imu/data')
+    p.add_argument('--sequence', default='xyz',
+                   help="Euler sequence: three letters from 'xyz', lower case extrinsic, "
+                   "upper case intrinsic (default xyz = roll, pitch, yaw)")
+    p.add_argument('--radians', action='store_true', help='angles in radians (default degrees)')
+    p.add_argument('--axis-angle', action='store_true',
+                   help='print the rotation axis and angle instead of Euler angles')
+    p.add_argument('--once', action='store_true',
+                   help='exit after the first message (exit 1 if it had no valid orientation)')
+    p.add_argument('--rate', type=float, default=0.0, metavar='HZ',
+                   help='print at most HZ messages a second (default: every message)')
+    p.add_argument('--child', metavar='FRAME',
+                   help='tf2_msgs/TFMessage only: print the transform to this child frame')
+    p.add_argument('--wait', type=float, default=DEFAULT_WAIT_SEC, metavar='SECONDS',
+                   help='how long to wait for a publisher of the topic (default '
+                   f'{DEFAULT_WAIT_SEC:g}; 0 = until one appears)')
+    return p
+
+
+def check_args(args):
+    """Return the :class:`Style` of valid arguments, or raise EchoError."""
+    try:
+        rot.check_sequence(args.sequence)
+    except rot.RotationError as error:
+        raise EchoError(f'--sequence {error.detail}') from None
+    if not (math.isfinite(args.rate) and args.rate >= 0.0):
+        raise EchoError(f'--rate {args.rate!r} must be a finite number of Hz >= 0 '
+                        '(0 = every message)')
+    if not (math.isfinite(args.wait) and args.wait >= 0.0):
+        raise EchoError(f'--wait {args.wait!r} must be a finite number of seconds >= 0 '
+                        '(0 = until a publisher appears)')
+    return Style(args.sequence, args.radians, args.axis_angle)
+
+
+def check_type(topic, types, child):
+    """Return the one readable type of ``topic`` among its graph ``types``, or raise EchoError."""
+    if len(types) != 1:
+        raise EchoError(f'topic {topic} has {len(types)} types ({", ".join(types)}); '
+                        'orientation-echo reads a topic of one type')
+    type_name = types[0]
+    if type_name not in FIELDS:
+        raise EchoError(f'topic {topic} has type {type_name}, which carries no orientation '
+                        f'field (readable types: {", ".join(FIELDS)})')
+    if child and type_name != TF_TYPE:
+        raise EchoError(f'--child applies to {TF_TYPE} topics; {topic} has type {type_name}')
+    return type_name
+
+
+class Throttle:
+    """Let one message through per period (``rate`` Hz; 0 lets every message through)."""
+
+    def __init__(self, rate, clock=time.monotonic):
+        self._period = 1.0 / rate if rate > 0.0 else 0.0
+        self._clock = clock
+        self._next = None
+
+    def ready(self):
+        """Return True if a message may be printed now (and start the next period)."""
+        if not self._period:
+            return True
+        now = self._clock()
+        if self._next is not None and now < self._next:
+            return False
+        self._next = now + self._period
+        return True
+
+
+def _error(text):
+    print(f'{PROG}: error: {text}', file=sys.stderr, flush=True)
+
+
+def main(argv=None):
+    """Run orientation-echo; return the exit code (0 also after Ctrl-C)."""
+    stop.install()   # before rclpy loads: a Ctrl-C from here on exits 0, quietly
+    args = parser().parse_args(argv)
+    try:
+        style = check_args(args)
+    except EchoError as error:
+        _error(error)
+        return 1
+    from orientation_node import echo_ros   # rclpy, the message packages (~0.3 s)
+    try:
+        return echo_ros.run(args, style)
+    except EchoError as error:
+        _error(error)
+        return 1
+    except BrokenPipeError:   # e.g. piped into head: the reader has gone, so have we
+        sys.stderr.close()
+        return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,136 @@
+"""
+The ROS side of orientation-echo: find the topic's type and QoS, subscribe, print.
+
+Imported by :func:`orientation_node.echo.main` once the command line is checked,
+so ``orientation-echo --help`` and a bad option answer without loading rclpy.
+What a message prints is decided by the plain functions of :mod:`.echo`.
+"""
+
+import importlib
+import os
+import sys
+import time
+
+import rclpy
+from rclpy.exceptions import InvalidTopicNameException
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+
+from orientation_node import echo
+from orientation_node import stop
+
+#: History depth of the subscription (at least; a deeper latched publisher raises it).
+DEPTH = 10
+#: Seconds between two looks at the graph while waiting for a publisher.
+GRAPH_POLL_SEC = 0.05
+
+
+def message_class(type_name):
+    """Return the message class of ``'pkg/msg/Name'``."""
+    package, _, name = type_name.split('/')
+    return getattr(importlib.import_module(f'{package}.msg'), name)
+
+
+def adapted_qos(infos):
+    """
+    Return the QoS that matches every publisher in ``infos``, as ``ros2 topic echo`` does.
+
+    Reliable if every publisher is reliable, else best effort; transient local if
+    every publisher is (a latched topic: its stored samples arrive), else volatile.
+    """
+    reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
+    latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
+    depth = max([DEPTH] + [i.qos_profile.depth for i in infos])
+    return QoSProfile(
+        depth=depth, history=HistoryPolicy.KEEP_LAST,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=(DurabilityPolicy.TRANSIENT_LOCAL if latched
+                    else DurabilityPolicy.VOLATILE))
+
+
+def _wait_for_publishers(node, topic, wait):
+    """Return the publishers' infos of ``topic``, [] if stopped; raise EchoError on time-out."""
+    deadline = time.monotonic() + wait if wait > 0 else None
+    while not stop.requested:
+        infos = node.get_publishers_info_by_topic(topic)
+        if infos:
+            return infos
+        if deadline is not None and time.monotonic() >= deadline:
+            subscribed = node.count_subscribers(topic) > 0
+            raise echo.EchoError(
+                f'topic {topic} is not published (no publisher within {wait:g} s'
+                + ('; it has subscribers only' if subscribed else '') + '; '
+                "'ros2 topic list' shows the topics there are)")
+        time.sleep(GRAPH_POLL_SEC)
+    return []
+
+
+class _Printer:
+    """The subscription callback: print each message's lines, stop after one with --once."""
+
+    def __init__(self, type_name, style, args):
+        self.type_name = type_name
+        self.style = style
+        self.child = args.child
+        self.once = args.once
+        self.throttle = echo.Throttle(args.rate)
+        self.done = False
+        self.code = 0
+
+    def __call__(self, msg):
+        if self.done:
+            return
+        try:
+            lines, problems = echo.message_lines(msg, self.type_name, self.style, self.child)
+        except Exception as error:  # noqa: B902 - a bug here must not end the echo
+            lines, problems = [], [f'cannot read this message: {error!r}']
+        if not (lines or problems) or not self.throttle.ready():
+            return
+        for text in lines:
+            print(text, flush=True)
+        for text in problems:
+            print(f'{echo.PROG}: {text}', file=sys.stderr, flush=True)
+        if self.once:
+            self.done = True
+            self.code = 0 if lines else 1
+
+
+def run(args, style):
+    """Echo ``args.topic`` until Ctrl-C (or one message with --once); return the exit code."""
+    # our stop handler (orientation_node.stop) instead of rclpy's, which raises
+    # KeyboardInterrupt wherever Python runs when a signal arrives
+    rclpy.init(args=[echo.PROG], signal_handler_options=SignalHandlerOptions.NO)
+    node = None
+    try:
+        if stop.requested:
+            return 0
+        # a hidden name (leading underscore), as ros2cli's own nodes have
+        node = Node(f'_orientation_echo_{os.getpid()}', enable_rosout=False,
+                    start_parameter_services=False)
+        try:
+            topic = node.resolve_topic_name(args.topic)
+        except (InvalidTopicNameException, _rclpy.RCLError) as error:
+            reason = str(error).splitlines()[0].removeprefix('failed to resolve name: ')
+            raise echo.EchoError(f'{args.topic!r} is not a valid topic name: '
+                                 f'{reason.split(", at ")[0]}') from None
+        infos = _wait_for_publishers(node, topic, args.wait)
+        if not infos:
+            return 0   # stopped while waiting
+        type_name = echo.check_type(topic, sorted({i.topic_type for i in infos}), args.child)
+        printer = _Printer(type_name, style, args)
+        node.create_subscription(message_class(type_name), topic, printer, adapted_qos(infos))
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while not stop.requested and not printer.done and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        return printer.code
+    except ExternalShutdownException:
+        return 0
+    finally:
+        stop.ignore_further()
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
