@@ -331,12 +331,13 @@ def finite_number(a, field):
 
 def canonical(q):
     """
-    Return the one of ``q`` and ``-q`` with ``w > 0``.
+    Return the one of ``q`` and ``-q`` with ``w >= 0``, the tie at ``w == 0`` broken.
 
     Tie-break at ``w == 0`` (rotations by exactly π): the first non-zero of
-    ``x, y, z`` is made positive. ``-0.0`` components become ``0.0``.
-    (Axis-angle outputs apply the tie-break to every result whose angle is the
-    float ``math.pi``; see :func:`axis_sign_at_pi`.)
+    ``x, y, z`` is made positive (:func:`flip_at_pi`). ``-0.0`` components become
+    ``0.0``. (Axis-angle outputs apply the same tie-break to every result whose angle
+    is the float ``math.pi``, also where ``w`` is a tiny non-zero; see
+    :func:`orientation_node.rotation.quaternion_to_axis_angle`.)
 
     >>> canonical((-0.5, 0.5, -0.5, 0.5))
     (0.5, -0.5, 0.5, -0.5)
