@@ -1,8 +1,11 @@
 """Tests of orientation_node.rotation: known values, identities, round trips, edges, errors."""
 
+import inspect
 import itertools
 import math
+from pathlib import Path
 import random
+import re
 
 import pytest
 
@@ -648,6 +651,51 @@ def test_every_name_of_the_contract_is_public():
     for name in names:
         assert name in rot.__all__ and callable(getattr(rot, name)), name
     assert issubclass(RotationError, ValueError)
+
+
+def _readme_library_section():
+    text = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
+    return text[text.index('## The rotation library'):text.index('## Migrating from')]
+
+
+def test_readme_lists_exactly_the_public_names():
+    section = _readme_library_section()
+    block = section[section.index('Its public names'):section.index('Tolerances are named')]
+    listed = re.findall(r'^- [a-z ()`,]*?:(.*?)(?=^- |\Z)', block, re.M | re.S)
+    assert len(listed) == 6
+    names = set()
+    for items in listed:
+        # the names are the backticked words before any parenthesis that explains them
+        names.update(n for n in re.findall(r'`([A-Za-z_]\w*)`', re.sub(r'\([^()]*\)', '', items)))
+    assert names == set(rot.__all__)
+    # helpers for the project's own modules are importable but not in __all__
+    for helper in ('finite3', 'finite_number', 'unit3', 'quaternion_text', 'WXYZ'):
+        assert helper not in rot.__all__ and hasattr(rot, helper)
+
+
+def test_every_tolerance_keyword_is_named_in_readme_and_docstring():
+    table = {}
+    for row in _readme_library_section().splitlines():
+        cells = [c.strip() for c in row.strip('|').split(' | ')]
+        if row.startswith('| `') and cells[0].endswith("_TOLERANCE`"):
+            table[cells[0].strip('`')] = set(re.findall(r'`(\w+)`', cells[-1]))
+    constants = {n for n in rot.__all__ if n.endswith('_TOLERANCE')}
+    assert set(table) == constants
+    found = {c: set() for c in constants}
+    for name in rot.__all__:
+        function = getattr(rot, name)
+        if not inspect.isfunction(function):
+            continue
+        for parameter in inspect.signature(function).parameters.values():
+            if parameter.name != 'tol':
+                assert 'TOLERANCE' not in parameter.name.upper(), name
+                continue
+            doc = function.__doc__
+            line = doc[doc.index(':param tol:'):].split(':param', 2)[1]
+            (constant,) = re.findall(r'default\s+:data:`(\w+)`', line)
+            assert parameter.default == getattr(rot, constant), name
+            found[constant].add(name)
+    assert found == table
 
 
 def test_composed_position_that_overflows_is_refused():

@@ -33,10 +33,11 @@ Modules: :mod:`.quaternion` (algebra, rotate, compose), :mod:`.axis_angle`
 (every representation at once).
 """
 
-from ._base import (ANTIPARALLEL_TOLERANCE, canonical, finite3, finite_number,
-                    GIMBAL_LOCK_TOLERANCE,
-                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, quaternion_text, RotationError,
-                    RotationOverflowError, UNIT_TOLERANCE, unit3, WXYZ)
+from ._base import (ANTIPARALLEL_TOLERANCE, canonical, GIMBAL_LOCK_TOLERANCE, IDENTITY_AXIS,
+                    ORTHONORMAL_TOLERANCE, RotationError, RotationOverflowError,
+                    UNIT_TOLERANCE)
+# helpers for the project's own modules (policy, conversions, transformations), not in __all__
+from ._base import finite3, finite_number, quaternion_text, unit3, WXYZ  # noqa: F401
 from .axis_angle import (axis_angle_to_matrix, axis_angle_to_quaternion,
                          axis_angle_to_rotation_vector, matrix_to_axis_angle,
                          quaternion_to_axis_angle, quaternion_to_rotation_vector,
@@ -53,15 +54,17 @@ from .vectors import rotation_between
 #: The identity rotation.
 IDENTITY = (1.0, 0.0, 0.0, 0.0)
 
+# The names for users. Helpers the project's own modules use (finite3, finite_number,
+# unit3, quaternion_text, WXYZ) stay importable from here but are not part of it.
 __all__ = [
     'ANTIPARALLEL_TOLERANCE', 'FRAMES', 'GIMBAL_LOCK_TOLERANCE', 'IDENTITY', 'IDENTITY_AXIS',
     'IDENTITY_MATRIX', 'IDENTITY_POSE', 'ORTHONORMAL_TOLERANCE', 'Representations',
     'RotationError', 'RotationOverflowError', 'SEQUENCES', 'UNIT_TOLERANCE', 'angular_distance',
     'axis_angle_to_matrix', 'axis_angle_to_quaternion', 'axis_angle_to_rotation_vector',
     'canonical', 'check_frame', 'check_matrix', 'check_sequence', 'compose', 'compose_pose_list',
-    'compose_poses', 'conjugate', 'euler_to_quaternion', 'finite3', 'finite_number', 'inverse',
-    'invert_pose', 'is_unit', 'matrix_to_axis_angle', 'matrix_to_quaternion', 'multiply', 'norm',
-    'normalize', 'pose_axes', 'quaternion_text', 'quaternion_to_axis_angle', 'quaternion_to_euler',
-    'quaternion_to_matrix', 'quaternion_to_rotation_vector', 'representations', 'rotate',
-    'rotate_many', 'rotation_between', 'rotation_vector_to_quaternion', 'slerp', 'unit3', 'WXYZ',
+    'compose_poses', 'conjugate', 'euler_to_quaternion', 'inverse', 'invert_pose', 'is_unit',
+    'matrix_to_axis_angle', 'matrix_to_quaternion', 'multiply', 'norm', 'normalize', 'pose_axes',
+    'quaternion_to_axis_angle', 'quaternion_to_euler', 'quaternion_to_matrix',
+    'quaternion_to_rotation_vector', 'representations', 'rotate', 'rotate_many',
+    'rotation_between', 'rotation_vector_to_quaternion', 'slerp',
 ]

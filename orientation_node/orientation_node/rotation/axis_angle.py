@@ -176,7 +176,7 @@ def matrix_to_axis_angle(m, tol=ORTHONORMAL_TOLERANCE):
     ((1.0, 0.0, 0.0), 3.14159265359)
 
     :param m: 3×3 rotation matrix, rows as sequences
-    :param tol: accepted ``|R Rᵀ - I|_F``
+    :param tol: accepted ``|R Rᵀ - I|_F`` (default :data:`ORTHONORMAL_TOLERANCE`)
     :raises RotationError: if ``m`` is not a rotation within ``tol``
     """
     return quaternion_to_axis_angle(matrix_to_quaternion(m, tol))

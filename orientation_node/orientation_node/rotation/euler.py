@@ -210,7 +210,8 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
 
     :param q: rotation ``(w, x, y, z)``, non-zero (any norm; ``q`` ≡ ``-q``)
     :param sequence: e.g. ``'xyz'`` (extrinsic) or ``'ZYX'`` (intrinsic)
-    :param tol: gimbal-lock threshold [rad] on the middle angle
+    :param tol: gimbal-lock threshold [rad] on the middle angle (default
+        :data:`GIMBAL_LOCK_TOLERANCE`)
     :raises RotationError: for an unknown sequence or a zero or non-finite ``q``
     """
     i, j, k, eps, proper, extrinsic = _lookup(sequence)

@@ -117,7 +117,7 @@ def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
     (0.0, 1)
 
     :param m: 3×3 matrix, rows as sequences
-    :param tol: largest accepted ``error``
+    :param tol: largest accepted ``error`` (default :data:`ORTHONORMAL_TOLERANCE`)
     :raises RotationError: if ``error > tol``, ``det <= 0`` or an entry is not finite
     """
     values = _unpack(m)
@@ -142,7 +142,7 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
     (0.707106781187, 0.0, 0.0, 0.707106781187)
 
     :param m: 3×3 matrix, rows as sequences
-    :param tol: accepted ``|R Rᵀ - I|_F``
+    :param tol: accepted ``|R Rᵀ - I|_F`` (default :data:`ORTHONORMAL_TOLERANCE`)
     :raises RotationError: for a non-orthonormal matrix, a reflection, or a
         non-finite entry, with the measured error and determinant
     """

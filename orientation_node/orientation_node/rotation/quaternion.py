@@ -171,6 +171,8 @@ def is_unit(q, tol=UNIT_TOLERANCE):
     >>> is_unit((1.0, 0.0, 0.0, 1e-4))
     False
 
+    :param q: quaternion ``(w, x, y, z)``
+    :param tol: accepted ``| |q| - 1 |`` (default :data:`UNIT_TOLERANCE`)
     :raises RotationError: if ``q`` is not four finite numbers
     """
     return abs(norm(q) - 1.0) <= tol

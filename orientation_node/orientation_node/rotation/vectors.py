@@ -45,7 +45,8 @@ def rotation_between(a, b, tol=ANTIPARALLEL_TOLERANCE):
 
     :param a: non-zero finite 3-vector
     :param b: non-zero finite 3-vector
-    :param tol: antiparallel threshold on ``|â + b̂|``
+    :param tol: antiparallel threshold on ``|â + b̂|`` (default
+        :data:`ANTIPARALLEL_TOLERANCE`)
     :raises RotationError: if a vector is zero or not finite
     """
     ax, ay, az = unit3(a, 'a')
