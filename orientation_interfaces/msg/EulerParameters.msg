@@ -1,6 +1,9 @@
-# The Euler parameters of a rotation by phi about the unit axis u:
-#   e0 = cos(phi/2), (e1, e2, e3) = u sin(phi/2).
-# They are the unit quaternion with the scalar first: (e0, e1, e2, e3) = (w, x, y, z).
+# The Euler parameters of a rotation.
+# Conventions (the README's "Conventions", word for word):
+#   ROS messages (geometry_msgs/Quaternion) order a quaternion x, y, z, w; the library
+#   puts the scalar first, (w, x, y, z). The Euler parameters (e0, e1, e2, e3) of a
+#   rotation by phi about the unit axis u are the same numbers, scalar first: e0 =
+#   cos(phi/2), (e1, e2, e3) = u sin(phi/2).
 # A non-unit set is normalized (the caller is told) unless the node's strict
 # parameter is true; all zeros, NaN or infinity is rejected.
 # The defaults (e0 = 1, the rest 0) are the identity, as in geometry_msgs/Quaternion

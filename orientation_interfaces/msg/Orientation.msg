@@ -1,8 +1,13 @@
 # One rotation in every representation the node knows; all describe the same
-# rotation. Quaternion order in geometry_msgs is (x, y, z, w); the Euler
-# parameters are the same numbers scalar-first (e0 = w). Canonical form:
-# w >= 0 (at w = 0 the first non-zero of x, y, z is positive), unit axis,
-# angle in [0, pi], identity axis (1, 0, 0).
+# rotation.
+# Conventions (the README's "Conventions", word for word):
+#   Quaternions are Hamilton quaternions. ROS messages (geometry_msgs/Quaternion) order
+#   a quaternion x, y, z, w; the library puts the scalar first, (w, x, y, z). A rotation
+#   matrix in a message is float64[9] in row-major order (r00 r01 r02 r10 ... r22) and
+#   acts on column vectors (p' = R p). A quaternion output is a unit quaternion with w
+#   >= 0; at w = 0 exactly, the first non-zero of x, y, z is positive. An axis-angle
+#   output has a unit axis and an angle in [0, pi]; the identity is angle 0 about the
+#   axis (1, 0, 0).
 
 geometry_msgs/Quaternion quaternion     # unit, x y z w order
 EulerParameters euler_parameters        # e0 = quaternion.w, e1..e3 = x, y, z

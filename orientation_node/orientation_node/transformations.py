@@ -10,9 +10,11 @@ line and nothing else::
     # after
     from orientation_node.transformations import euler_from_quaternion, quaternion_from_euler
 
-Same names, signatures, argument orders and defaults; quaternions are
-``x, y, z, w`` (as ``geometry_msgs/Quaternion`` and tf_transformations; the
-library underneath is scalar-first); matrices are 4×4 homogeneous numpy arrays.
+Same names, signatures, argument orders and defaults; quaternions in and out are
+in message order, ``x, y, z, w``, as tf_transformations has them (the conventions
+are the README's "Conventions"; the order is changed by
+:mod:`orientation_node.conversions`, as everywhere); matrices are 4×4 homogeneous
+numpy arrays.
 This module imports numpy (which ships with rclpy); :mod:`orientation_node.rotation`
 itself stays standard-library only.
 

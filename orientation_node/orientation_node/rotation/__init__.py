@@ -4,28 +4,13 @@ Rotations in plain Python: conversions, composition and interpolation.
 Standard library only (no numpy, no ROS), so ``import orientation_node.rotation``
 works in any Python 3.8+.
 
-Conventions, stated once for the whole package:
-
-* Angles in radians; right-handed frames; a positive angle turns
-  counter-clockwise seen from the tip of the axis (REP-103).
-* Quaternions are Hamilton, **scalar first**: ``(w, x, y, z)``, the seed text's
-  Euler parameters ``(e0, e1, e2, e3)`` with ``e0 = cos(φ/2)`` and
-  ``e_i = u_i sin(φ/2)``. (ROS messages order them ``x, y, z, w``; only
-  :mod:`orientation_node.conversions` reorders.)
-* Matrices are 3×3 tuples of row tuples acting on column vectors, ``p' = R p``.
-* Vectors are 3-sequences; results are tuples of floats.
-* Euler sequences are three letters from ``xyz``: lower case extrinsic (fixed
-  axes), upper case intrinsic (moving axes); see :mod:`.euler`.
-* Composition of a first rotation ``q1`` then ``q2``: ``'fixed'`` frame
-  ``q = q2 q1``; ``'moving'`` frame ``q = q1 q2``.
-* Canonical outputs: a rotation built from scratch (from a matrix, axis-angle,
-  Euler angles, rotation vector) is a unit quaternion with ``w >= 0``; at
-  ``w == 0`` the first non-zero of ``x, y, z`` is positive. Axis-angle outputs
-  have a unit axis and an angle in ``[0, π]``; the identity is angle 0 about
-  :data:`IDENTITY_AXIS` ``(1, 0, 0)``.
-* Bad input raises :class:`RotationError` (a ``ValueError``) naming the
-  argument and the value; nothing silently falls back to the identity.
-* Tolerances are named module constants, each overridable by keyword.
+Conventions: the "Conventions" section of the repository's README.md is their one
+statement (units, quaternion order, matrices, Euler sequences, composition, canonical
+outputs); everything here follows it, scalar first. Besides: vectors are 3-sequences
+and results are tuples of floats; bad input raises :class:`RotationError` (a
+``ValueError``) naming the argument and the value, nothing silently falls back to the
+identity; tolerances are named module constants, each overridden by the keyword
+``tol=`` of the functions that use it.
 
 Modules: :mod:`.quaternion` (algebra, rotate, compose), :mod:`.axis_angle`
 (axis-angle, rotation vectors), :mod:`.matrix`, :mod:`.euler`,

@@ -2,14 +2,10 @@
 Poses: a rotation with a translation, ``((px, py, pz), (w, x, y, z))``.
 
 A pose is the homogeneous transform ``T = [[R, p], [0, 1]]``, mapping a point
-``r`` to ``R r + p``. Composing a first pose ``T1`` with a second ``T2`` follows
-the same rule as rotations:
-
-* ``'fixed'``: both act in the fixed (world) frame, ``T = T2 T1``:
-  ``p = R2 p1 + p2``, ``q = q2 q1``
-* ``'moving'``: ``T2`` is expressed in the frame of ``T1`` (tf-style chaining,
-  ``world→a`` then ``a→b`` gives ``world→b``), ``T = T1 T2``:
-  ``p = R1 p2 + p1``, ``q = q1 q2``
+``r`` to ``R r + p``. Poses compose by the rule of the README's "Conventions"
+(``'fixed'``: ``T = T2 T1``; ``'moving'``: ``T = T1 T2``, tf-style chaining), which for
+the parts reads ``p = R2 p1 + p2`` (fixed) and ``p = R1 p2 + p1`` (moving), the
+orientations composed by :func:`~orientation_node.rotation.compose`.
 """
 
 import math

@@ -1,19 +1,16 @@
 """
-Quaternion algebra (Hamilton convention), scalar first: ``q = (w, x, y, z)``.
+Quaternion algebra: the Hamilton product and what follows from it.
 
-The seed text's Euler parameters are the same numbers: ``(e0, e1, e2, e3)``.
-The Hamilton product of ``p = (p0, p)`` and ``q = (q0, q)`` is::
+Quaternions follow the README's "Conventions" (Hamilton, scalar first). The
+Hamilton product of ``p = (p0, p)`` and ``q = (q0, q)`` is::
 
     p q = (p0 q0 - p . q,  p0 q + q0 p + p x q)
 
 so ``i j = k``, ``j i = -k``, ``i i = j j = k k = -1``. The conjugate is
 ``q* = (w, -x, -y, -z)``, the norm ``|q| = sqrt(w² + x² + y² + z²)`` and the
 inverse ``q⁻¹ = q* / |q|²``. A unit quaternion rotates a point as
-``p' = q p q*``. Composing a first rotation ``q1`` with a second ``q2``:
-
-* about the fixed axes:  ``q = q2 q1``
-* about the moving axes (``q2`` expressed in the frame already moved by ``q1``):
-  ``q = q1 q2``
+``p' = q p q*``. :func:`compose` implements the composition rule of the README's
+"Conventions" (``'fixed'`` and ``'moving'`` frames).
 
 Functions that treat a quaternion as a rotation (``rotate``, ``compose``,
 ``angular_distance``) accept any non-zero finite quaternion and use its unit
