@@ -150,6 +150,8 @@ def test_systemd_unit_is_valid_and_installed():
     assert unit['Unit']['Wants'] == 'network-online.target'
     assert unit['Service']['Restart'] == 'on-failure'
     assert unit['Service']['KillSignal'] == 'SIGINT'
+    # ros2 run does not forward SIGINT: the node must get it from systemd itself
+    assert unit['Service']['KillMode'] == 'control-group'
     assert 'ros2 run orientation_node orientation_node --ros-args --params-file' in (
         unit['Service']['ExecStart'])
     assert unit['Install']['WantedBy'] == 'multi-user.target'
