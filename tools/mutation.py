@@ -48,14 +48,18 @@ MODULES = {
                   ['test/test_policy.py', 'test/test_doctests.py']),
     'conversions.py': (['orientation_node/conversions.py'], ['test/test_conversions.py']),
     'parameters.py': (['orientation_node/parameters.py'], ['test/test_parameters.py']),
-    'convert.py': (['orientation_node/convert.py'], ['test/test_ecosystem.py']),
+    'convert.py': (['orientation_node/convert.py'], ['test/test_convert.py']),
     'transformations.py': (['orientation_node/transformations.py'],
                            ['test/test_transformations.py', 'test/test_doctests.py']),
 }
-# These start a bare interpreter (no venv), which cannot import mutmut's trampoline in a
-# mutated module; what they check (imports only the standard library) is not behaviour.
-BARE_PYTHON_TESTS = ['test/test_rotation.py::test_imports_without_ros_or_numpy',
-                     'test/test_conversions.py::test_converter_runs_without_ros']
+# These run what a user's shell runs (a bare interpreter with no venv, `. ./env.sh` in the
+# repository, the installed script): they cannot import mutmut's trampoline in a mutated
+# module, or do not run the mutated copy at all. What they check is where the code runs,
+# not what it computes.
+OUTSIDE_TESTS = ['test/test_rotation.py::test_imports_without_ros_or_numpy',
+                 'test/test_conversions.py::test_converter_runs_without_ros',
+                 'test/test_convert.py::test_on_path_after_sourcing_env_sh',
+                 'test/test_convert.py::test_ros2_run_location_still_installed']
 FRESH = 'killed in a fresh process'
 KILLED = {'killed', 'timeout', 'caught by type check', 'segfault', FRESH}
 # Read by the tests at the package's parent (README.md, docs/): copied next to it.
@@ -63,7 +67,7 @@ REPO_FILES = ['README.md', 'docs']
 
 
 def _deselect_args():
-    return [arg for test in BARE_PYTHON_TESTS for arg in ('--deselect', test)]
+    return [arg for test in OUTSIDE_TESTS for arg in ('--deselect', test)]
 
 
 def _ignore(directory, names):
@@ -86,7 +90,7 @@ def _prepare(root, name, only, tests):
 
     def toml_list(values):
         return '[' + ', '.join(f'"{v}"' for v in values) + ']'
-    # one order, the bare-interpreter tests left out
+    # one order, the tests of where the code runs left out
     pytest_args = ['-p', 'no:randomly', '-p', 'no:cacheprovider', '-q', *_deselect_args()]
     (work / 'pyproject.toml').write_text(
         '[tool.mutmut]\n'

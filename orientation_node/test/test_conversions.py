@@ -8,12 +8,16 @@ The converter reads through this module too and still runs without ROS.
 """
 
 
+import math
+
 from geometry_msgs.msg import Point, Pose, Quaternion
+import pytest
 from rclpy.serialization import serialize_message
 
 from helpers import run_bare_python
 
 from orientation_node import conversions as conv
+from orientation_node import rotation as rot
 
 
 def test_point_has_the_slots_the_fast_path_fills():
@@ -53,3 +57,89 @@ def test_converter_runs_without_ros():
         'runpy.run_module("orientation_node.convert", run_name="__main__")')
     assert out.returncode == 0, out.stderr
     assert '"quaternion_xyzw": [\n    0.0,\n    0.0,\n    0.7071067' in out.stdout
+
+
+# ------------------------------------------------- found by make mutation (docs/mutation.md)
+
+def test_vector3_and_transform_both_ways():
+    from geometry_msgs.msg import Transform, Vector3
+    v = conv.vector3_to_msg((1.0, 2.0, 3.0))
+    assert type(v) is Vector3 and (v.x, v.y, v.z) == (1.0, 2.0, 3.0)
+    point = Point()
+    assert conv.vector3_to_msg((4, 5, 6), point) is point and point == Point(x=4.0, y=5.0, z=6.0)
+    assert conv.vector3_from_msg(point) == (4.0, 5.0, 6.0)
+    t = Transform()
+    assert conv.transform_to_msg(((1.0, 2.0, 3.0), (0.9, 0.1, 0.2, 0.3)), t) is t
+    assert t == Transform(translation=Vector3(x=1.0, y=2.0, z=3.0),
+                          rotation=Quaternion(x=0.1, y=0.2, z=0.3, w=0.9))
+    assert conv.transform_from_msg(t) == ((1.0, 2.0, 3.0), (0.9, 0.1, 0.2, 0.3))
+
+
+@pytest.mark.parametrize('q,sequence,lock', [
+    (rot.axis_angle_to_quaternion((1.0, 2.0, 3.0), 2.0), 'ZYX', False),
+    (rot.euler_to_quaternion((0.3, math.pi / 2, 0.0), 'xyz'), 'xyz', True),
+])
+def test_fill_orientation_carries_every_representation(q, sequence, lock):
+    from orientation_interfaces.msg import Orientation
+    msg = Orientation()
+    assert conv.fill_orientation(msg, q, sequence) is msg
+    r = rot.representations(q, sequence)
+    w, x, y, z = r.quaternion
+    assert msg.quaternion == Quaternion(x=x, y=y, z=z, w=w)
+    ep = msg.euler_parameters
+    assert (ep.e0, ep.e1, ep.e2, ep.e3) == (w, x, y, z)
+    assert conv.vector3_from_msg(msg.axis_angle.axis) == r.axis
+    assert msg.axis_angle.angle == r.angle
+    assert conv.vector3_from_msg(msg.rotation_vector) == r.rotation_vector
+    assert list(msg.rotation_matrix) == [c for row in r.matrix for c in row]
+    assert msg.euler_angles.sequence == sequence
+    assert tuple(msg.euler_angles.angles) == r.euler_angles
+    assert msg.gimbal_lock is lock is r.gimbal_lock
+
+
+def _imu():
+    from sensor_msgs.msg import Imu
+    msg = Imu()
+    msg.orientation = Quaternion(x=0.1, y=0.2, z=0.3, w=0.9)
+    msg.orientation_covariance = [float(i) for i in range(1, 10)]
+    msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = 4.0, 5.0, 6.0
+    msg.angular_velocity_covariance = [float(i) for i in range(11, 20)]
+    msg.linear_acceleration.x, msg.linear_acceleration.y = 7.0, 8.0
+    msg.linear_acceleration.z = 9.0
+    msg.linear_acceleration_covariance = [float(i) for i in range(21, 30)]
+    return msg
+
+
+def test_imu_and_magnetic_field_both_ways():
+    from sensor_msgs.msg import Imu, MagneticField
+    data = conv.imu_from_msg(_imu())
+    assert data == ((0.9, 0.1, 0.2, 0.3), tuple(float(i) for i in range(1, 10)),
+                    (4.0, 5.0, 6.0), tuple(float(i) for i in range(11, 20)),
+                    (7.0, 8.0, 9.0), tuple(float(i) for i in range(21, 30)))
+    out = Imu()
+    assert conv.fill_imu(out, data) is out
+    assert out == _imu()
+    field = MagneticField()
+    cov = tuple(float(i) for i in range(31, 40))
+    assert conv.fill_magnetic_field(field, (1e-5, 2e-5, 3e-5), cov) is field
+    assert conv.magnetic_field_from_msg(field) == ((1e-5, 2e-5, 3e-5), cov)
+
+
+def test_cloud_layout_and_a_cloud_like_another():
+    from sensor_msgs.msg import PointCloud2, PointField
+    from std_msgs.msg import Header
+    fields = [PointField(name='x', offset=0, datatype=PointField.FLOAT32, count=1),
+              PointField(name='y', offset=4, datatype=PointField.FLOAT32, count=1)]
+    cloud = PointCloud2(height=2, width=3, fields=fields, is_bigendian=True, point_step=8,
+                        row_step=24, data=bytes(48), is_dense=True)
+    assert conv.cloud_layout_from_msg(cloud) == (
+        [('x', 0, PointField.FLOAT32, 1), ('y', 4, PointField.FLOAT32, 1)], 8, 24, 3, 2, True,
+        48)
+    header = Header(frame_id='lidar')
+    data = bytes(range(200, 248))              # bytes above 127 stay unsigned
+    out = conv.cloud_like(cloud, header, data)
+    assert type(out) is PointCloud2 and out is not cloud
+    assert out == PointCloud2(header=header, height=2, width=3, fields=fields,
+                              is_bigendian=True, point_step=8, row_step=24, data=data,
+                              is_dense=True)
+    assert bytes(out.data) == data

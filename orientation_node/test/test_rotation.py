@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from helpers import run_bare_python, same_rotation
+from helpers import run_bare_python, same_rotation, UNIT_SLACK
 import orientation_node.rotation as rot
 from orientation_node.rotation import RotationError
 
@@ -831,5 +831,5 @@ def test_is_unit_includes_its_tolerance():
     ((-0.222, -0.664, -0.292, -0.696), (-0.115, -0.679, 0.296, -0.739), 0.088),
 ])
 def test_slerp_result_is_unit_to_two_ulp(q1, q2, t):
-    """slerp normalizes what the arc gives: |q| within 4e-16 of 1, the README's bound."""
-    assert abs(math.hypot(*rot.slerp(q1, q2, t)) - 1.0) <= 4e-16
+    """The result is normalized after the arc: unit to two units in the last place."""
+    assert abs(math.hypot(*rot.slerp(q1, q2, t)) - 1.0) <= UNIT_SLACK
