@@ -10,6 +10,9 @@ byte (other fields, padding) is copied as it is. The coordinates are read throug
 strided numpy views (no per-point Python), computed in float64 and written back in
 their own type and byte order.
 
+The node re-frames each received cloud in its own buffer (:func:`transform_into`):
+the message belongs to the callback, so no 1.6 MB copy is made per 100 000 points.
+
 A point with a NaN coordinate (an invalid point of a non-dense cloud) comes out
 with every coordinate NaN: the rotation mixes the three. An infinite coordinate
 comes out NaN or infinite likewise; finite points are exact to rounding.
@@ -21,7 +24,7 @@ import numpy
 
 from orientation_node.policy import InputError
 
-__all__ = ['Layout', 'layout', 'transform', 'FLOAT32', 'FLOAT64']
+__all__ = ['Layout', 'layout', 'transform', 'transform_into', 'FLOAT32', 'FLOAT64']
 
 #: sensor_msgs/PointField datatypes of the coordinates.
 FLOAT32 = 7
@@ -77,22 +80,26 @@ def _view(buffer, dtype, offset, grid):
                          offset=offset, strides=(grid.row_step, grid.point_step))
 
 
-def transform(data, grid, matrix, translation):
+def transform_into(buffer, grid, matrix, translation):
     """
-    Return a copy of the cloud buffer ``data`` with every point turned and moved.
+    Turn and move every point of the writable cloud buffer ``buffer`` in place.
 
-    :param data: the cloud's bytes (any buffer: bytes, array.array('B'), memoryview)
+    :param buffer: the cloud's bytes, writable (bytearray, array.array('B'))
     :param grid: its :class:`Layout`
     :param matrix: R_ts as 3 rows
     :param translation: t_ts [m]
-    :returns: a bytearray of the same size
+    :returns: ``buffer``
     """
-    out = bytearray(data)
     if grid.width * grid.height == 0:
-        return out
-    views = [_view(out, d, o, grid) for d, o in zip(grid.dtypes, grid.offsets)]
+        return buffer
+    views = [_view(buffer, d, o, grid) for d, o in zip(grid.dtypes, grid.offsets)]
     x, y, z = (v.astype(numpy.float64) for v in views)
     for view, row, t in zip(views, matrix, translation):
         a, b, c = row
         view[...] = a * x + b * y + c * z + t
-    return out
+    return buffer
+
+
+def transform(data, grid, matrix, translation):
+    """Return a re-framed copy (a bytearray) of the cloud bytes ``data``; see transform_into."""
+    return transform_into(bytearray(data), grid, matrix, translation)

@@ -12,7 +12,6 @@ The message classes are imported on first use, so the offline converter, which
 reads and prints x, y, z, w through this module too, needs no ROS installed.
 """
 
-import array
 import functools
 import importlib
 
@@ -32,7 +31,7 @@ __all__ = [
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
     'quaternion_from_xyzw', 'quaternion_to_xyzw', 'imu_from_msg', 'fill_imu',
     'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
-    'cloud_layout_from_msg', 'cloud_like',
+    'cloud_layout_from_msg',
 ]
 
 
@@ -246,14 +245,3 @@ def cloud_layout_from_msg(msg):
     fields = [(f.name, f.offset, f.datatype, f.count) for f in msg.fields]
     return (fields, msg.point_step, msg.row_step, msg.width, msg.height, msg.is_bigendian,
             len(msg.data))
-
-
-def cloud_like(msg, header, data):
-    """Return a sensor_msgs/PointCloud2 like ``msg`` with ``header`` and the bytes ``data``."""
-    out = type(msg)(header=header, height=msg.height, width=msg.width, fields=msg.fields,
-                    is_bigendian=msg.is_bigendian, point_step=msg.point_step,
-                    row_step=msg.row_step, is_dense=msg.is_dense)
-    buffer = array.array('B')
-    buffer.frombytes(data)
-    out.data = buffer
-    return out

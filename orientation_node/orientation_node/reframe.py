@@ -123,11 +123,24 @@ def rotate_covariance(m, cov):
     ...                   (1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.0))
     (2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 3.0)
     """
-    rows = (cov[0:3], cov[3:6], cov[6:9])
-    # A = R Σ, then (R Σ) Rᵀ: element (i, j) = A[i] · R[j]
-    a = [[sum(m[i][k] * rows[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-    return tuple(sum(a[i][k] * m[j][k] for k in range(3)) + 0.0
-                 for i in range(3) for j in range(3))
+    (r0, r1, r2), (r3, r4, r5), (r6, r7, r8) = m
+    s0, s1, s2, s3, s4, s5, s6, s7, s8 = cov
+    # A = R Σ, row by row
+    a0 = r0 * s0 + r1 * s3 + r2 * s6
+    a1 = r0 * s1 + r1 * s4 + r2 * s7
+    a2 = r0 * s2 + r1 * s5 + r2 * s8
+    a3 = r3 * s0 + r4 * s3 + r5 * s6
+    a4 = r3 * s1 + r4 * s4 + r5 * s7
+    a5 = r3 * s2 + r4 * s5 + r5 * s8
+    a6 = r6 * s0 + r7 * s3 + r8 * s6
+    a7 = r6 * s1 + r7 * s4 + r8 * s7
+    a8 = r6 * s2 + r7 * s5 + r8 * s8
+    # (R Σ) Rᵀ: element (i, j) = A[i] · R[j]
+    return (a0 * r0 + a1 * r1 + a2 * r2 + 0.0, a0 * r3 + a1 * r4 + a2 * r5 + 0.0,
+            a0 * r6 + a1 * r7 + a2 * r8 + 0.0, a3 * r0 + a4 * r1 + a5 * r2 + 0.0,
+            a3 * r3 + a4 * r4 + a5 * r5 + 0.0, a3 * r6 + a4 * r7 + a5 * r8 + 0.0,
+            a6 * r0 + a7 * r1 + a8 * r2 + 0.0, a6 * r3 + a7 * r4 + a8 * r5 + 0.0,
+            a6 * r6 + a7 * r7 + a8 * r8 + 0.0)
 
 
 def reframe_orientation(q_ws, mount):

@@ -20,7 +20,6 @@ from rclpy.exceptions import ParameterUninitializedException
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, MagneticField, PointCloud2
-from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 
 from orientation_node import cloud
@@ -81,11 +80,16 @@ class Stream:
                        else ReliabilityPolicy.RELIABLE)
         qos = QoSProfile(depth=node.settings.qos_depth, history=HistoryPolicy.KEEP_LAST,
                          reliability=reliability)
+        # the input keeps what the node's other inputs keep (input_history)
+        input_qos = QoSProfile(depth=node.settings.qos_depth, reliability=reliability,
+                               history=(HistoryPolicy.KEEP_ALL
+                                        if node.settings.input_history == 'keep_all'
+                                        else HistoryPolicy.KEEP_LAST))
         self.reframe = {'imu': self._imu, 'magnetic_field': self._magnetic_field,
                         'point_cloud2': self._cloud}[stream.type]
         self.publisher = node.create_publisher(msg_type, stream.output, qos)
         self.subscription = node.create_subscription(msg_type, stream.input, self.callback,
-                                                     qos)
+                                                     input_qos)
 
     def reconfigure(self, stream):
         """Take a changed configuration (frame_id, mount) of the same stream."""
@@ -117,8 +121,9 @@ class Stream:
             self.update_mount()
         return self.mount
 
-    def _header(self, msg):
-        return Header(stamp=msg.header.stamp, frame_id=self.config.frame_id)
+    # Each message is re-framed into itself: a received message belongs to its callback
+    # (rclpy deserializes a new one each time), and building a second one costs more
+    # than the re-framing of an Imu.
 
     def _imu(self, msg):
         mount = self._current_mount()
@@ -127,23 +132,26 @@ class Stream:
         if note:
             self.logger.warning(f'{self.config.input}: {note}',
                                 throttle_duration_sec=WARN_THROTTLE_SEC)
-        out = conv.fill_imu(Imu(header=self._header(msg)), data)
+        msg.header.frame_id = self.config.frame_id
+        conv.fill_imu(msg, data)
         if self._listeners and data.orientation_covariance[0] != reframe.UNKNOWN:
             for listener in self._listeners:
-                listener(self.config.name, out.header, data.orientation)
-        return out
+                listener(self.config.name, msg.header, data.orientation)
+        return msg
 
     def _magnetic_field(self, msg):
         mount = self._current_mount()
         field, cov = reframe.reframe_magnetic_field(*conv.magnetic_field_from_msg(msg), mount,
                                                     prefix='')
-        return conv.fill_magnetic_field(MagneticField(header=self._header(msg)), field, cov)
+        msg.header.frame_id = self.config.frame_id
+        return conv.fill_magnetic_field(msg, field, cov)
 
     def _cloud(self, msg):
         mount = self._current_mount()
         layout = cloud.layout(*conv.cloud_layout_from_msg(msg))
-        data = cloud.transform(msg.data, layout, mount.matrix, mount.translation)
-        return conv.cloud_like(msg, self._header(msg), data)
+        cloud.transform_into(msg.data, layout, mount.matrix, mount.translation)
+        msg.header.frame_id = self.config.frame_id
+        return msg
 
     def callback(self, msg):
         """Re-frame one message and publish it, or drop it with a throttled warning."""
