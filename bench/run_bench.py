@@ -11,8 +11,10 @@ made in this one run.
 """
 
 import datetime
+import math
 import os
 import platform
+import statistics
 import sys
 import time
 
@@ -23,6 +25,7 @@ sys.path.insert(0, os.path.join(REPO, 'orientation_node'))
 
 import math_bench  # noqa: E402
 import node_bench  # noqa: E402
+import sensor_bench  # noqa: E402
 import report  # noqa: E402
 from targets import Targets  # noqa: E402
 
@@ -190,6 +193,62 @@ def bench_node(sections, targets, client):
         node_bench.stop(bare)
 
 
+def bench_sensors(sections, targets, client):
+    """A 100 000-point cloud and a 1000 Hz Imu stream through the node's sensor streams."""
+    print('sensor streams ...', flush=True)
+    procs, path = sensor_bench.start_all()
+    try:
+        cloud = sensor_bench.make_cloud(100_000)
+        sensor_bench.check_cloud_outputs(client, cloud)
+        count = 5 if QUICK else 15
+        times = {}
+        for _ in range(2):    # interleave to share the machine's mood
+            for kind in ('node', 'bare', 'tf2'):
+                times.setdefault(kind, []).extend(
+                    sensor_bench.cloud_round_trips(client, kind, cloud, count))
+        med = {k: statistics.median(v) * 1e3 for k, v in times.items()}
+        ours, tf2 = sensor_bench.in_process_times(cloud)
+        rate, seconds = 1000, (3.0 if QUICK else 10.0)
+        imu = {kind: sensor_bench.imu_stream(client, kind, rate, seconds)
+               for kind in ('node', 'bare')}
+        lat = {k: (statistics.median(r) * 1e6 if r else math.nan) for k, (_, r) in imu.items()}
+        p90 = {k: (sorted(r)[int(0.9 * (len(r) - 1))] * 1e6 if r else math.nan)
+               for k, (_, r) in imu.items()}
+        sections.append(
+            '### Sensor streams\n\nA 100 000-point PointCloud2 (float32 x, y, z, intensity; '
+            '1.6 MB) re-framed end to end (publish to receive, the same client, '
+            f'{2 * count} clouds each, interleaved; median [ms]), against a bare rclpy relay '
+            'of the same cloud (the (de)serialization floor) and a relay doing what '
+            "tf2_sensor_msgs' Python `do_transform_cloud` does (bench/sensor_relays.py); "
+            'all on the single-threaded executor.\n\n'
+            '| path | median [ms] | / bare relay |\n|---|---:|---:|\n'
+            f'| node stream `point_cloud2` | {med["node"]:.1f} | '
+            f'{med["node"] / med["bare"]:.2f} |\n'
+            f'| bare relay (no re-framing) | {med["bare"]:.1f} | 1.00 |\n'
+            f'| tf2_sensor_msgs-style relay | {med["tf2"]:.1f} | '
+            f'{med["tf2"] / med["bare"]:.2f} |\n\n'
+            'The re-framing alone, in-process on the same cloud (median of 10): '
+            f'orientation_node.cloud {ours * 1e3:.2f} ms, the tf2_sensor_msgs-style numpy path '
+            f'{tf2 * 1e3:.2f} ms.\n\n'
+            f'A {rate} Hz Imu stream for {seconds:g} s (reliable, depth 10 on both sides of '
+            'the path under test; the measuring subscriber keeps all), latency = receive '
+            'time − the send time carried in `header.stamp`:\n\n'
+            '| path | sent | received | median / p90 latency [µs] |\n|---|---:|---:|---:|\n'
+            + '\n'.join(f'| {name} | {imu[k][0]} | {len(imu[k][1])} | {lat[k]:.0f} / '
+                        f'{p90[k]:.0f} |' for k, name in (('node', 'node stream `imu`'),
+                                                          ('bare', 'bare relay')))
+            + '\n\nTargets: cloud <= 1.5x the bare relay; Imu nothing lost, median latency '
+            '<= 1.2x the bare relay\'s.')
+        targets.check('cloud', 'a 100 000-point cloud re-framed end to end against a bare '
+                      'relay of it', med['node'] / med['bare'], '<=', 1.5, unit='x')
+        targets.check('imu_lost', f'Imu messages lost of {imu["node"][0]} at {rate} Hz',
+                      imu['node'][0] - len(imu['node'][1]), '<=', 0)
+        targets.check('imu_latency', 'the Imu stream\'s median latency against a bare '
+                      'relay\'s', lat['node'] / lat['bare'], '<=', 1.2, unit='x')
+    finally:
+        sensor_bench.stop_all(procs, path)
+
+
 def bench_startup(sections, targets):
     """Import time of the library and start-up time of the node."""
     print('start-up ...', flush=True)
@@ -213,11 +272,13 @@ def main(argv=None):
     targets = Targets()
     if 'math' in args.only:
         bench_math(sections, targets)
-    if 'node' in args.only or 'startup' in args.only:
+    if {'node', 'startup', 'sensors'} & set(args.only):
         client = node_bench.Client()
         try:
             if 'node' in args.only:
                 bench_node(sections, targets, client)
+            if 'sensors' in args.only:
+                bench_sensors(sections, targets, client)
             if 'startup' in args.only:
                 bench_startup(sections, targets)
         finally:

@@ -105,7 +105,7 @@ def test_write_docs_rewrites_docs_and_headline(tmp_path):
 
 
 @pytest.mark.parametrize('argv,error', [
-    (['--only', 'sensors'], '--only sensors: sections are math, node, startup'),
+    (['--only', 'lidar'], '--only lidar: sections are math, node, sensors, startup'),
     (['--only', ','], '--only (empty): sections are'),
     (['--write-docs', '--only', 'node'], '--write-docs needs a full run'),
 ])
