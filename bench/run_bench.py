@@ -194,7 +194,7 @@ def bench_node(sections, targets, client):
 
 
 def bench_sensors(sections, targets, client):
-    """A 100 000-point cloud and a 1000 Hz Imu stream through the node's sensor streams."""
+    """Measure a 100 000-point cloud and a 1000 Hz Imu stream through the sensor streams."""
     print('sensor streams ...', flush=True)
     procs, path = sensor_bench.start_all()
     try:
