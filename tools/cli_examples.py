@@ -19,7 +19,7 @@ import os
 import sys
 import time
 
-from geometry_msgs.msg import Point, Pose, Quaternion
+from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertRotationMatrix, Interpolate, RotatePoints)
@@ -99,7 +99,9 @@ def run(node, timeout):
     print(_yaml(got[0]) + '\n---\n')
     for topic, msg in (
             ('/euler_parameters', EulerParameters(e0=0.7071068, e1=0.0, e2=0.0, e3=0.7071068)),
-            ('/euler_angles', EulerAngles(sequence='ZYX', angles=[1.5707963, 0.0, 0.0]))):
+            ('/euler_angles', EulerAngles(sequence='ZYX', angles=[1.5707963, 0.0, 0.0])),
+            # the tf tree and follow mode sections: 90° about z
+            ('/axis_angle', AxisAngle(axis=Vector3(x=0.0, y=0.0, z=1.0), angle=1.5707963))):
         other = node.create_publisher(type(msg), topic, 10)
         wait(f'nothing subscribes to {topic}', lambda: other.get_subscription_count() > 0)
         n = len(got)

@@ -3,7 +3,7 @@
 /**:
   ros__parameters:
     frame_id: world               # header.frame_id of the published pose
-    composition: fixed            # fixed | moving
+    composition: fixed            # fixed | moving | replace (follow mode)
     euler_sequence: xyz           # default Euler sequence (xyz = roll-pitch-yaw)
     initial_pose:
       position: [0.0, 0.0, 0.0]           # [m]

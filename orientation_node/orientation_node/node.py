@@ -260,8 +260,7 @@ class OrientationNode(Node):
         if self.orientation_pub.get_subscription_count():
             self.orientation_pub.publish(
                 conv.fill_orientation(Orientation(), q, self.settings.euler_sequence))
-        self._composed = rot.compose_poses(
-            self._composed, (rot.IDENTITY_POSE[0], q), self.settings.composition)
+        self._composed = policy.follow(self._composed, q, self.settings.composition)
         self._last_input = q
         self.publish_pose()
 

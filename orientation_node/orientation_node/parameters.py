@@ -30,7 +30,7 @@ from rclpy.parameter_service import ParameterService
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
-from orientation_node.policy import NORMALIZE_TOLERANCE
+from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError
 
 __all__ = ['Settings', 'validate', 'validate_all', 'declare_parameters', 'watch_parameters',
@@ -107,8 +107,10 @@ PARAMETERS = (
          "leading '/' (tf2 refuses it), not equal to child_frame_id.", check=_frame),
     Spec('composition', 'fixed',
          "How input rotations compose into the pose: 'fixed' (q = q_new q, about the world "
-         "axes) or 'moving' (q = q q_new, about the pose's own axes). Also the default frame "
-         'of ~/compose_poses.', choices=rot.FRAMES),
+         "axes), 'moving' (q = q q_new, about the pose's own axes) or 'replace' (follow mode: "
+         "each input sets the pose's orientation, the position stays). Also the default frame "
+         "of ~/compose_poses, which composes only ('replace' makes an empty frame an error).",
+         choices=COMPOSITIONS),
     Spec('euler_sequence', 'xyz',
          "Euler sequence used when a request or message leaves it empty: three letters from "
          "'xyz', lower case extrinsic, upper case intrinsic (e.g. 'xyz' = roll-pitch-yaw, "

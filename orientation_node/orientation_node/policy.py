@@ -23,13 +23,17 @@ from orientation_node.conversions import XYZW
 from orientation_node.rotation import RotationError
 
 __all__ = ['NORMALIZE_TOLERANCE', 'InputError', 'field_error', 'unit', 'sequence', 'frame',
-           'check_size',
+           'check_size', 'COMPOSITIONS', 'REPLACE', 'follow',
            'from_axis_angle', 'from_euler_angles', 'from_matrix', 'from_rotation_vector',
            'poses', 'compose', 'rotate_points', 'interpolate', 'summarize']
 
 #: The default of the node's ``normalize_tolerance`` and the converter's ``--tolerance``:
 #: a quaternion input whose norm is off 1 by more is normalized with a note.
 NORMALIZE_TOLERANCE = 1e-6
+#: The composition value of follow mode: each input sets the pose's orientation.
+REPLACE = 'replace'
+#: The values of the composition parameter: the two frames of rot.compose, and follow mode.
+COMPOSITIONS = rot.FRAMES + (REPLACE,)
 
 # the math's names of whole arguments: the message field is then the prefix itself
 _WHOLE = ('quaternion', 'matrix', 'rotation_vector', 'point', 'angles', 'q1', 'q2')
@@ -97,14 +101,40 @@ def sequence(value, field, settings):
 
 
 def frame(value, settings):
-    """Return the composition frame ``value`` names, the composition parameter if empty."""
+    """
+    Return the composition frame ``value`` names, the composition parameter if empty.
+
+    ``~/compose_poses`` composes only (``fixed`` or ``moving``): an empty frame
+    while the parameter is ``replace`` is refused, naming both.
+    """
     if not value:
+        if settings.composition == REPLACE:
+            raise InputError(f"frame is empty and the composition parameter is '{REPLACE}' "
+                             "(follow mode), which does not compose: give frame 'fixed' or "
+                             "'moving'")
         return settings.composition
     try:
         return rot.check_frame(value)
     except RotationError as error:
         raise InputError(f'frame {error.detail} (or empty for the composition '
                          'parameter)') from None
+
+
+def follow(pose, q, composition):
+    """
+    Return the node's pose after the input rotation ``q``, per the composition parameter.
+
+    ``fixed`` / ``moving``: ``q`` composed onto the pose (its position too turns
+    about the world axes under ``fixed``, as rot.compose_poses does); ``replace``
+    (follow mode): the orientation becomes ``q`` and the position stays, so the
+    same input twice gives the same pose.
+
+    >>> follow(((1.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0)), (1.0, 0.0, 0.0, 0.0), 'replace')
+    ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    """
+    if composition == REPLACE:
+        return pose[0], q
+    return rot.compose_poses(pose, (rot.IDENTITY_POSE[0], q), composition)
 
 
 def check_size(count, field, settings):

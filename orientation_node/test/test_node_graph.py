@@ -75,7 +75,7 @@ def test_signal_during_start_up_is_quiet(sig):
 
 
 @pytest.mark.parametrize('override,text', [
-    ('composition:=diagonal', "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    ('composition:=diagonal', "composition 'diagonal' is not one of 'fixed', 'moving', 'replace'"),
     ('euler_sequence:=xxy', "euler_sequence 'xxy' is not one of"),
     ('initial_pose.orientation:=[0.0,0.0,0.0,0.0]', 'initial_pose.orientation'),
     ('frame_id:=""', 'frame_id must not be empty'),

@@ -96,7 +96,8 @@ def test_p_rule_with_equals_instead_of_colon_equals():
 # ---------------------------------------------------------------- the values
 
 @pytest.mark.parametrize('rules,reason', [
-    (['composition:=diagonal'], "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    (['composition:=diagonal'],
+     "composition 'diagonal' is not one of 'fixed', 'moving', 'replace'"),
     (['frame_id:=orientation'],
      "frame_id 'orientation' must differ from child_frame_id (a transform from a frame to "
      'itself)'),
@@ -262,7 +263,7 @@ def test_a_request_invalid_as_a_whole_keeps_its_valid_values(running, harness):
     # the whole is refused (composition), so each value is tried alone: frame_id is kept
     results = harness.set_parameters(frame_id='map', composition='diagonal')
     assert [r.successful for r in results] == [True, False], [r.reason for r in results]
-    assert results[1].reason == "composition 'diagonal' is not one of 'fixed', 'moving'"
+    assert results[1].reason == "composition 'diagonal' is not one of 'fixed', 'moving', 'replace'"
     assert harness.get_parameters('frame_id', 'composition') == ['map', 'fixed']
 
 

@@ -2,11 +2,13 @@
 
 import math
 
-from geometry_msgs.msg import PoseStamped, Quaternion
+from geometry_msgs.msg import Pose, PoseStamped, Quaternion
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
+from orientation_interfaces.srv import ComposePoses
 from rcl_interfaces.srv import DescribeParameters
 import pytest
 from std_srvs.srv import Trigger
+from tf2_msgs.msg import TFMessage
 
 from helpers import axis_angle_msg as axis_angle, same_rotation, xyzw
 from ros_harness import LATCHED
@@ -189,6 +191,40 @@ def test_composed_pose_fixed_and_moving(topics, params):
     assert xyzw(topics.last_pose().orientation) == (0.0, 0.0, 0.0, 1.0)
 
 
+def test_follow_mode_replace_sets_the_orientation_on_pose_and_tf(topics, params, harness):
+    tf = []
+    sub = harness.node.create_subscription(TFMessage, '/tf', tf.append, 100)
+    try:
+        _follow_mode(topics, params, harness, tf)
+    finally:
+        harness.node.destroy_subscription(sub)
+
+
+def _follow_mode(topics, params, harness, tf):
+    assert [r.successful for r in params(composition='replace')] == [True]
+    topics.reset()
+    yaw90 = axis_angle(0, 0, 1, PI / 2)
+    topics.send(topics.axis_angle, yaw90)
+    topics.send(topics.axis_angle, yaw90)
+    # the same 90° input twice: 90°, not 180° as fixed or moving would compose it
+    assert same(xyzw(topics.last_pose().orientation), (0, 0, S, S))
+    stamp = topics.poses[-1].header.stamp
+    assert harness.spin_until(lambda: any(
+        t.header.stamp == stamp for m in tf for t in m.transforms), 10.0)
+    (sent,) = [t for m in tf for t in m.transforms if t.header.stamp == stamp]
+    assert same(xyzw(sent.transform.rotation), (0, 0, S, S))
+    topics.send(topics.axis_angle, axis_angle(1, 0, 0, PI / 2))
+    assert same(xyzw(topics.last_pose().orientation), (S, 0, 0, S))
+    # ~/compose_poses composes only: an empty frame is refused while following
+    res = harness.call(ComposePoses, 'compose_poses', ComposePoses.Request(poses=[Pose()]))
+    assert (res.success, res.message) == (False, (
+        "frame is empty and the composition parameter is 'replace' (follow mode), which does "
+        "not compose: give frame 'fixed' or 'moving'"))
+    res = harness.call(ComposePoses, 'compose_poses',
+                       ComposePoses.Request(poses=[Pose()], frame='fixed'))
+    assert res.success
+
+
 def test_initial_pose_and_fixed_rotation_moves_position(topics, params):
     results = params(initial_pose__position=[1.0, 0.0, 0.0],
                      initial_pose__orientation=[0.0, 0.0, 0.0, 2.0], frame_id='map')
@@ -203,7 +239,8 @@ def test_initial_pose_and_fixed_rotation_moves_position(topics, params):
 
 
 @pytest.mark.parametrize('name,value,reason', [
-    ('composition', 'diagonal', "composition 'diagonal' is not one of 'fixed', 'moving'"),
+    ('composition', 'diagonal',
+     "composition 'diagonal' is not one of 'fixed', 'moving', 'replace'"),
     ('euler_sequence', 'xyx1', "euler_sequence 'xyx1' is not one of"),
     ('normalize_tolerance', -1.0, 'Parameter normalize_tolerance out of range'),
     ('initial_pose__orientation', [0.0, 0.0, 0.0, 0.0], 'is zero: not a rotation'),

@@ -165,3 +165,31 @@ def test_compose_follows_the_frame_and_names_an_overflow():
 def test_a_rotation_vector_refusal_names_the_callers_field():
     assert refused(policy.from_rotation_vector, (0.0, math.nan, 0.0), 'request.vector') == (
         'request.vector (0.0, nan, 0.0) is not finite')
+
+
+def test_follow_replaces_the_orientation_and_keeps_the_position():
+    yaw90 = rot.axis_angle_to_quaternion((0, 0, 1), math.pi / 2)
+    start = ((1.0, 2.0, 3.0), rot.axis_angle_to_quaternion((1, 0, 0), 0.3))
+    once = policy.follow(start, yaw90, 'replace')
+    assert once == ((1.0, 2.0, 3.0), yaw90)
+    assert policy.follow(once, yaw90, 'replace') == once     # the same input twice: no turn
+    # fixed and moving compose, as rot.compose_poses does: twice 90° is 180° about z
+    for frame in ('fixed', 'moving'):
+        pose = policy.follow(policy.follow(rot.IDENTITY_POSE, yaw90, frame), yaw90, frame)
+        assert rot.angular_distance(pose[1], (0.0, 0.0, 0.0, 1.0)) < 1e-12, frame
+    # fixed turns the position about the world axes too; moving and replace keep it
+    assert policy.follow(start, yaw90, 'fixed')[0] == pytest.approx((-2.0, 1.0, 3.0))
+    assert policy.follow(start, yaw90, 'moving')[0] == (1.0, 2.0, 3.0)
+
+
+def test_compose_poses_frame_under_follow_mode():
+    follow = dataclasses.replace(Settings(), composition='replace')
+    with pytest.raises(InputError) as error:
+        policy.frame('', follow)
+    assert str(error.value) == (
+        "frame is empty and the composition parameter is 'replace' (follow mode), which does "
+        "not compose: give frame 'fixed' or 'moving'")
+    assert policy.frame('moving', follow) == 'moving'
+    with pytest.raises(InputError, match=r"^frame 'replace' is not one of 'fixed', 'moving'"):
+        policy.frame('replace', follow)
+    assert policy.COMPOSITIONS == ('fixed', 'moving', 'replace')
