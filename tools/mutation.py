@@ -272,9 +272,12 @@ def main(argv=None):
     parser.add_argument('modules', nargs='*', metavar='MODULE',
                         help=f'subset of {", ".join(MODULES)} (then docs/mutation.md is kept)')
     parser.add_argument('--jobs', type=int, default=2, help='mutants tested at once')
+    parser.add_argument('--deselect', action='append', default=[], metavar='NODEID',
+                        help='leave this test out too (a test failing on main blocks mutmut)')
     parser.add_argument('--work', type=Path, default=WORK,
                         help=f'where the copies are made (default {WORK.relative_to(REPO)})')
     args = parser.parse_args(argv)
+    OUTSIDE_TESTS.extend(args.deselect)
     unknown = [m for m in args.modules if m not in MODULES]
     if unknown:
         parser.error(f'unknown module {unknown[0]!r}; choose from {", ".join(MODULES)}')

@@ -30,4 +30,28 @@ EQUIVALENT = [
               'Point are type-checked; nothing assigns to these Points after they are made, '
               'and they equal and serialize like public ones either way (test_conversions)'}
       for value in ('None', 'True')),
+    # convert.py
+    *({'file': 'orientation_node/convert.py', 'function': 'x__parser',
+       'before': ["parser.add_argument('--sequence', default='xyz', help='Euler sequence of the "
+                  "output')"],
+       'after': [after],
+       'why': "policy.sequence reads a missing (None) sequence like an empty one: the Rules' "
+              "euler_sequence, 'xyz', the same default"}
+      for after in ("parser.add_argument('--sequence', default=None, help='Euler sequence of "
+                    "the output')",
+                    "parser.add_argument('--sequence', help='Euler sequence of the output')")),
+    *({'file': 'orientation_node/convert.py', 'function': 'x_read_input',
+       'before': [before], 'after': [before.replace(field, 'None', 1)],
+       'why': _FALSY_PREFIX + "; a whole-argument error (matrix, rotation_vector) is named by "
+              'the library field when the prefix is falsy, which is the same name'}
+      for before, field in (
+          ("return policy.from_axis_angle((x, y, z), angle * scale, ''), ''", "''"),
+          ("return policy.from_euler_angles(sequence, [a * scale for a in angles], '', rules), "
+           "''", "''"),
+          ("return policy.from_matrix(args.matrix, 'matrix', rules.normalize_tolerance), ''",
+           "'matrix'"))),
+    {'file': 'orientation_node/convert.py', 'function': 'x_read_input',
+     'before': ["'rotation_vector'), ''"], 'after': ["None), ''"],
+     'why': "the library names a rotation-vector error 'rotation_vector' itself, which "
+            'field_error keeps when the prefix is falsy: the same message'},
 ]

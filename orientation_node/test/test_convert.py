@@ -283,3 +283,96 @@ def test_readme_transcript_is_what_a_user_sees(capsys):
         code, out, err = run(capsys, *words[1:])
         assert err + out == expected, command
         assert code == (2 if 'not a number' in expected else 1 if 'error:' in expected else 0)
+
+
+# ------------------------------------------------- found by make mutation (docs/mutation.md)
+
+HELP = '''\
+usage: orientation-convert [-h]
+                           (--axis-angle X Y Z ANGLE | --quaternion X Y Z W | --euler-parameters E0 E1 E2 E3 | --euler SEQ A B C | --matrix M M M M M M M M M | --rotation-vector X Y Z)
+                           [--degrees] [--sequence SEQUENCE] [--tolerance TOLERANCE] [--strict]
+                           [--json]
+
+Convert a rotation to every representation (radians unless --degrees; quaternions printed x y z
+w). Exit 0 converted, 1 invalid value, 2 malformed command line.
+
+options:
+  -h, --help            show this help message and exit
+  --axis-angle X Y Z ANGLE
+  --quaternion X Y Z W
+  --euler-parameters E0 E1 E2 E3
+  --euler SEQ A B C
+  --matrix M M M M M M M M M
+  --rotation-vector X Y Z
+  --degrees             every angle in and out in degrees (axis-angle angle, Euler angles,
+                        rotation vector)
+  --sequence SEQUENCE   Euler sequence of the output
+  --tolerance TOLERANCE
+                        how far from a rotation an input may be: a quaternion or Euler parameters
+                        off unit by more are normalized (with a note), a matrix with |R Rt - I|
+                        above it is refused (default 1e-06)
+  --strict              refuse a quaternion or Euler parameters off unit by more than --tolerance
+                        instead of normalizing them
+  --json                print JSON
+'''  # noqa: E501 (argparse's usage line, as printed)
+
+
+def test_help_is_what_a_user_reads(capsys, monkeypatch):
+    monkeypatch.setenv('COLUMNS', '100')       # argparse wraps at the terminal's width
+    assert run(capsys, '--help') == (0, HELP, '')
+
+
+def test_text_notes_gimbal_lock_and_json_is_indented(capsys):
+    code, out, _ = run(capsys, '--euler', 'xyz', '0', '90', '0', '--degrees')
+    assert code == 0
+    assert out.splitlines()[-1] == (
+        'euler angles xyz [deg]: 0 90 0  (gimbal lock: third angle set to 0)')
+    code, out, _ = run(capsys, '--quaternion', '0', '0', '0', '1', '--json')
+    assert out.startswith('{\n  "quaternion_xyzw": [\n    0.0,\n    0.0,\n    0.0,\n    1.0\n  ],')
+
+
+def test_representations_are_in_radians_unless_asked():
+    q = rot.axis_angle_to_quaternion((0.0, 0.0, 1.0), math.pi / 2)
+    assert convert.representations(q, 'xyz')['axis_angle']['angle'] == pytest.approx(math.pi / 2)
+    assert convert.representations(q, 'xyz')['angle_unit'] == 'rad'
+    assert convert.representations(q, 'xyz', True)['axis_angle']['angle'] == pytest.approx(90.0)
+
+
+def test_an_empty_sequence_means_xyz(capsys):
+    assert rep(capsys, '--quaternion', '0', '0', '0', '1', '--sequence', '')[
+        'euler_angles']['sequence'] == 'xyz'
+    empty = rep(capsys, '--euler', '', '90', '0', '0', '--degrees')
+    assert empty == rep(capsys, '--euler', 'xyz', '90', '0', '0', '--degrees')
+
+
+@pytest.mark.parametrize('tolerance', ['0', '1'])
+def test_tolerance_bounds_are_accepted(capsys, tolerance):
+    code, out, err = run(capsys, '--tolerance', tolerance, '--quaternion', '0', '0', '0', '1')
+    assert (code, err) == (0, '') and out.startswith('quaternion (x y z w): 0 0 0 1')
+
+
+def test_text_output_in_full(capsys):
+    code, out, err = run(capsys, '--sequence', 'ZYX', '--rotation-vector', '1e-9', '2e-9',
+                         '3e-9')
+    assert (code, err) == (0, '')
+    assert out == (
+        'quaternion (x y z w): 5e-10 1e-09 1.5e-09 1\n'
+        'euler parameters:     1 5e-10 1e-09 1.5e-09\n'
+        'axis-angle:           axis (0.267261242, 0.534522484, 0.801783726) angle '
+        '3.74165739e-09 rad\n'
+        'rotation vector [rad]: 1e-09 2e-09 3e-09\n'
+        'rotation matrix:\n'
+        '                   [1, -3e-09, 2e-09]\n'
+        '                   [3e-09, 1, -9.99999997e-10]\n'
+        '                   [-2e-09, 1e-09, 1]\n'
+        'euler angles ZYX [rad]: 3e-09 2.00000017e-09 1e-09\n')
+
+
+@pytest.mark.parametrize('args', [
+    ['--axis-angle', '0', '0', '1', '1'], ['--euler', 'xyz', '1', '0', '0'],
+    ['--rotation-vector', '0', '0', '1'],
+    ['--matrix', '1', '0', '0', '0', '1', '0', '0', '0', '1'],
+])
+def test_inputs_that_need_no_normalizing_print_no_note(capsys, args):
+    code, out, err = run(capsys, *args)
+    assert (code, err) == (0, '') and out.startswith('quaternion (x y z w): ')
