@@ -42,8 +42,8 @@ EQUIVALENT = [
                     "parser.add_argument('--sequence', help='Euler sequence of the output')")),
     *({'file': 'orientation_node/convert.py', 'function': 'x_read_input',
        'before': [before], 'after': [before.replace(field, 'None', 1)],
-       'why': _FALSY_PREFIX + "; a whole-argument error (matrix, rotation_vector) is named by "
-              'the library field when the prefix is falsy, which is the same name'}
+       'why': (_FALSY_PREFIX + '; a whole-argument error (matrix) is named by the library '
+               'field when the prefix is falsy, which is the same name')}
       for before, field in (
           ("return policy.from_axis_angle((x, y, z), angle * scale, ''), ''", "''"),
           ("return policy.from_euler_angles(sequence, [a * scale for a in angles], '', rules), "
