@@ -16,8 +16,6 @@ passes its own (:class:`orientation_node.convert.Rules`), whose optional
 default the node's ``normalize_tolerance`` and ``strict is true``).
 """
 
-import math
-
 from orientation_node import rotation as rot
 from orientation_node.conversions import XYZW
 from orientation_node.rotation import RotationError
@@ -78,15 +76,17 @@ def unit(q, field, settings, layout=XYZW):
         u = rot.normalize(q)
         if rot.is_unit(q, settings.normalize_tolerance):
             return rot.canonical(u), ''
-        n = rot.norm(q)
     except RotationError as error:
         raise field_error(field, error, layout) from None
+    try:
+        shown = f'{rot.norm(q):.9g}'
+    except rot.RotationOverflowError:
+        shown = 'above 1.8e308'
     if settings.strict:
         tolerance = getattr(settings, 'tolerance_name', 'normalize_tolerance')
         strict = getattr(settings, 'strict_phrase', 'strict is true')
-        raise InputError(f'{field} has norm {n:.9g}, not 1 within {tolerance} '
+        raise InputError(f'{field} has norm {shown}, not 1 within {tolerance} '
                          f'{settings.normalize_tolerance:g}, and {strict}')
-    shown = f'{n:.9g}' if n < math.inf else 'above 1.8e308'
     return rot.canonical(u), f'{field} was normalized (its norm was {shown})'
 
 

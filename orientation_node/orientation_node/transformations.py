@@ -234,7 +234,11 @@ def rotation_matrix(angle, direction, point=None):
     r = m[:3, :3]
     if point is not None:
         p = numpy.asarray(point, dtype=numpy.float64)[:3]
-        m[:3, 3] = p - r @ p
+        with numpy.errstate(over='ignore', invalid='ignore'):
+            m[:3, 3] = p - r @ p
+        if numpy.all(numpy.isfinite(p)) and not numpy.all(numpy.isfinite(m[:3, 3])):
+            raise _rot.RotationOverflowError(
+                'point', f'{p.tolist()} gives a translation beyond the largest float')
     return m
 
 
@@ -253,15 +257,23 @@ def rotation_from_matrix(matrix):
     axis, angle = _rot.matrix_to_axis_angle(_rotation_part(m))
     u = numpy.array(axis)
     t = m[:3, 3] if m.shape == (4, 4) else numpy.zeros(3)
-    along = float(u @ t)
-    if abs(along) > 1e-8 * (1.0 + float(numpy.linalg.norm(t))) or (
-            angle == 0.0 and numpy.linalg.norm(t) > 1e-8):
+    # translation along the axis, relative to 1 + |t|, measured on t / max|t| (no overflow)
+    scale = float(numpy.max(numpy.abs(t))) or 1.0
+    tn = t / scale
+    size = math.sqrt(float(tn @ tn))
+    if abs(float(u @ tn)) > 1e-8 * (1.0 / scale + size) or (
+            angle == 0.0 and size * scale > 1e-8):
         raise ValueError('no unit eigenvector corresponding to eigenvalue 1: the matrix '
                          'translates along its rotation axis')
     point = numpy.array((0.0, 0.0, 0.0, 1.0))
     if angle != 0.0:
-        # the fixed point p ⊥ u of p -> R p + t: p = (t + cot(φ/2) u × t) / 2
-        point[:3] = 0.5 * (t + numpy.cross(u, t) / math.tan(0.5 * angle))
+        # the fixed point p ⊥ u of p -> R p + t: p = (t + cot(φ/2) u × t) / 2, halved
+        # term by term so that a translation near the float limit does not overflow
+        with numpy.errstate(over='ignore', invalid='ignore'):
+            point[:3] = 0.5 * t + numpy.cross(u, 0.5 * t) / math.tan(0.5 * angle)
+        if not numpy.all(numpy.isfinite(point)):
+            raise _rot.RotationOverflowError(
+                'matrix', 'has its rotation axis beyond the largest float from the origin')
     return angle, u, point
 
 
@@ -435,18 +447,42 @@ def random_rotation_matrix(rand=None):
     return quaternion_matrix(random_quaternion(rand))
 
 
+def _lengths(data, axis, keepdims):
+    """
+    Return the Euclidean norms of ``data`` along ``axis``, without overflow or underflow.
+
+    Each vector is divided by its largest ``|component|`` first (``1e200`` has a norm,
+    and so has ``1e-320``); a norm beyond the largest float raises RotationOverflowError.
+    Non-finite components give NaN or inf, as the plain formula does.
+    """
+    with numpy.errstate(invalid='ignore', over='ignore'):
+        big = numpy.max(numpy.abs(data), axis=axis, keepdims=True, initial=0.0)
+        scale = numpy.where((big > 0.0) & numpy.isfinite(big), big, 1.0)
+        scaled = data / scale
+        lengths = numpy.sqrt(numpy.sum(scaled * scaled, axis=axis, keepdims=True)) * scale
+    if numpy.any(numpy.isinf(lengths) & numpy.isfinite(big)):
+        raise _rot.RotationOverflowError('data', 'has a norm above the largest float')
+    if keepdims:
+        return lengths
+    return lengths.reshape(()) if axis is None else numpy.squeeze(lengths, axis=axis)
+
+
 def vector_norm(data, axis=None, out=None):
     """
     Return the Euclidean norm of ``data`` along ``axis`` (a float for a 1-D input).
 
     With ``out``, the result is written there and None returned, as in tf_transformations.
+    Difference: right for every finite size (``[1e200, 1e200]``, ``[1e-320]``), where the
+    sum of squares over- or underflows there; a norm beyond the largest float raises
+    RotationOverflowError (tf_transformations: inf).
     """
     data = numpy.array(data, dtype=numpy.float64)
+    lengths = _lengths(data, axis, keepdims=False)
     if out is None:
         if data.ndim == 1:
-            return math.sqrt(float(numpy.dot(data, data)))
-        return numpy.atleast_1d(numpy.sqrt(numpy.sum(data * data, axis=axis)))
-    numpy.sqrt(numpy.sum(data * data, axis=axis), out=out)
+            return float(lengths)
+        return numpy.atleast_1d(lengths)
+    out[...] = lengths
     return None
 
 
@@ -454,8 +490,9 @@ def unit_vector(data, axis=None, out=None):
     """
     Return ``data`` divided by its Euclidean norm along ``axis``.
 
-    With ``out``, the result is written there and None returned. Difference: a
+    With ``out``, the result is written there and None returned. Differences: a
     zero-length or non-finite vector raises RotationError (tf_transformations: NaN);
+    vectors of any finite size have a direction (``[1.7e308, 1.7e308]``, ``[1e-320]``);
     an empty input gives an empty array, as there.
     """
     data = numpy.array(data, dtype=numpy.float64)
@@ -464,10 +501,12 @@ def unit_vector(data, axis=None, out=None):
     else:
         if not numpy.all(numpy.isfinite(data)):
             raise RotationError('data', 'is not finite')
-        length = numpy.sqrt(numpy.sum(data * data, axis=axis, keepdims=axis is not None))
-        if numpy.any(length == 0.0):
+        # by the largest |component| first: the direction needs no norm that overflows
+        big = numpy.max(numpy.abs(data), axis=axis, keepdims=axis is not None)
+        if numpy.any(big == 0.0):
             raise RotationError('data', 'has zero length: it has no direction')
-        result = data / length
+        scaled = data / big
+        result = scaled / _lengths(scaled, axis, keepdims=axis is not None)
     if out is None:
         return result
     out[...] = result

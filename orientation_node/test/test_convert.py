@@ -256,7 +256,8 @@ def test_usage_errors_are_one_line_exit_2(capsys, args, text):
 
 def _readme_blocks():
     text = (REPO / 'README.md').read_text()
-    section = text[text.index('**Offline converter**'):text.index('## The tf tree')]
+    start = text.index('**Offline converter**')
+    section = text[start:text.index('\n## ', start)]
     return section.split('```')[1::2]
 
 

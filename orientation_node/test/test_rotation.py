@@ -125,7 +125,9 @@ def test_conjugate_norm_inverse():
                  rot.multiply(rot.conjugate(r), rot.conjugate(p)))
     assert rot.norm(rot.multiply(p, r)) == pytest.approx(rot.norm(p) * rot.norm(r))
     assert rot.norm((1e200, 1e200, 0, 0)) == pytest.approx(math.sqrt(2) * 1e200)
-    assert rot.norm((1.7e308, 1.7e308, 0, 0)) == math.inf      # finite input, huge norm
+    with pytest.raises(rot.RotationOverflowError):                # finite input, norm > max
+        rot.norm((1.7e308, 1.7e308, 0, 0))
+    assert rot.is_unit((1.7e308, 1.7e308, 0, 0)) is False
     assert rot.normalize((1.7e308, 1.7e308, 0, 0)) == pytest.approx((S, S, 0, 0))
     assert close(rot.inverse((1e-200, 0, 0, 0)), (1e200, 0, 0, 0), 1e188)
     assert rot.inverse((1e-200, 0, 0, 0))[0] == pytest.approx(1e200)

@@ -369,6 +369,45 @@ def test_vector_norm_and_unit_vector():
     assert list(tft.unit_vector([])) == [] and list(tft.unit_vector([1.0])) == [1.0]
 
 
+def test_sizes_near_the_float_limits():
+    # finite inputs whose sums of squares over- or underflow: right answers or an error
+    big = 1.7e308
+    S = math.sqrt(0.5)
+    assert tft.vector_norm([1e200, 1e200, 0.0]) == pytest.approx(math.sqrt(2) * 1e200)
+    assert tft.vector_norm([1e-320, 0.0]) == 1e-320
+    assert numpy.allclose(tft.vector_norm([[1e200, 1e200], [3.0, 4.0]], axis=1) / [1e200, 1],
+                          [math.sqrt(2), 5.0])
+    with pytest.raises(rot.RotationOverflowError):
+        tft.vector_norm([big, big])
+    assert numpy.allclose(tft.unit_vector([big, big, 0.0]), [S, S, 0.0])
+    assert tft.unit_vector([1e-320, 0.0, 0.0]).tolist() == [1.0, 0.0, 0.0]
+    assert numpy.allclose(tft.unit_vector([[big, big], [0.0, 1e-320]], axis=1),
+                          [[S, S], [0.0, 1.0]])
+    # the quaternion functions go through the library, which handles every size
+    assert numpy.allclose(tft.quaternion_matrix([big, big, 0.0, 0.0]),
+                          tft.quaternion_matrix([1.0, 1.0, 0.0, 0.0]))
+    inverse = tft.quaternion_inverse([big, 0.0, 0.0, big])
+    assert inverse[0] < 0.0 and abs(inverse[0] * 2 ** 1000 + 2 ** 1000 / (2 * big)) < 1e-6
+    with pytest.raises(rot.RotationOverflowError):
+        tft.quaternion_inverse([1e-320, 0.0, 0.0, 0.0])
+    # a rotation about an axis through a far point: its translation p - R p
+    m = tft.rotation_matrix(PI / 2, [0, 0, 1], [big / 4, 0.0, 0.0])
+    assert numpy.allclose(m[:3, 3] / big, [0.25, -0.25, 0.0])
+    with pytest.raises(rot.RotationOverflowError):
+        tft.rotation_matrix(PI, [0, 0, 1], [big, 0.0, 0.0])    # p - R p = 2p
+    angle, direction, point = tft.rotation_from_matrix(m)
+    assert angle == pytest.approx(PI / 2) and numpy.allclose(point[:3] / big, [0.25, 0, 0])
+    # |t| is above the largest float, the axis point (big, 0, 0) is not
+    far = tft.rotation_matrix(PI / 2, [0, 0, 1])
+    far[:3, 3] = [big, -big, 0.0]
+    assert numpy.allclose(tft.rotation_from_matrix(far)[2][:3] / big, [1.0, 0.0, 0.0])
+    # a small angle puts the axis far out: beyond the largest float it is refused
+    far = tft.rotation_matrix(1e-3, [0, 0, 1])
+    far[:3, 3] = [big / 2, 0.0, 0.0]
+    with pytest.raises(rot.RotationOverflowError):
+        tft.rotation_from_matrix(far)
+
+
 def test_matrix_helpers():
     rng = numpy.random.default_rng(17)
     m0 = tft.random_rotation_matrix(rng.random(3))

@@ -27,9 +27,9 @@ vector is ``axis * angle``.
 
 import math
 
-from ._base import (_length_error, _norm_error, _scaled_norm, canonical, finite_number,
-                    flip_at_pi, IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, SAFE_NORM_MAX,
-                    SAFE_NORM_MIN, unit3)
+from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, canonical, finite_number,
+                    flip_at_pi, IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, RotationOverflowError,
+                    SAFE_NORM_MAX, SAFE_NORM_MIN, unit3)
 from .matrix import matrix_to_quaternion
 
 __all__ = [
@@ -136,7 +136,9 @@ def quaternion_to_axis_angle(q):
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
     if not (t - t == 0.0):
-        raise _norm_error('quaternion', (w, x, y, z))
+        # a non-finite component, or finite ones whose sum overflowed: rescale those
+        scale, _ = _scaled_norm('quaternion', (w, x, y, z))
+        return quaternion_to_axis_angle((w * scale, x * scale, y * scale, z * scale))
     if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
         if w < 0.0:
             w = -w
@@ -195,6 +197,7 @@ def rotation_vector_to_quaternion(v):
 
     :param v: rotation vector [rad], finite
     :raises RotationError: if ``v`` is not three finite numbers
+    :raises RotationOverflowError: if its length (the angle) exceeds the largest float
     """
     try:
         x, y, z = v
@@ -212,7 +215,9 @@ def rotation_vector_to_quaternion(v):
     if angle == 0.0:
         return (1.0, 0.0, 0.0, 0.0)
     if not angle < math.inf:
-        raise _norm_error('rotation_vector', (x, y, z))
+        raise _norm_error('rotation_vector', (x, y, z),
+                          'has a length (the angle) above the largest float',
+                          RotationOverflowError)
     if angle < 1.0:
         # |v| < SAFE_NORM_MIN: sin(|v|/2) = |v|/2 exactly in floating point.
         return (1.0, 0.5 * x + 0.0, 0.5 * y + 0.0, 0.5 * z + 0.0)
@@ -233,10 +238,17 @@ def quaternion_to_rotation_vector(q):
 
 def axis_angle_to_rotation_vector(axis, angle):
     """
-    Return ``axis * angle`` for a unit ``axis`` (as the outputs here have), unchecked.
+    Return ``axis * angle`` for a unit ``axis`` (as the outputs here have).
+
+    The axis is not checked to be unit; only the product is checked to be finite.
 
     >>> axis_angle_to_rotation_vector((0.0, 0.0, 1.0), 0.5)
     (0.0, 0.0, 0.5)
+
+    :raises RotationOverflowError: if a component of the product exceeds the largest float
     """
     x, y, z = axis
-    return (x * angle, y * angle, z * angle)
+    v = (x * angle, y * angle, z * angle)
+    if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0:
+        return v
+    raise RotationOverflowError('axis', f'{_fmt(axis)} times angle {angle!r} is not finite')

@@ -59,6 +59,7 @@ _PI = math.pi
 _TWO_PI = 2.0 * math.pi
 _HALF_PI = 0.5 * math.pi
 _INF = math.inf
+_isfinite = math.isfinite
 
 _AXIS = {'x': 1, 'y': 2, 'z': 3}
 
@@ -146,14 +147,15 @@ def euler_to_quaternion(angles, sequence='xyz', signed=False):
         t = a0 + a1 + a2
     except (TypeError, ValueError):
         raise _length_error('angles', angles, 3) from None
-    if not t - t == 0.0:
+    if not t - t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):
         raise _norm_error('angles', tuple(angles))
     if proper:
         h1 = 0.5 * a1
         c1 = _cos(h1)
         s1 = _sin(h1)
-        hp = 0.5 * (a0 + a2)
-        hm = 0.5 * (a0 - a2)
+        # halves first: (a0 ± a2) / 2 without overflow for angles near the float limit
+        hp = 0.5 * a0 + 0.5 * a2
+        hm = 0.5 * a0 - 0.5 * a2
         w = c1 * _cos(hp)
         vi = c1 * _sin(hp)
         vj = s1 * _cos(hm)

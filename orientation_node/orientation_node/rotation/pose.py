@@ -10,7 +10,7 @@ orientations composed by :func:`~orientation_node.rotation.compose`.
 
 import math
 
-from ._base import _fmt, finite3, RotationError, RotationOverflowError, unit4
+from ._base import _fmt, finite3, finite_number, RotationError, RotationOverflowError, unit4
 from .matrix import quaternion_to_matrix
 from .quaternion import check_frame, compose, conjugate, rotate
 
@@ -49,7 +49,10 @@ def compose_poses(pose1, pose2, frame='fixed'):
     check_frame(frame)
     p1, q1 = _unpack(pose1, 'pose1')
     p2, q2 = _unpack(pose2, 'pose2')
-    return _finite_result(_compose(p1, q1, p2, q2, frame), 'pose2')
+    try:
+        return _finite_result(_compose(p1, q1, p2, q2, frame), 'pose2')
+    except RotationOverflowError:
+        raise _overflow('pose2') from None
 
 
 def compose_pose_list(poses, frame='fixed'):
@@ -71,8 +74,17 @@ def compose_pose_list(poses, frame='fixed'):
     p, q = IDENTITY_POSE
     for index, pose in enumerate(poses):
         p2, q2 = _unpack(pose, f'poses[{index}]')
-        p, q = _compose(p, q, p2, q2, frame)
+        try:
+            p, q = _compose(p, q, p2, q2, frame)
+        except RotationOverflowError:
+            raise _overflow('poses') from None
     return _finite_result((p, q), 'poses')
+
+
+def _overflow(field):
+    """Return the error for finite poses whose composed position exceeds the float range."""
+    return RotationOverflowError(
+        field, 'compose to a position that overflows (beyond the largest float)')
 
 
 def _finite_result(pose, field):
@@ -104,7 +116,11 @@ def invert_pose(pose):
     """
     p, q = _unpack(pose, 'pose')
     qi = conjugate(q)
-    r = rotate(qi, p)
+    try:
+        r = rotate(qi, p)
+    except RotationOverflowError:
+        raise RotationOverflowError(
+            'pose', f'position {_fmt(p)} inverts to a position beyond the largest float') from None
     return (-r[0], -r[1], -r[2]), qi
 
 
@@ -121,8 +137,12 @@ def pose_axes(pose, length=1.0):
     :returns: ``(origin, (x_tip, y_tip, z_tip))``
     """
     p, q = _unpack(pose, 'pose')
+    length = finite_number(length, 'length')
     m = quaternion_to_matrix(q)
     tips = tuple(
         (p[0] + length * m[0][i], p[1] + length * m[1][i], p[2] + length * m[2][i])
         for i in range(3))
-    return p, tips
+    if all(math.isfinite(c) for tip in tips for c in tip):
+        return p, tips
+    raise RotationOverflowError('length', f'{length!r} from {_fmt(p)} draws axes beyond the '
+                                'largest float')

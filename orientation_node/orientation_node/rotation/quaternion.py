@@ -19,9 +19,9 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import (_length_error, _norm_error, rotation_parts, RotationError,
-                    RotationOverflowError, SAFE_SQUARED_MAX, SAFE_SQUARED_MIN, short_repr,
-                    UNIT_TOLERANCE, unit4)
+from ._base import (_DOWN, _length_error, _norm_error, _scaled_norm, _UP, rotation_parts,
+                    RotationError, RotationOverflowError, SAFE_SQUARED_MAX, SAFE_SQUARED_MIN,
+                    short_repr, UNIT_TOLERANCE, unit4)
 from .matrix import quaternion_to_matrix
 
 __all__ = [
@@ -118,8 +118,8 @@ def conjugate(q):
         s = w + x + y + z
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
-    if s - s != 0:
-        raise _nonfinite_error('quaternion', (w, x, y, z))
+    if s - s != 0 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
+        raise _norm_error('quaternion', (w, x, y, z))
     return (w, -x, -y, -z)
 
 
@@ -127,22 +127,23 @@ def norm(q):
     """
     Return ``|q| = sqrt(w² + x² + y² + z²)`` without intermediate overflow.
 
-    Finite components whose norm exceeds the largest float (about 1.8e308) give
-    ``inf``, the correctly rounded answer.
-
     >>> norm((1, 1, 1, 1))
     2.0
 
     :raises RotationError: if ``q`` is not four numbers or a component is not finite
+    :raises RotationOverflowError: if the norm of finite components exceeds the
+        largest float (about 1.8e308), e.g. ``(1.7e308, 1.7e308, 0, 0)``
     """
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
-    if n < _INF or (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
+    if n < _INF:
         return n
-    raise _nonfinite_error('quaternion', (w, x, y, z))
+    raise _norm_error('quaternion', (w, x, y, z),
+                      'has a norm above the largest float (about 1.8e308)',
+                      RotationOverflowError)
 
 
 def normalize(q):
@@ -172,17 +173,27 @@ def is_unit(q, tol=UNIT_TOLERANCE):
     :param tol: accepted ``| |q| - 1 |`` (default :data:`UNIT_TOLERANCE`)
     :raises RotationError: if ``q`` is not four finite numbers
     """
-    return abs(norm(q) - 1.0) <= tol
+    try:
+        return abs(norm(q) - 1.0) <= tol
+    except RotationOverflowError:
+        return False
 
 
 def inverse(q):
     """
     Return the inverse ``q⁻¹ = q* / |q|²``, so that ``q q⁻¹ = (1, 0, 0, 0)``.
 
+    Exact to rounding for every finite non-zero ``q`` whose inverse is a float: a
+    ``q`` whose ``|q|²`` is out of range is scaled by an exact power of two ``s``
+    first, ``q⁻¹ = (q s)* / |q s|² · s``, so ``(1.7e308, 1.7e308, 0, 0)`` has the
+    (subnormal) inverse ``(2.9e-309, -2.9e-309, -0, -0)``.
+
     >>> inverse((0.0, 0.0, 2.0, 0.0))
     (0.0, -0.0, -0.5, -0.0)
 
     :raises RotationError: if ``q`` is zero, not finite, or not four numbers
+    :raises RotationOverflowError: if the inverse exceeds the float range (``|q|``
+        below about 5.6e-309)
     """
     try:
         w, x, y, z = q
@@ -191,9 +202,14 @@ def inverse(q):
         raise _length_error('quaternion', q, 4) from None
     if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
         return (w / n2, -x / n2, -y / n2, -z / n2)
-    w, x, y, z = unit4(q)
-    n = norm(q)
-    return (w / n, -x / n, -y / n, -z / n)
+    s, _ = _scaled_norm('quaternion', (w, x, y, z))
+    ws, xs, ys, zs = w * s, x * s, y * s, z * s
+    n2 = ws * ws + xs * xs + ys * ys + zs * zs
+    out = (ws / n2 * s, -xs / n2 * s, -ys / n2 * s, -zs / n2 * s)
+    if s == _DOWN or all(_isfinite(c) for c in out):
+        return out
+    raise RotationOverflowError('quaternion', '{} has an inverse beyond the largest float',
+                                quoted=[(w, x, y, z)])
 
 
 def rotate(q, p):
@@ -227,7 +243,24 @@ def rotate(q, p):
         raise _length_error('point', p, 3) from None
     if t - t == 0.0:
         return (rx, ry, rz)
-    raise _nonfinite_error('point', tuple(p))
+    return _rotate_scaled(q, (px, py, pz), 'point')
+
+
+def _rotate_scaled(q, p, field):
+    """
+    Rotate a point whose rotation overflowed on the way: scaled down by 2**-600 first.
+
+    Rotation is linear, so the point rotated at 2**-600 of its size and scaled back
+    is the answer whenever that answer is a float.
+    """
+    x, y, z = p
+    if not (_isfinite(x) and _isfinite(y) and _isfinite(z)):
+        raise _norm_error(field, p)
+    rx, ry, rz = rotate(q, (x * _DOWN, y * _DOWN, z * _DOWN))
+    out = (rx * _UP, ry * _UP, rz * _UP)
+    if all(_isfinite(c) for c in out):
+        return out
+    raise _nonfinite_error(field, p)
 
 
 def rotate_many(q, points):
@@ -257,10 +290,11 @@ def rotate_many(q, points):
         raise
     total = sum(map(sum, out))
     if total - total != 0.0:
-        # a non-finite input (or a sum that overflowed): find the first bad point
+        # a non-finite input, a point whose rotation overflowed on the way, or only the
+        # total overflowed: redo the points that did not come out finite
         for index, (x, y, z) in enumerate(out):
             if (x - x) + (y - y) + (z - z) != 0.0:
-                raise _nonfinite_error(f'points[{index}]', tuple(points[index]))
+                out[index] = _rotate_scaled(q, tuple(points[index]), f'points[{index}]')
     return out
 
 
