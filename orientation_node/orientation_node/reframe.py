@@ -260,7 +260,8 @@ def static_chain(transforms, target, source):
         known = set(transforms) | {parent for parent, _ in transforms.values()}
         missing = [f for f in (target, source) if f not in known]
         if missing:
-            raise ChainError('frame ' + ' and '.join(repr(f) for f in missing)
+            raise ChainError(('frame ' if len(missing) == 1 else 'frames ')
+                             + ' and '.join(repr(f) for f in missing)
                              + (' is' if len(missing) == 1 else ' are')
                              + ' not on /tf_static yet')
         raise ChainError(f'no /tf_static chain links {target!r} and {source!r} yet '

@@ -335,7 +335,7 @@ def test_static_chain_names_what_is_missing():
           'laser': ('odom', ((0.0, 0.0, 0.0), rot.IDENTITY))}
     with pytest.raises(reframe.ChainError, match="frame 'gps' is not on /tf_static yet"):
         reframe.static_chain(tf, 'base_link', 'gps')
-    with pytest.raises(reframe.ChainError, match="frame 'a' and 'b' are not"):
+    with pytest.raises(reframe.ChainError, match="frames 'a' and 'b' are not on /tf_static yet"):
         reframe.static_chain(tf, 'a', 'b')
     with pytest.raises(reframe.ChainError, match="no /tf_static chain links 'base_link' and "
                                                  "'laser'"):
