@@ -67,11 +67,16 @@ class Stream:
     """One configured stream: re-frames each message from ``input`` onto ``output``."""
 
     def __init__(self, node, stream, static_tf, orientation_listeners):
-        """Create the publisher and the subscription of ``stream`` (a StreamConfig)."""
+        """
+        Create the publisher and the subscription of ``stream`` (a StreamConfig).
+
+        ``static_tf`` is the node's :class:`StaticTransforms`, or None while no stream
+        reads its mount from /tf_static (set when one starts to).
+        """
         self.node = node
         self.config = stream
         self.logger = node.get_logger().get_child(stream.name)
-        self._static_tf = static_tf
+        self.static_tf = static_tf
         self._listeners = orientation_listeners
         self.mount = stream.mount
         self.dropped = 0
@@ -103,7 +108,7 @@ class Stream:
         if self.config.mount is not None:
             return
         try:
-            position, q = self._static_tf.lookup(self.config.frame_id, self.config.sensor_frame)
+            position, q = self.static_tf.lookup(self.config.frame_id, self.config.sensor_frame)
         except reframe.ChainError:
             self.mount = None
             return
@@ -114,7 +119,7 @@ class Stream:
         if self.mount is None:
             c = self.config
             try:
-                self._static_tf.lookup(c.frame_id, c.sensor_frame)
+                self.static_tf.lookup(c.frame_id, c.sensor_frame)
             except reframe.ChainError as error:
                 raise InputError(f'the mount from {c.frame_id!r} to {c.sensor_frame!r} is not '
                                  f'known: {error}') from None
@@ -215,10 +220,10 @@ class SensorStreams:
                 configs[name] = config.parse_stream(name, self._values(name))
             except ValueError as error:
                 raise StartupError(str(error)) from None
-        if any(c.mount is None for c in configs.values()):
-            self.static_tf = StaticTransforms(node, self._static_changed)
         for name, stream in configs.items():
-            self.streams[name] = Stream(node, stream, self.static_tf, self.orientation_listeners)
+            self.streams[name] = Stream(node, stream, None, self.orientation_listeners)
+        if any(c.mount is None for c in configs.values()):
+            self._listen_to_tf_static()
 
     def _values(self, name, changes=None):
         changes = changes or {}
@@ -252,9 +257,16 @@ class SensorStreams:
 
     def _commit(self, parameters):
         pending, self._pending = self._pending, {}
+        if self.static_tf is None and any(c.mount is None for c in pending.values()):
+            self._listen_to_tf_static()   # a stream switched to a mount from /tf_static
         for name, stream in pending.items():
             if name in self.streams:
                 self.streams[name].reconfigure(stream)
+
+    def _listen_to_tf_static(self):
+        self.static_tf = StaticTransforms(self.node, self._static_changed)
+        for stream in self.streams.values():
+            stream.static_tf = self.static_tf
 
     def _static_changed(self):
         for stream in self.streams.values():

@@ -24,6 +24,7 @@ from sensor_msgs.msg import Imu, MagneticField, PointCloud2, PointField
 from tf2_msgs.msg import TFMessage
 import yaml
 
+from orientation_node.policy import InputError
 from orientation_node.streams import TF_STATIC_QOS
 
 from ros_harness import NodeProcess  # noqa: I100
@@ -91,6 +92,9 @@ def streams_node(harness):
 class Pipe:
     """A publisher on a stream's input and a collector on its output."""
 
+    #: messages sent by every pipe so far (their stamps' nanosec)
+    sent = 0
+
     def __init__(self, harness, msg_type, topic_in, topic_out, qos=RELIABLE):
         self.h = harness
         self.pub = harness.node.create_publisher(msg_type, topic_in, qos)
@@ -100,12 +104,23 @@ class Pipe:
                                   15.0), f'{topic_in}: the node has no such stream'
 
     def send(self, msg, timeout=10.0):
-        """Publish ``msg`` and return the next output, or None if nothing came."""
-        count = len(self.got)
+        """
+        Publish ``msg`` and return its re-framed output, or None if none came in ``timeout``.
+
+        Each message gets its own header.stamp.nanosec, and the output is the one with
+        that stamp (the node copies the stamp), so a late one is never taken for another.
+        """
+        Pipe.sent += 1
+        msg.header.stamp.nanosec = Pipe.sent
+        mine = []
+
+        def arrived():
+            mine.extend(m for m in self.got if m.header.stamp.nanosec == Pipe.sent)
+            return bool(mine)
         self.pub.publish(msg)
-        if not self.h.spin_until(lambda: len(self.got) > count, timeout):
+        if not self.h.spin_until(arrived, timeout):
             return None
-        return self.got[-1]
+        return mine[0]
 
     def close(self):
         self.h.node.destroy_publisher(self.pub)
@@ -327,9 +342,9 @@ nasty = st.sampled_from([math.nan, math.inf, -math.inf, 0.0, -0.0, 1e-320, 1e308
        known=st.booleans())
 def test_flood_imu_input(streams_node, harness, imu_pipe, q, av, known):
     msg = imu_msg(q=q, av=av, known=known)
-    out = imu_pipe.send(msg, timeout=0.3)
     good = all(math.isfinite(v) for v in av) and (not known or (
         all(math.isfinite(v) for v in q) and any(v != 0.0 for v in q)))
+    out = imu_pipe.send(msg, timeout=10.0 if good else 0.3)
     if out is None:
         assert not good, (q, av, known)
     else:
@@ -399,3 +414,109 @@ def test_readme_worked_example_prints_what_the_readme_says(streams_node, harness
         assert close(vec(out.linear_acceleration), (0.0, 0.0, 9.80665))
     finally:
         pipe.close()
+
+
+def test_a_stream_switched_to_tf_static_at_run_time(harness):
+    """With no /tf_static stream at start, one switched to it at run time starts listening."""
+    from rcl_interfaces.srv import SetParameters
+    import rclpy
+    handle, path = tempfile.mkstemp(prefix='streams_lazy_', suffix='.yaml')
+    with os.fdopen(handle, 'w') as f:
+        f.write('/**:\n  ros__parameters:\n    streams: [imu0]\n    imu0: {type: imu, input: '
+                'imu_raw, output: imu, frame_id: base_link}\n')
+    proc = NodeProcess('--params-file', path, '-r', '__ns:=/lazy')
+    tf_pub = None
+    pipe = None
+    try:
+        client = harness.node.create_client(SetParameters, '/lazy/orientation_node/'
+                                                           'set_parameters')
+        assert client.wait_for_service(timeout_sec=30.0), proc.output()
+        pipe = Pipe(harness, Imu, '/lazy/imu_raw', '/lazy/imu')
+        assert close(vec(pipe.send(imu_msg()).linear_acceleration), (0.0, 0.0, -G))
+        request = SetParameters.Request(parameters=[rclpy.Parameter(
+            'imu0.mount.sensor_frame', value='lazy_imu_link').to_parameter_msg()])
+        future = client.call_async(request)
+        assert harness.spin_until(future.done, 10.0)
+        assert future.result().results[0].successful, future.result().results[0].reason
+        assert pipe.send(imu_msg(), timeout=1.0) is None
+        assert harness.spin_until(lambda: "frames 'base_link' and 'lazy_imu_link' are not on "
+                                  '/tf_static yet' in proc.output(), 5.0), proc.output()
+        tf_pub = harness.node.create_publisher(TFMessage, '/tf_static', TF_STATIC_QOS)
+        tf_pub.publish(TFMessage(transforms=[
+            static_tf('base_link', 'lazy_imu_link', (0.0, 0.0, 0.2), (1.0, 0.0, 0.0, 0.0))]))
+        out = None
+        for _ in range(20):
+            out = pipe.send(imu_msg(), timeout=0.5)
+            if out is not None:
+                break
+        assert out is not None, proc.output()
+        assert close(vec(out.linear_acceleration), (0.0, 0.0, G))       # upside down
+        assert 'failed' not in proc.output()
+    finally:
+        if tf_pub is not None:
+            harness.node.destroy_publisher(tf_pub)
+        if pipe is not None:
+            pipe.close()
+        assert proc.stop() == 0, proc.output()
+        os.unlink(path)
+
+
+def _cloud_with(fields, point_step, row_step, width, height, size, big=False):
+    msg = PointCloud2(height=height, width=width, point_step=point_step, row_step=row_step,
+                      is_bigendian=big,
+                      fields=[PointField(name=n, offset=o, datatype=d, count=c)
+                              for n, o, d, c in fields])
+    msg.data = bytes(size)
+    return msg
+
+
+names = st.sampled_from(['x', 'y', 'z', 'intensity', ''])
+fields_st = st.lists(st.tuples(names, st.integers(0, 40), st.integers(0, 9), st.integers(0, 2)),
+                     max_size=5)
+
+
+@settings(derandomize=True, max_examples=40, deadline=None,
+          suppress_health_check=list(HealthCheck))
+@given(fields=fields_st, point_step=st.integers(0, 32), pad=st.integers(-4, 4),
+       width=st.integers(0, 4), height=st.integers(0, 3), extra=st.integers(-2, 2),
+       big=st.booleans())
+def test_flood_cloud_input(streams_node, harness, fields, point_step, pad, width, height,
+                           extra, big):
+    """Generated cloud layouts: re-framed exactly when the layout rules accept them."""
+    from orientation_node import cloud as rules
+    row_step = max(0, width * point_step + pad)
+    size = max(0, row_step * height + extra)
+    try:
+        rules.layout(fields, point_step, row_step, width, height, big, size)
+        good = True
+    except InputError:
+        good = False
+    pipe = _cloud_pipe(harness)
+    out = pipe.send(_cloud_with(fields, point_step, row_step, width, height, size, big),
+                    timeout=10.0 if good else 0.3)
+    assert (out is not None) == good, (fields, point_step, row_step, width, height, size)
+    if out is not None:
+        assert len(out.data) == size
+    assert streams_node.alive()
+
+
+_PIPES = {}
+
+
+def _cloud_pipe(harness):
+    """Return one cloud pipe for the whole flood (made on first use)."""
+    if 'cloud' not in _PIPES:
+        _PIPES['cloud'] = Pipe(harness, PointCloud2, '/test_streams/cloud_raw',
+                               '/test_streams/cloud')
+    return _PIPES['cloud']
+
+
+def test_after_the_cloud_flood_a_good_cloud_passes(streams_node, harness):
+    pipe = _cloud_pipe(harness)
+    msg, dtype = cloud_msg([(1.0, 0.0, 0.0)])
+    out = pipe.send(msg)
+    assert out is not None
+    got = numpy.frombuffer(bytes(out.data), dtype)
+    assert close(tuple(float(v) for v in got[0][['x', 'y', 'z']].tolist()), (0.0, 1.0, 1.0),
+                 1e-6)
+    assert 'failed' not in streams_node.output()
