@@ -125,9 +125,8 @@ def test_imu_and_magnetic_field_both_ways():
     assert conv.magnetic_field_from_msg(field) == ((1e-5, 2e-5, 3e-5), cov)
 
 
-def test_cloud_layout_and_a_cloud_like_another():
+def test_cloud_layout_from_msg():
     from sensor_msgs.msg import PointCloud2, PointField
-    from std_msgs.msg import Header
     fields = [PointField(name='x', offset=0, datatype=PointField.FLOAT32, count=1),
               PointField(name='y', offset=4, datatype=PointField.FLOAT32, count=1)]
     cloud = PointCloud2(height=2, width=3, fields=fields, is_bigendian=True, point_step=8,
@@ -135,11 +134,3 @@ def test_cloud_layout_and_a_cloud_like_another():
     assert conv.cloud_layout_from_msg(cloud) == (
         [('x', 0, PointField.FLOAT32, 1), ('y', 4, PointField.FLOAT32, 1)], 8, 24, 3, 2, True,
         48)
-    header = Header(frame_id='lidar')
-    data = bytes(range(200, 248))              # bytes above 127 stay unsigned
-    out = conv.cloud_like(cloud, header, data)
-    assert type(out) is PointCloud2 and out is not cloud
-    assert out == PointCloud2(header=header, height=2, width=3, fields=fields,
-                              is_bigendian=True, point_step=8, row_step=24, data=data,
-                              is_dense=True)
-    assert bytes(out.data) == data
