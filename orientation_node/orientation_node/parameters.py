@@ -29,7 +29,7 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_service import ParameterService
 
 from orientation_node import rotation as rot
-from orientation_node.conversions import quaternion_from_xyzw
+from orientation_node.conversions import quaternion_from_xyzw, XYZW
 from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError
 
@@ -96,7 +96,8 @@ def _orientation(spec, value):
     try:
         q = rot.normalize(quaternion_from_xyzw(xyzw))
     except rot.RotationError:
-        raise ValueError(f'{spec.name} {xyzw} is zero: not a rotation') from None
+        quoted = rot.quaternion_text(quaternion_from_xyzw(xyzw), XYZW)   # as the user gave it
+        raise ValueError(f'{spec.name} {quoted} is zero: not a rotation') from None
     return {'initial_orientation': q}
 
 

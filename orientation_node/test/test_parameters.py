@@ -168,3 +168,11 @@ def test_a_value_of_the_wrong_type_is_refused_in_the_users_terms(name, value, ki
 def test_parameters_of_others_are_left_to_them():
     assert validate_all(Settings(), {'use_sim_time': 'not ours', 'tf_rate': 5.0}) == \
         Settings(tf_rate=5.0)
+
+
+def test_a_zero_initial_orientation_is_quoted_as_given():
+    # x, y, z, w as in the parameter, labelled (the messages' convention for quaternions)
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), 'initial_pose.orientation', [0.0, 0.0, 0.0, 0.0])
+    assert str(caught.value) == (
+        'initial_pose.orientation (x=0.0, y=0.0, z=0.0, w=0.0) is zero: not a rotation')
