@@ -496,3 +496,13 @@ def test_quaternion_about_axis_keeps_tf_sign():
     q = tft.quaternion_about_axis(3 * PI / 2, (0, 0, 1))
     assert q[3] < 0.0                       # cos(3π/4): not made w >= 0, as tf_transformations
     assert numpy.allclose(q, [0, 0, math.sin(3 * PI / 4), math.cos(3 * PI / 4)])
+
+
+def test_readme_error_example_is_what_the_adapter_says():
+    from pathlib import Path
+    readme = ' '.join((Path(__file__).resolve().parents[2] / 'README.md').read_text().split())
+    assert ('`quaternion_multiply([0, 0, 0, 1], [0, 0, nan, 1])` raises '
+            '`quaternion0 (x=0.0, y=0.0, z=nan, w=1.0) is not finite`') in readme
+    with pytest.raises(RotationError) as info:
+        tft.quaternion_multiply([0, 0, 0, 1], [0, 0, math.nan, 1])
+    assert str(info.value) == 'quaternion0 (x=0.0, y=0.0, z=nan, w=1.0) is not finite'
