@@ -178,12 +178,20 @@ def test_systemd_unit_runs_as_a_user_with_its_environment_from_a_file():
     assert used == {'ROS_SETUP', 'ORIENTATION_NODE_PARAMS'}
 
 
+def workspace_root():
+    """Return the colcon workspace the tests run from (this repository under `make test`)."""
+    from ament_index_python.packages import get_package_prefix
+    prefix = Path(get_package_prefix('orientation_node'))   # <ws>/install/orientation_node
+    assert prefix.parent.name == 'install', f'{prefix}: not an isolated colcon install'
+    return prefix.parent.parent
+
+
 def test_systemd_env_file_paths_fit_a_colcon_workspace():
     """The defaults name a workspace's files: here (a colcon install too) they exist."""
     env = env_file()
     for key in ('ROS_SETUP', 'ORIENTATION_NODE_PARAMS'):
         assert env[key].startswith(WORKSPACE + '/install/'), key
-        here = REPO / env[key][len(WORKSPACE) + 1:]
+        here = workspace_root() / env[key][len(WORKSPACE) + 1:]
         assert here.is_file(), f'{key}: {here} is not what a colcon build installs'
 
 
@@ -263,6 +271,8 @@ def _colcon_build_tiny_package(tmp_path, extra_env):
     return out.stdout + out.stderr
 
 
+@pytest.mark.skipif(Path(sys.prefix) != REPO / '.venv',
+                    reason="about the Makefile's build over .venv (not a ROS install)")
 def test_first_build_prints_no_colcon_noise(tmp_path):
     """With the Makefile's COLCON_ENV, colcon over .venv prints neither warning."""
     quiet = _colcon_build_tiny_package(tmp_path / 'quiet', makefile_colcon_env())

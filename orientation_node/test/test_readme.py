@@ -226,8 +226,8 @@ def test_worked_examples_are_explained_and_hold():
 
 
 def test_systemd_install_commands_copy_installed_files_where_the_unit_reads_them():
-    from test_ecosystem import ENV_FILE, systemd_unit
-    repo = README.parent
+    from test_ecosystem import ENV_FILE, systemd_unit, workspace_root
+    repo = workspace_root()
     lines = [line.split() for line in TEXT.splitlines() if line.startswith('sudo install ')]
     assert len(lines) == 2
     destinations = {}
@@ -257,7 +257,8 @@ def test_fresh_machine_prerequisites_are_what_the_build_uses():
     assert (Path(sysconfig.get_paths()['include']) / 'Python.h').is_file()
     for tool in ('make', 'cmake', 'g++', 'git'):
         assert shutil.which(tool), tool
-    cache = (README.parent / 'build' / 'orientation_interfaces' / 'CMakeCache.txt').read_text()
+    from test_ecosystem import workspace_root
+    cache = (workspace_root() / 'build' / 'orientation_interfaces' / 'CMakeCache.txt').read_text()
     assert re.search(r'^CMAKE_CXX_COMPILER:\w+=.*\+\+$', cache, re.M)
     assert 'PYTHON=python3.11 make test' in TEXT and 'PYTHON=${PYTHON:-python3}' in bootstrap
 
