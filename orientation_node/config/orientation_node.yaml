@@ -18,3 +18,4 @@
     tf_rate: 20.0                 # [Hz] re-stamp rate of the transform (0 = only on change)
     executor: single_threaded     # single_threaded | events (experimental; read-only)
     input_history: keep_all       # keep_all | keep_last (read-only)
+    publish_diagnostics: true     # health on /diagnostics at 1 Hz

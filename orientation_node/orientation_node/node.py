@@ -43,6 +43,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from orientation_node import conversions as conv
+from orientation_node import diagnostics
 from orientation_node import markers
 from orientation_node import policy
 from orientation_node import rotation as rot
@@ -66,16 +67,21 @@ def _guarded_service(callback):
 
     Callbacks raise InputError naming the field; the message goes to the caller.
     Anything else is a bug: it is logged and answered, and the node keeps running.
+    Either way the refusal is counted for /diagnostics.
     """
+    service = callback.__name__[:-len('_callback')]
+
     @functools.wraps(callback)
     def wrapper(self, request, response):
         try:
             return callback(self, request, response)
         except InputError as error:
+            self.health.refuse(service, str(error))
             response.success = False
             response.message = str(error)
             return response
         except Exception as error:  # noqa: B902 - the node must outlive any bug
+            self.health.refuse(service, f'internal error: {error!r}')
             self.get_logger().error(
                 f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}')
             response = type(response)()
@@ -96,12 +102,15 @@ def _guarded_topic(callback):
 
     @functools.wraps(callback)
     def wrapper(self, msg):
+        self.health.receive(topic)
         try:
             return callback(self, msg)
         except InputError as error:
+            self.health.drop(topic, str(error))
             self.get_logger().warning(f'dropped a message on {topic}: {error}',
                                       throttle_duration_sec=WARN_THROTTLE_SEC)
         except Exception as error:  # noqa: B902 - the node must outlive any bug
+            self.health.drop(topic, f'internal error: {error!r}')
             self.get_logger().error(
                 f'{callback.__name__} failed: {error!r}\n{traceback.format_exc()}',
                 throttle_duration_sec=WARN_THROTTLE_SEC)
@@ -126,6 +135,7 @@ class OrientationNode(Node):
         self.settings = declare_parameters(self)
         s = self.settings
         self._composed = s.initial_pose
+        self.health = diagnostics.Health()
 
         depth = s.qos_depth
         topic_qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST,
@@ -140,16 +150,20 @@ class OrientationNode(Node):
         latched = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
                              reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.quaternion_pub = self.create_publisher(Quaternion, 'quaternion', topic_qos)
-        self.orientation_pub = self.create_publisher(Orientation, 'orientation', topic_qos)
-        self.pose_pub = self.create_publisher(PoseStamped, 'pose', latched)
-        self.markers_pub = self.create_publisher(
+        # every publisher counts what it publishes, for /diagnostics
+        out = self.health.output
+        self.quaternion_pub = out(self.create_publisher(Quaternion, 'quaternion', topic_qos),
+                                  'quaternion')
+        self.orientation_pub = out(self.create_publisher(Orientation, 'orientation',
+                                                         topic_qos), 'orientation')
+        self.pose_pub = out(self.create_publisher(PoseStamped, 'pose', latched), 'pose')
+        self.markers_pub = out(self.create_publisher(
             MarkerArray, 'markers', latched,
-            event_callbacks=PublisherEventCallbacks(matched=self._markers_matched))
+            event_callbacks=PublisherEventCallbacks(matched=self._markers_matched)), 'markers')
         self._last_input = None
         # /tf is absolute, as tf2 expects, also under a namespace (remap it for
         # namespaced trees: -r /tf:=tf)
-        self.tf_pub = self.create_publisher(TFMessage, '/tf', TF_QOS)
+        self.tf_pub = out(self.create_publisher(TFMessage, '/tf', TF_QOS), '/tf')
         self._tf_msg = TFMessage(transforms=[TransformStamped()])
         self.tf_timer = None
         self._schedule_tf(s.tf_rate)
@@ -163,6 +177,9 @@ class OrientationNode(Node):
         # Imu, MagneticField and PointCloud2 streams re-framed through a mount, one per
         # name in the streams parameter; none by default (orientation_node.streams).
         self.sensor_streams = SensorStreams(self)
+        for topic in ('axis_angle', 'euler_parameters', 'euler_angles'):
+            self.health.input(topic)
+        diagnostics.watch_streams(self.health, self.sensor_streams)
 
         self.service_handles = [
             self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
@@ -182,6 +199,7 @@ class OrientationNode(Node):
             self.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
             self.create_service(Trigger, '~/reset', self.reset_callback),
         ]
+        self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
         self.publish_pose()
         self.parameter_service = watch_parameters(self, s, self._on_settings_changed)
         self.get_logger().info(
@@ -194,6 +212,8 @@ class OrientationNode(Node):
         old, self.settings = self.settings, settings
         if settings.tf_rate != old.tf_rate:
             self._schedule_tf(settings.tf_rate)
+        if settings.publish_diagnostics != old.publish_diagnostics:
+            self.diagnostics.enable(settings.publish_diagnostics)
         if (settings.publish_tf, settings.frame_id, settings.child_frame_id) != (
                 old.publish_tf, old.frame_id, old.child_frame_id):
             self.publish_tf()

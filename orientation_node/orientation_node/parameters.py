@@ -162,6 +162,11 @@ PARAMETERS = (
          "has taken it, since each one changes the composed pose) or 'keep_last' (the last "
          'qos_depth inputs; older ones are dropped when the node falls behind). Read-only: '
          'set it at start-up.', read_only=True, choices=('keep_all', 'keep_last')),
+    Spec('publish_diagnostics', True,
+         "Publish the node's health on /diagnostics (diagnostic_msgs/DiagnosticArray) at 1 Hz: "
+         'one status named after the node with the input and output rate [Hz] of each topic, '
+         'the inputs dropped and the service calls refused since start, the last reason of '
+         'each; level WARN while inputs are being dropped, else OK. false: no /diagnostics.'),
 )
 _BY_NAME = {spec.name: spec for spec in PARAMETERS}
 #: Default value of every parameter (the same as config/orientation_node.yaml).
@@ -242,6 +247,7 @@ class Settings:
     tf_rate: float = _DEFAULT_FIELDS['tf_rate']
     executor: str = _DEFAULT_FIELDS['executor']
     input_history: str = _DEFAULT_FIELDS['input_history']
+    publish_diagnostics: bool = _DEFAULT_FIELDS['publish_diagnostics']
 
     @property
     def initial_pose(self):

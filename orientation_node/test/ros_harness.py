@@ -46,6 +46,7 @@ TOPICS = {
     '/pose': 'geometry_msgs/msg/PoseStamped',
     '/markers': 'visualization_msgs/msg/MarkerArray',
     '/tf': 'tf2_msgs/msg/TFMessage',
+    '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
 }
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -1,0 +1,79 @@
+"""/diagnostics over DDS: the node's status after a known mix of good and bad inputs."""
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import Quaternion
+from orientation_interfaces.msg import AxisAngle
+from orientation_interfaces.srv import ConvertQuaternion
+import pytest
+
+from helpers import axis_angle_msg as axis_angle
+
+TIMEOUT = 20.0
+
+
+@pytest.fixture
+def statuses(harness):
+    """Collect the node's statuses on /diagnostics during the test."""
+    got = []
+
+    def keep(msg):
+        got.extend(s for s in msg.status if s.name == 'orientation_node')
+    sub = harness.node.create_subscription(DiagnosticArray, '/diagnostics', keep, 10)
+    yield got
+    harness.node.destroy_subscription(sub)
+
+
+def values(status):
+    return {kv.key: kv.value for kv in status.values}
+
+
+def test_status_after_good_and_bad_inputs_and_calls(node, harness, statuses):
+    h = harness
+    quaternions = h.collector(Quaternion, '/quaternion')
+    pub = h.node.create_publisher(AxisAngle, '/axis_angle', 10)
+    assert h.spin_until(lambda: pub.get_subscription_count() > 0 and statuses, TIMEOUT)
+    first = values(statuses[-1])
+    assert list(first)[:4] == ['in axis_angle [Hz]', 'in euler_parameters [Hz]',
+                               'in euler_angles [Hz]', 'out quaternion [Hz]']
+    assert [k for k in first if k.startswith('out ')] == [
+        'out quaternion [Hz]', 'out orientation [Hz]', 'out pose [Hz]', 'out markers [Hz]',
+        'out /tf [Hz]']
+    assert list(first)[-4:] == ['dropped inputs', 'refused calls', 'last drop', 'last refusal']
+    assert (first['dropped inputs'], first['refused calls']) == ('0', '0')
+    assert statuses[-1].level == DiagnosticStatus.OK and statuses[-1].message == 'ok'
+    # 3 good inputs and 2 bad ones; 1 good call and 1 refused one
+    for msg in (axis_angle(0, 0, 1, 0.5), axis_angle(0, 0, 0, 1.0), axis_angle(0, 0, 1, 0.5),
+                axis_angle(float('nan'), 0, 1, 0.5), axis_angle(0, 0, 1, 0.5)):
+        pub.publish(msg)
+    assert h.spin_until(lambda: len(quaternions) >= 3, TIMEOUT)
+    ok = h.call(ConvertQuaternion, 'convert_quaternion', ConvertQuaternion.Request(
+        quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)))
+    refused = h.call(ConvertQuaternion, 'convert_quaternion', ConvertQuaternion.Request(
+        quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=0.0)))
+    assert ok.success and not refused.success
+    assert h.spin_until(lambda: values(statuses[-1])['refused calls'] == '1'
+                        and values(statuses[-1])['dropped inputs'] == '2', TIMEOUT)
+    last = values(statuses[-1])
+    assert last['last refusal'] == f'convert_quaternion: {refused.message}'
+    assert last['last drop'] == 'axis_angle: axis_angle.axis (nan, 0.0, 1.0) is not finite'
+    # the statuses that saw the drops say WARN; their rates saw the inputs
+    dropping = [s for s in statuses if s.level == DiagnosticStatus.WARN]
+    assert dropping and all(s.message.startswith('dropping inputs: ') for s in dropping)
+    assert sum(int(s.message.split()[2]) for s in dropping) == 2
+    assert any(float(values(s)['in axis_angle [Hz]']) > 0 for s in statuses)
+    assert any(float(values(s)['out quaternion [Hz]']) > 0 for s in statuses)
+    # and once nothing more is dropped, OK again
+    count = len(statuses)
+    assert h.spin_until(lambda: len(statuses) > count + 1, TIMEOUT)
+    assert statuses[-1].level == DiagnosticStatus.OK
+    assert values(statuses[-1])['in axis_angle [Hz]'] == '0.0'
+
+
+def test_publish_diagnostics_false_stops_it(node, harness):
+    h = harness
+    try:
+        assert [r.successful for r in h.set_parameters(publish_diagnostics=False)] == [True]
+        assert h.spin_until(lambda: h.node.count_publishers('/diagnostics') == 0, TIMEOUT)
+    finally:
+        assert [r.successful for r in h.set_parameters(publish_diagnostics=True)] == [True]
+    assert h.spin_until(lambda: h.node.count_publishers('/diagnostics') == 1, TIMEOUT)
