@@ -49,7 +49,7 @@ from orientation_node import policy
 from orientation_node import rotation as rot
 from orientation_node import startup
 from orientation_node import stop
-from orientation_node.parameters import declare_parameters, given_parameters, watch_parameters
+from orientation_node.parameters import given_parameters, NodeParameters
 from orientation_node.policy import InputError
 from orientation_node.streams import SensorStreams
 
@@ -132,7 +132,7 @@ class OrientationNode(Node):
         :raises orientation_node.startup.StartupError: if a value given at start is invalid
         """
         super().__init__('orientation_node', start_parameter_services=False, **kwargs)
-        self.settings = declare_parameters(self)
+        self.parameter_state = NodeParameters(self)
         s = self.settings
         self._composed = s.initial_pose
         self.health = diagnostics.Health()
@@ -201,15 +201,19 @@ class OrientationNode(Node):
         ]
         self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
         self.publish_pose()
-        self.parameter_service = watch_parameters(self, s, self._on_settings_changed)
+        self.parameter_state.watch(self._on_settings_changed)
         self.get_logger().info(
             f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
             f'frame_id={s.frame_id}')
 
     # ------------------------------------------------------------------ settings
 
-    def _on_settings_changed(self, settings):
-        old, self.settings = self.settings, settings
+    @property
+    def settings(self):
+        """Return the current validated parameter values (a parameters.Settings)."""
+        return self.parameter_state.settings
+
+    def _on_settings_changed(self, old, settings):
         if settings.tf_rate != old.tf_rate:
             self._schedule_tf(settings.tf_rate)
         if settings.publish_diagnostics != old.publish_diagnostics:

@@ -7,8 +7,8 @@ read-only flag, accepted choices or range, and its check; the declarations, the
 config/orientation_node.yaml and of the README's table all read it. The callbacks
 read the cached :class:`Settings` instead of the parameter server.
 
-One start-up order (:func:`declare_parameters`, then :func:`watch_parameters` once the
-node is complete): the values given at start (``--params-file``, ``-p``) are checked
+One start-up order (:class:`NodeParameters`, then its ``watch()`` once the node is
+complete): the values given at start (``--params-file``, ``-p``) are checked
 as a whole by the same :func:`validate_all` as a later ``ros2 param set``, before
 anything is declared; an invalid one ends the start with
 :class:`~orientation_node.startup.StartupError` (the reason alone). Changes are
@@ -33,8 +33,8 @@ from orientation_node.conversions import quaternion_from_xyzw, XYZW
 from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError
 
-__all__ = ['Settings', 'validate', 'validate_all', 'declare_parameters', 'watch_parameters',
-           'given_parameters', 'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS']
+__all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
+           'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
@@ -323,24 +323,6 @@ def given_parameters(node):
         return {name: p.value for name, p in node.handle.get_parameters(Parameter).items()}
 
 
-def declare_parameters(node):
-    """
-    Check the values given at start as a whole, then declare every parameter.
-
-    Returns the :class:`Settings`. No callback is registered yet: changes are
-    watched from :func:`watch_parameters` on, at the end of the node's construction.
-
-    :raises StartupError: with the reason alone, if a given value is invalid
-    """
-    try:
-        settings = validate_all(Settings(), given_parameters(node))
-    except ValueError as error:
-        raise StartupError(str(error)) from None
-    for spec in PARAMETERS:
-        node.declare_parameter(spec.name, spec.default, descriptor(spec))
-    return settings
-
-
 class _WholeRequestParameterService(ParameterService):
     """
     rclpy's parameter services, where ``set_parameters`` tries a request as a whole first.
@@ -366,30 +348,54 @@ class _WholeRequestParameterService(ParameterService):
         return super()._set_parameters_callback(request, response)
 
 
-def watch_parameters(node, settings, on_change):
+class NodeParameters:
     """
-    From now on check every change as a whole, and offer the parameter services.
+    The node's parameters: declared and checked at start, then watched; one writer of Settings.
 
-    Call it last in the node's construction (the node is created with
-    ``start_parameter_services=False``): no change can then reach a half-built node.
-    ``on_change(new_settings)`` is called after each accepted change that changes
-    the Settings. Returns the parameter service object (keep it).
+    :attr:`settings` is the current validated :class:`Settings`. One start-up order:
+    the constructor checks the values given at start as a whole and declares every
+    parameter, with no callback yet; :meth:`watch`, called last in the node's
+    construction, registers the change callbacks and offers the parameter services
+    (the node is created with ``start_parameter_services=False``), so no change can
+    reach a half-built node. Only an accepted change replaces :attr:`settings`.
     """
-    state = {'settings': settings, 'pending': settings}
 
-    def check(parameters):
+    def __init__(self, node):
+        """
+        Check the values given to ``node`` at start as a whole, then declare every parameter.
+
+        :raises StartupError: with the reason alone, if a given value is invalid
+        """
+        self._node = node
         try:
-            state['pending'] = validate_all(state['settings'],
-                                            {p.name: p.value for p in parameters})
+            self.settings = validate_all(Settings(), given_parameters(node))
+        except ValueError as error:
+            raise StartupError(str(error)) from None
+        self._pending = self.settings
+        self.service = None
+        for spec in PARAMETERS:
+            node.declare_parameter(spec.name, spec.default, descriptor(spec))
+
+    def watch(self, on_change):
+        """
+        From now on check every change as a whole, and offer the parameter services.
+
+        ``on_change(old, new)`` is called with the Settings before and after each
+        accepted change that changes them.
+        """
+        self._on_change = on_change
+        self._node.add_on_set_parameters_callback(self._check)
+        self._node.add_post_set_parameters_callback(self._commit)
+        self.service = _WholeRequestParameterService(self._node)
+
+    def _check(self, parameters):
+        try:
+            self._pending = validate_all(self.settings, {p.name: p.value for p in parameters})
         except ValueError as error:
             return SetParametersResult(successful=False, reason=str(error))
         return SetParametersResult(successful=True)
 
-    def commit(parameters):
-        if state['pending'] != state['settings']:
-            state['settings'] = state['pending']
-            on_change(state['settings'])
-
-    node.add_on_set_parameters_callback(check)
-    node.add_post_set_parameters_callback(commit)
-    return _WholeRequestParameterService(node)
+    def _commit(self, parameters):
+        if self._pending != self.settings:
+            old, self.settings = self.settings, self._pending
+            self._on_change(old, self.settings)
