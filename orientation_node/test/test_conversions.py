@@ -134,3 +134,26 @@ def test_cloud_layout_from_msg():
     assert conv.cloud_layout_from_msg(cloud) == (
         [('x', 0, PointField.FLOAT32, 1), ('y', 4, PointField.FLOAT32, 1)], 8, 24, 3, 2, True,
         48)
+
+
+def _reorders(path):
+    """Yield each place in a module that reads a quaternion's w or unpacks x, y, z, w."""
+    import ast
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Attribute) and node.attr == 'w' and isinstance(
+                node.ctx, ast.Load):
+            yield f'{path.name}:{node.lineno} reads .w'
+        if isinstance(node, ast.Assign) and any(
+                isinstance(t, ast.Tuple) and [getattr(e, 'id', None) for e in t.elts] ==
+                ['x', 'y', 'z', 'w'] for t in node.targets):
+            yield f'{path.name}:{node.lineno} unpacks x, y, z, w'
+
+
+def test_only_conversions_reorders_quaternions():
+    # the README: "Only orientation_node/conversions.py reorders"
+    from pathlib import Path
+    package = Path(conv.__file__).resolve().parent
+    found = [place for path in sorted(package.rglob('*.py')) if path.name != 'conversions.py'
+             for place in _reorders(path)]
+    assert found == []
+    assert list(_reorders(package / 'conversions.py'))    # the check sees a reorder
