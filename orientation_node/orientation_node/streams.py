@@ -38,6 +38,8 @@ WARN_THROTTLE_SEC = 1.0
 TF_STATIC_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
                            reliability=ReliabilityPolicy.RELIABLE,
                            durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: Most messages one callback takes from its queue after the one it was called with.
+CATCH_UP = 50
 _MESSAGES = {'imu': Imu, 'magnetic_field': MagneticField, 'point_cloud2': PointCloud2}
 
 
@@ -159,6 +161,23 @@ class Stream:
         return msg
 
     def callback(self, msg):
+        """
+        Re-frame the message and publish it, then the ones already waiting behind it.
+
+        A stream that fell behind (a 1000 Hz IMU on a busy machine) catches up without
+        a pass through the executor per message: up to :data:`CATCH_UP` messages that
+        are already queued are taken here, as the executor would take them.
+        """
+        self.handle(msg)
+        take = self.subscription.handle.take_message
+        for _ in range(CATCH_UP):
+            with self.subscription.handle:
+                taken = take(self.subscription.msg_type, False)
+            if taken is None:
+                return
+            self.handle(taken[0])
+
+    def handle(self, msg):
         """Re-frame one message and publish it, or drop it with a throttled warning."""
         try:
             out = self.reframe(msg)

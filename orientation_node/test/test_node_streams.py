@@ -19,7 +19,7 @@ from geometry_msgs.msg import TransformStamped
 from hypothesis import given, HealthCheck, settings, strategies as st
 import numpy
 import pytest
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, MagneticField, PointCloud2, PointField
 from tf2_msgs.msg import TFMessage
 import yaml
@@ -520,3 +520,31 @@ def test_after_the_cloud_flood_a_good_cloud_passes(streams_node, harness):
     assert close(tuple(float(v) for v in got[0][['x', 'y', 'z']].tolist()), (0.0, 1.0, 1.0),
                  1e-6)
     assert 'failed' not in streams_node.output()
+
+
+def test_a_burst_comes_out_whole_and_in_order(streams_node, harness, imu_pipe):
+    """2000 Imu messages as fast as they can be sent: the node catches up, none lost."""
+    pub = harness.node.create_publisher(Imu, '/test_streams/imu_raw', QoSProfile(
+        depth=2000, history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE))
+    got = []
+    sub = harness.node.create_subscription(Imu, '/test_streams/imu', got.append, QoSProfile(
+        depth=2000, history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE))
+    try:
+        assert harness.spin_until(lambda: pub.get_subscription_count() > 0
+                                  and sub.get_publisher_count() > 0, 10.0)
+        harness.spin_for(0.3)
+        msg = imu_msg()
+        msg.header.stamp.sec = 7
+        for i in range(2000):
+            msg.header.stamp.nanosec = i
+            pub.publish(msg)
+            if i % 100 == 0:
+                harness.executor.spin_once(timeout_sec=0)
+        mine = lambda: [m for m in got if m.header.stamp.sec == 7]  # noqa: E731
+        assert harness.spin_until(lambda: len(mine()) >= 2000, 60.0), len(mine())
+        harness.spin_for(0.2)
+        assert [m.header.stamp.nanosec for m in mine()] == list(range(2000))
+        assert all(close(vec(m.linear_acceleration), (0.0, 0.0, G)) for m in mine())
+    finally:
+        harness.node.destroy_subscription(sub)
+        harness.node.destroy_publisher(pub)
