@@ -426,11 +426,8 @@ def main(args=None):
                 # on a second SIGINT (see orientation_node.stop); ours only set a flag.
                 rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
             except RuntimeError as error:   # rcl refused the command line or the keystore
-                if secured:
-                    raise startup.StartupError(
-                        startup.security_failure(os.environ, error)) from None
-                raise startup.StartupError(startup.argument_failure(
-                    sys.argv if args is None else args, error)) from None
+                raise startup.StartupError(startup.init_failure(
+                    sys.argv if args is None else args, os.environ, secured, error)) from None
             if stop.requested:
                 return 0
             with warnings.catch_warnings():

@@ -26,7 +26,7 @@ import tempfile
 import yaml
 
 __all__ = ['StartupError', 'PREFIX', 'security_enabled', 'fail_closed', 'security_failure',
-           'argument_failure', 'rcl_text', 'unknown_parameters', 'held_stderr']
+           'init_failure', 'rcl_text', 'unknown_parameters', 'held_stderr']
 
 #: What every start-up failure line starts with.
 PREFIX = '[orientation_node] cannot start: '
@@ -151,11 +151,13 @@ def _rule_problem(flag, rule):
     return ''
 
 
-def argument_failure(args, error):
+def init_failure(args, environ, secured, error):
     """
-    Return why rcl refused the command line: the first bad ``-p`` rule or params file.
+    Return why rcl refused to start (``rclpy.init`` raised ``error``), in the user's terms.
 
-    Falls back to rcl's own words (``error``) when no rule or file looks wrong.
+    rcl reads the command line before the keystore, so the first bad ``-p`` rule or
+    params file of ``args`` is named first; then, with security on, what is wrong
+    with the keystore (:func:`security_failure`); else rcl's own words.
     """
     for flag, value in _ros_arguments(args):
         if flag == '--params-file':
@@ -164,6 +166,8 @@ def argument_failure(args, error):
             problem = _rule_problem(flag, value)
         if problem:
             return problem
+    if secured:
+        return security_failure(environ, error)
     return f'rcl refused the command line: {rcl_text(error)}'
 
 
@@ -194,7 +198,11 @@ def held_stderr():
     then the caller's one line replaces rcl's own lines about the same failure.
     """
     sys.stderr.flush()
-    saved = os.dup(2)
+    try:
+        saved = os.dup(2)
+    except OSError:   # no stderr at all (closed): nothing to hold
+        yield
+        return
     held = tempfile.TemporaryFile()
     os.dup2(held.fileno(), 2)
     keep = True

@@ -166,6 +166,14 @@ def test_exactly_true_reaches_the_middleware(keystore, strategy):
                    "creating node: This Fast DDS version doesn't have the security libraries")
 
 
+def test_with_security_on_a_bad_rule_is_still_named(keystore):
+    # rcl reads the command line before the keystore
+    env = security_env(keystore)
+    assert_refused(start('--enclave', '/orientation_node', '-p', 'composition=moving', env=env),
+                   "-p composition=moving is not a parameter rule: it is name:=value, with "
+                   "':=' between the name and the value")
+
+
 @pytest.mark.parametrize('value', ['True', 'TRUE', '1', 'yes', 'on'])
 def test_security_values_meant_as_on_are_refused(keystore, value):
     env = security_env(keystore, ROS_SECURITY_ENABLE=value)

@@ -87,14 +87,19 @@ RULES = [
 def test_a_bad_p_rule_is_named(rule, reason):
     error = RuntimeError("failed to initialize rcl: Couldn't parse parameter override rule")
     args = ['prog', '--ros-args', '-p', 'qos_depth:=3', '-p', rule]
-    assert startup.argument_failure(args, error) == reason
+    assert startup.init_failure(args, {}, False, error) == reason
+    # rcl reads the command line before the keystore: the rule is named, security or not
+    assert startup.init_failure(args, {'ROS_SECURITY_ENABLE': 'true'}, True, error) == reason
 
 
 def test_p_rules_outside_ros_args_are_not_rcls():
     error = RuntimeError('failed to initialize rcl: something else')
-    assert startup.argument_failure(['prog', '-p', 'a=b', '--ros-args', '--', '-p', 'c=d'],
-                                    error) == 'rcl refused the command line: something else'
-    assert startup.argument_failure(['prog', '--ros-args', '-p'], error) == (
+    args = ['prog', '-p', 'a=b', '--ros-args', '--', '-p', 'c=d']
+    assert startup.init_failure(args, {}, False, error) == (
+        'rcl refused the command line: something else')
+    # with security on and a sound command line, the keystore is what rcl refused
+    assert startup.init_failure(args, {}, True, error) == startup.security_failure({}, error)
+    assert startup.init_failure(['prog', '--ros-args', '-p'], {}, False, error) == (
         '-p is not followed by a name:=value rule')
 
 
@@ -102,8 +107,8 @@ def test_a_bad_params_file_is_named(tmp_path):
     error = RuntimeError("failed to initialize rcl: Couldn't parse params file")
 
     def reason(path):
-        return startup.argument_failure(['prog', '--ros-args', '--params-file', str(path)],
-                                        error)
+        return startup.init_failure(['prog', '--ros-args', '--params-file', str(path)], {},
+                                    False, error)
 
     assert reason(tmp_path / 'none.yaml') == (
         f"--params-file {str(tmp_path / 'none.yaml')!r} does not exist")
@@ -122,8 +127,8 @@ def test_a_bad_params_file_is_named(tmp_path):
     good = tmp_path / 'good.yaml'
     good.write_text('/**:\n  ros__parameters:\n    a: 1\n')
     assert reason(good) == "rcl refused the command line: Couldn't parse params file"
-    assert startup.argument_failure(['prog', '--ros-args', '--params-file'], error) == (
-        '--params-file is not followed by a file')
+    assert startup.init_failure(['prog', '--ros-args', '--params-file'], {}, False,
+                                error) == '--params-file is not followed by a file'
 
 
 def test_unknown_parameters_are_named_with_the_closest_known_name():
