@@ -230,9 +230,10 @@ def bench_sensors(sections, targets, client):
             'The re-framing alone, in-process on the same cloud (median of 10): '
             f'orientation_node.cloud {ours * 1e3:.2f} ms, the tf2_sensor_msgs-style numpy path '
             f'{tf2 * 1e3:.2f} ms.\n\n'
-            f'A {rate} Hz Imu stream for {seconds:g} s (reliable, depth 10 on both sides of '
-            'the path under test; the measuring subscriber keeps all), latency = receive '
-            'time − the send time carried in `header.stamp`:\n\n'
+            f'A {rate} Hz Imu stream for {seconds:g} s (reliable; the inputs of the node and '
+            'of the bare relay keep every message, the node by its default `input_history`, '
+            'and so does the measuring subscriber), latency = receive time − the send time '
+            'carried in `header.stamp`:\n\n'
             '| path | sent | received | median / p90 latency [µs] |\n|---|---:|---:|---:|\n'
             + '\n'.join(f'| {name} | {imu[k][0]} | {len(imu[k][1])} | {lat[k]:.0f} / '
                         f'{p90[k]:.0f} |' for k, name in (('node', 'node stream `imu`'),

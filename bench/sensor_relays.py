@@ -3,7 +3,8 @@ The peers the sensor streams are measured against, as their own rclpy processes.
 
 ``bare``: what the (de)serialization floor costs: an Imu relay ``imu_in`` -> ``imu_out``
 and a PointCloud2 relay ``cloud_in`` -> ``cloud_out`` that republish each message as
-it came (reliable, keep last 10, ``rclpy.spin``: the single-threaded executor).
+it came (reliable; the cloud keep last 10, the Imu input keep all like the node's;
+``rclpy.spin``: the single-threaded executor).
 
 ``tf2``: the same cloud relay doing what tf2_sensor_msgs' Python ``do_transform_cloud``
 does (ros2/geometry2, written here from its description, not copied): read the cloud as
@@ -20,6 +21,7 @@ from numpy.lib import recfunctions
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, PointCloud2
 from std_msgs.msg import Header
 
@@ -59,7 +61,10 @@ class SensorRelay(Node):
         self.imu_pub = self.create_publisher(Imu, 'imu_out', 10)
         relay = self.cloud_pub.publish if kind == 'bare' else self.tf2_cloud
         self.cloud_sub = self.create_subscription(PointCloud2, 'cloud_in', relay, 10)
-        self.imu_sub = self.create_subscription(Imu, 'imu_in', self.imu_pub.publish, 10)
+        # the Imu input keeps every message, as the node's stream input does by default
+        # (input_history keep_all), so the two are compared losing nothing
+        self.imu_sub = self.create_subscription(Imu, 'imu_in', self.imu_pub.publish, QoSProfile(
+            depth=10, history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE))
 
     def tf2_cloud(self, msg):
         self.cloud_pub.publish(tf2_style_transform(msg))
