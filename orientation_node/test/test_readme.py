@@ -80,6 +80,8 @@ def test_readme_stream_snippet_is_a_valid_configuration():
     block = next(b for b in re.findall(r'```yaml\n(.*?)```', TEXT, re.S) if 'streams:' in b)
     node = yaml.safe_load(block)['/**']['ros__parameters']
     assert node['streams'] == ['imu0', 'mag0']
+    assert block == (Path(__file__).resolve().parents[1] / 'config'
+                     / 'sensor_streams.yaml').read_text()
     for name in stream_config.check_names(node['streams']):
         values = {s.name: s.default for s in stream_config.STREAM_PARAMETERS}
         flat = dict(node[name])
