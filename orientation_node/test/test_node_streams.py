@@ -328,9 +328,16 @@ def test_mount_parameter_changes_at_run_time(harness, imu_pipe):
         assert good.successful, good.reason
         out = imu_pipe.send(imu_msg())
         assert close(vec(out.linear_acceleration), (0.0, 0.0, -G))     # now identity
+        (good,) = harness.set_parameters(eul0__frame_id='imu_base')
+        assert good.successful, good.reason
+        assert imu_pipe.send(imu_msg()).header.frame_id == 'imu_base'
+        (bad,) = harness.set_parameters(eul0__frame_id='')
+        assert not bad.successful and bad.reason == 'eul0.frame_id must not be empty'
+        (bad,) = harness.set_parameters(eul0__type='magnetic_field')
+        assert not bad.successful      # read-only: rclpy refuses it
     finally:
         assert all(r.successful for r in harness.set_parameters(
-            eul0__mount__rotation=list(old[1])))
+            eul0__mount__rotation=list(old[1]), eul0__frame_id='base_link'))
 
 
 nasty = st.sampled_from([math.nan, math.inf, -math.inf, 0.0, -0.0, 1e-320, 1e308, 1.0, -1.0])
@@ -548,3 +555,36 @@ def test_a_burst_comes_out_whole_and_in_order(streams_node, harness, imu_pipe):
     finally:
         harness.node.destroy_subscription(sub)
         harness.node.destroy_publisher(pub)
+
+
+def test_orientation_listeners_get_each_known_reframed_orientation(harness):
+    """The hook other outputs use: SensorStreams on a real rclpy node in this process."""
+    import rclpy
+    from rclpy.node import Node
+    from orientation_node.parameters import Settings
+    from orientation_node.streams import SensorStreams
+    overrides = [rclpy.Parameter(name, value=value) for name, value in [
+        ('streams', ['hook0']), ('hook0.type', 'imu'), ('hook0.input', 'test_hook/imu_raw'),
+        ('hook0.output', 'test_hook/imu'), ('hook0.frame_id', 'base_link'),
+        ('hook0.mount.rotation', [1.0, 0.0, 0.0, 0.0])]]
+    node = Node('stream_hook_test', parameter_overrides=overrides)
+    node.settings = Settings()
+    heard = []
+    try:
+        streams = SensorStreams(node)
+        streams.orientation_listeners.append(lambda *args: heard.append(args))
+        harness.executor.add_node(node)
+        pipe = Pipe(harness, Imu, '/test_hook/imu_raw', '/test_hook/imu')
+        try:
+            out = pipe.send(imu_msg())
+            assert out is not None
+            assert pipe.send(imu_msg(q=(0.0, 0.0, 0.0, 0.0), known=False)) is not None
+        finally:
+            pipe.close()
+        (name, header, q) = heard[0]
+        assert len(heard) == 1                          # the unknown one is not passed on
+        assert name == 'hook0' and header.frame_id == 'base_link'
+        assert same_rotation(q, (1.0, 0.0, 0.0, 0.0))   # (w, x, y, z): the robot is level
+    finally:
+        harness.executor.remove_node(node)
+        node.destroy_node()
