@@ -158,3 +158,9 @@ def test_readme_headline_matches_the_committed_docs():
         # the figure is the committed run's (its tables round to 2 or fewer decimals)
         figures = [float(n) for n in re.findall(r'\d+\.\d+', docs)]
         assert any(abs(f - float(value)) < 0.006 for f in figures), value
+
+
+def test_readme_names_every_section_of_only():
+    text = ' '.join(README.split())
+    listed = re.search(r'runs one section \(([^;)]*)', text).group(1)
+    assert [s.strip('` ') for s in listed.split(',')] == list(report.SECTIONS)
