@@ -35,6 +35,8 @@ PROG = 'orientation-convert'
 #: The default ``--tolerance``: the node's ``normalize_tolerance`` default, which is also
 #: the library's ORTHONORMAL_TOLERANCE for matrices.
 DEFAULT_TOLERANCE = policy.NORMALIZE_TOLERANCE
+#: The default ``--sequence`` of the output Euler angles (ROS roll-pitch-yaw).
+DEFAULT_SEQUENCE = 'xyz'
 
 
 @dataclasses.dataclass(frozen=True)
@@ -43,7 +45,7 @@ class Rules:
 
     normalize_tolerance: float = DEFAULT_TOLERANCE
     strict: bool = False
-    euler_sequence: str = 'xyz'
+    euler_sequence: str = DEFAULT_SEQUENCE
     #: how a refusal names the two options (policy names the node's parameters otherwise)
     tolerance_name: str = '--tolerance'
     strict_phrase: str = '--strict is given'
@@ -89,7 +91,8 @@ def _parser():
     parser.add_argument('--degrees', action='store_true',
                         help='every angle in and out in degrees (axis-angle angle, Euler '
                         'angles, rotation vector)')
-    parser.add_argument('--sequence', default='xyz', help='Euler sequence of the output')
+    parser.add_argument('--sequence', default=DEFAULT_SEQUENCE,
+                        help='Euler sequence of the output')
     parser.add_argument('--tolerance', type=_tolerance, default=DEFAULT_TOLERANCE,
                         help='how far from a rotation an input may be: a quaternion or Euler '
                         'parameters off unit by more are normalized (with a note), a matrix '

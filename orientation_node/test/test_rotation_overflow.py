@@ -46,20 +46,20 @@ def finite(value):
 
 
 def exact_rotate(q, p):
-    """R p with the matrix of the unit quaternion q, summed exactly."""
+    """Return R p for the matrix R of the unit quaternion q, summed exactly."""
     m = rot.quaternion_to_matrix(q)
     return tuple(float(sum(Fraction(a) * Fraction(b) for a, b in zip(row, p))) for row in m)
 
 
 def exact_norm(q):
-    """|q| from the exact sum of squares, correctly scaled; OverflowError beyond the floats."""
+    """Return |q| from the exact sum of squares; OverflowError beyond the floats."""
     exact2 = sum(Fraction(c) ** 2 for c in q)
     k = (exact2.denominator.bit_length() - exact2.numerator.bit_length()) // 2
     return math.ldexp(math.sqrt(float(exact2 * Fraction(2) ** (2 * k))), -k)
 
 
 def euler_product(angles, sequence):
-    """The rotation of Euler angles as the product of the three elementary rotations."""
+    """Return the rotation of Euler angles as the product of its three elementary rotations."""
     axes = {'x': (1, 0, 0), 'y': (0, 1, 0), 'z': (0, 0, 1)}
     q = rot.IDENTITY
     for letter, angle in zip(sequence, angles):
