@@ -324,3 +324,11 @@ def test_orientation_echo_commands_are_valid(command):
     args = echo.parser().parse_args(shlex.split(command)[1:])
     echo.check_args(args)
     assert args.topic.startswith('/')
+
+
+def test_every_make_target_is_named_in_the_readme():
+    makefile = (README.parent / 'Makefile').read_text()
+    phony = re.search(r'^\.PHONY: (.*)$', makefile, re.M).group(1).split()
+    for target in phony:
+        assert re.search(rf'^{re.escape(target)}:', makefile, re.M), target
+        assert f'`make {target}`' in TEXT or f'`make {target} ' in TEXT, target
