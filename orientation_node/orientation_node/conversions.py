@@ -31,7 +31,7 @@ __all__ = [
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
     'quaternion_from_xyzw', 'quaternion_to_xyzw', 'imu_from_msg', 'fill_imu',
     'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
-    'cloud_layout_from_msg',
+    'cloud_layout_from_msg', 'vector3_stamped_to_msg',
 ]
 
 
@@ -91,6 +91,18 @@ def vector3_to_msg(v, msg=None):
     msg.x = float(v[0])
     msg.y = float(v[1])
     msg.z = float(v[2])
+    return msg
+
+
+def vector3_stamped_to_msg(header, v):
+    """
+    Return a geometry_msgs/Vector3Stamped with ``header`` and ``vector`` = ``(x, y, z)``.
+
+    The node's Euler streams put the three angles of a sequence here in sequence
+    order: the first in ``x``, the second in ``y``, the third in ``z``.
+    """
+    msg = _geometry('Vector3Stamped')(header=header)
+    vector3_to_msg(v, msg.vector)
     return msg
 
 

@@ -49,6 +49,7 @@ from orientation_node import policy
 from orientation_node import rotation as rot
 from orientation_node import startup
 from orientation_node import stop
+from orientation_node.euler_streams import EulerStreams
 from orientation_node.parameters import given_parameters, NodeParameters
 from orientation_node.policy import InputError
 from orientation_node.streams import SensorStreams
@@ -180,6 +181,8 @@ class OrientationNode(Node):
         for topic in ('axis_angle', 'euler_parameters', 'euler_angles'):
             self.health.input(topic)
         diagnostics.watch_streams(self.health, self.sensor_streams)
+        # Euler angles of the inputs and of the Imu streams, for plotting
+        self.euler_streams = EulerStreams(self, self.health, self.sensor_streams)
 
         self.service_handles = [
             self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
@@ -284,6 +287,7 @@ class OrientationNode(Node):
         if self.orientation_pub.get_subscription_count():
             self.orientation_pub.publish(
                 conv.fill_orientation(Orientation(), q, self.settings.euler_sequence))
+        self.euler_streams.input(self._header(), q)
         self._composed = policy.follow(self._composed, q, self.settings.composition)
         self._last_input = q
         self.publish_pose()

@@ -162,6 +162,11 @@ PARAMETERS = (
          "has taken it, since each one changes the composed pose) or 'keep_last' (the last "
          'qos_depth inputs; older ones are dropped when the node falls behind). Read-only: '
          'set it at start-up.', read_only=True, choices=('keep_all', 'keep_last')),
+    Spec('publish_euler', True,
+         'Publish the Euler angles [rad] of each input rotation on euler, and of each '
+         "re-framed Imu stream's orientation on <output>/euler, as geometry_msgs/"
+         'Vector3Stamped: x, y, z = the first, second, third angle of euler_sequence (xyz: '
+         'roll, pitch, yaw); only while someone subscribes.'),
     Spec('publish_diagnostics', True,
          "Publish the node's health on /diagnostics (diagnostic_msgs/DiagnosticArray) at 1 Hz: "
          'one status named after the node with the input and output rate [Hz] of each topic, '
@@ -247,6 +252,7 @@ class Settings:
     tf_rate: float = _DEFAULT_FIELDS['tf_rate']
     executor: str = _DEFAULT_FIELDS['executor']
     input_history: str = _DEFAULT_FIELDS['input_history']
+    publish_euler: bool = _DEFAULT_FIELDS['publish_euler']
     publish_diagnostics: bool = _DEFAULT_FIELDS['publish_diagnostics']
 
     @property

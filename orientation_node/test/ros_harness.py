@@ -47,6 +47,7 @@ TOPICS = {
     '/markers': 'visualization_msgs/msg/MarkerArray',
     '/tf': 'tf2_msgs/msg/TFMessage',
     '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+    '/euler': 'geometry_msgs/msg/Vector3Stamped',
 }
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -37,7 +37,7 @@ def test_status_after_good_and_bad_inputs_and_calls(node, harness, statuses):
                                'in euler_angles [Hz]', 'out quaternion [Hz]']
     assert [k for k in first if k.startswith('out ')] == [
         'out quaternion [Hz]', 'out orientation [Hz]', 'out pose [Hz]', 'out markers [Hz]',
-        'out /tf [Hz]']
+        'out /tf [Hz]', 'out euler [Hz]']
     assert list(first)[-4:] == ['dropped inputs', 'refused calls', 'last drop', 'last refusal']
     assert (first['dropped inputs'], first['refused calls']) == ('0', '0')
     assert statuses[-1].level == DiagnosticStatus.OK and statuses[-1].message == 'ok'

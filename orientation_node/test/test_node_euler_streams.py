@@ -1,0 +1,86 @@
+"""Euler angles of a re-framed Imu stream over DDS: the source's stamp, the robot's angles."""
+
+import math
+import os
+import tempfile
+
+from geometry_msgs.msg import Vector3Stamped
+import pytest
+from sensor_msgs.msg import Imu
+import yaml
+
+from orientation_node import rotation as rot
+from ros_harness import NodeProcess
+
+TIMEOUT = 20.0
+#: an IMU mounted upside down (roll π) on the robot, re-framed into base_link
+PARAMS = {'/**': {'ros__parameters': {
+    'streams': ['imu0', 'mag0'],
+    'imu0': {'type': 'imu', 'input': 'euler_test/imu_raw', 'output': 'euler_test/imu',
+             'frame_id': 'base_link',
+             'mount': {'representation': 'euler_angles', 'rotation': [math.pi, 0.0, 0.0],
+                       'euler_sequence': 'xyz'}},
+    'mag0': {'type': 'magnetic_field', 'input': 'euler_test/mag_raw',
+             'output': 'euler_test/mag', 'frame_id': 'base_link', 'preset': 'ned_to_enu'},
+}}}
+
+
+@pytest.fixture(scope='module')
+def streams_node(harness):
+    handle, path = tempfile.mkstemp(prefix='euler_streams_', suffix='.yaml')
+    with os.fdopen(handle, 'w') as f:
+        yaml.safe_dump(PARAMS, f)
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess('--params-file', path)
+    try:
+        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+        yield proc
+        assert proc.stop() == 0, proc.output()
+        harness.wait_gone()
+    finally:
+        proc.stop()
+        os.unlink(path)
+
+
+def sensor_reading(robot):
+    """Return what an upside-down IMU reports on a robot at orientation ``robot`` (w, x, y, z)."""
+    # world -> sensor = world -> robot, then robot -> sensor (the mount, roll π)
+    return rot.multiply(robot, rot.axis_angle_to_quaternion((1, 0, 0), math.pi))
+
+
+def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
+    h = harness
+    euler = h.collector(Vector3Stamped, '/euler_test/imu/euler')
+    reframed = h.collector(Imu, '/euler_test/imu')
+    pub = h.node.create_publisher(Imu, '/euler_test/imu_raw', 10)
+    try:
+        assert h.spin_until(lambda: pub.get_subscription_count() > 0
+                            and h.node.count_publishers('/euler_test/imu/euler') > 0,
+                            TIMEOUT)
+        topics = dict(h.node.get_topic_names_and_types())
+        assert '/euler_test/mag/euler' not in topics     # only Imu streams have an orientation
+        for i, (roll, pitch, yaw) in enumerate([(0.0, 0.0, math.pi / 2), (0.1, -0.2, 0.3)]):
+            robot = rot.euler_to_quaternion((roll, pitch, yaw), 'xyz')
+            msg = Imu()
+            msg.header.stamp.sec, msg.header.stamp.nanosec = 1000 + i, 123
+            msg.header.frame_id = 'imu_link'
+            w, x, y, z = sensor_reading(robot)
+            msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = (
+                x, y, z, w)
+            pub.publish(msg)
+            assert h.spin_until(lambda: len(euler) > i, TIMEOUT), 'no euler angles'
+            out = euler[i]
+            assert (out.header.stamp.sec, out.header.stamp.nanosec) == (1000 + i, 123)
+            assert out.header.frame_id == 'base_link'
+            got = (out.vector.x, out.vector.y, out.vector.z)
+            assert all(abs(a - b) < 1e-9 for a, b in zip(got, (roll, pitch, yaw))), got
+        # an Imu without an orientation estimate gives no angles
+        msg.orientation_covariance[0] = -1.0
+        msg.header.stamp.sec = 2000
+        pub.publish(msg)
+        # the re-framed Imu goes out after its angles would have
+        assert h.spin_until(lambda: any(m.header.stamp.sec == 2000 for m in reframed), TIMEOUT)
+        h.spin_for(0.2)
+        assert all(m.header.stamp.sec != 2000 for m in euler)
+    finally:
+        h.node.destroy_publisher(pub)
