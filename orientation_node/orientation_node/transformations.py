@@ -518,21 +518,51 @@ def random_vector(size):
     return numpy.random.random(size)
 
 
+def _finite_result(result, inputs, what):
+    """Return ``result``, or raise RotationOverflowError if finite inputs gave inf or NaN."""
+    if numpy.all(numpy.isfinite(result)) or not all(
+            numpy.all(numpy.isfinite(numpy.asarray(m, dtype=numpy.float64))) for m in inputs):
+        return result
+    raise _rot.RotationOverflowError(what, 'has entries beyond the largest float')
+
+
 def inverse_matrix(matrix):
-    """Return the inverse of a square matrix (``numpy.linalg.inv``)."""
-    return numpy.linalg.inv(matrix)
+    """
+    Return the inverse of a square matrix (``numpy.linalg.inv``).
+
+    Difference: a finite matrix whose inverse has entries beyond the largest float
+    raises RotationOverflowError (tf_transformations: inf).
+    """
+    with numpy.errstate(over='ignore', invalid='ignore', divide='ignore'):
+        result = numpy.linalg.inv(matrix)
+    return _finite_result(result, [matrix], 'inverse')
 
 
 def concatenate_matrices(*matrices):
-    """Return the product of 4×4 matrices, left to right (the identity for none)."""
+    """
+    Return the product of 4×4 matrices, left to right (the identity for none).
+
+    Difference: finite matrices whose product has entries beyond the largest float
+    raise RotationOverflowError (tf_transformations: inf).
+    """
     m = numpy.identity(4)
-    for other in matrices:
-        m = numpy.dot(m, other)
-    return m
+    with numpy.errstate(over='ignore', invalid='ignore'):
+        for other in matrices:
+            m = numpy.dot(m, other)
+    return _finite_result(m, matrices, 'product')
 
 
 def is_same_transform(matrix0, matrix1):
-    """Return True if two 4×4 matrices perform the same transformation (homogeneous scale)."""
-    m0 = numpy.array(matrix0, dtype=numpy.float64)
-    m1 = numpy.array(matrix1, dtype=numpy.float64)
-    return bool(numpy.allclose(m0 / m0[3, 3], m1 / m1[3, 3]))
+    """
+    Return True if two 4×4 matrices perform the same transformation (homogeneous scale).
+
+    Difference: a matrix whose entries divided by its ``[3, 3]`` go beyond the largest
+    float raises RotationOverflowError (tf_transformations compares inf with inf).
+    """
+    scaled = []
+    for name, matrix in (('matrix0', matrix0), ('matrix1', matrix1)):
+        m = numpy.array(matrix, dtype=numpy.float64)
+        with numpy.errstate(over='ignore', invalid='ignore', divide='ignore'):
+            h = m / m[3, 3]
+        scaled.append(_finite_result(h, [m], name) if m[3, 3] != 0.0 else h)
+    return bool(numpy.allclose(*scaled))

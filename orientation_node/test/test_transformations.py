@@ -408,6 +408,41 @@ def test_sizes_near_the_float_limits():
         tft.rotation_from_matrix(far)
 
 
+def test_matrix_products_beyond_the_float_range_are_refused():
+    big = 1.7e308
+    t = tft.translation_matrix([big, 0.0, 0.0])
+    assert tft.concatenate_matrices(t, tft.translation_matrix([-big, 0.0, 0.0]))[0, 3] == 0.0
+    with pytest.raises(rot.RotationOverflowError, match='^product'):
+        tft.concatenate_matrices(t, t)                        # 2 * 1.7e308
+    assert tft.inverse_matrix(t)[0, 3] == -big
+    with pytest.raises(rot.RotationOverflowError, match='^inverse'):
+        tft.inverse_matrix(numpy.diag([1e-320, 1.0, 1.0, 1.0]))
+    # divided by its [3, 3] of 0.5, the matrix is beyond the floats
+    assert tft.is_same_transform(t, 0.5 * t)
+    with pytest.raises(rot.RotationOverflowError, match='^matrix1'):
+        tft.is_same_transform(numpy.identity(4), numpy.diag([big, 1.0, 1.0, 0.5]))
+
+
+# every function of the adapter and where it is checked near the float limits
+NEAR_LIMITS = {
+    'vector_norm', 'unit_vector', 'quaternion_matrix', 'quaternion_inverse',
+    'rotation_matrix', 'rotation_from_matrix', 'concatenate_matrices', 'inverse_matrix',
+    'is_same_transform',
+    # through the library, whose sweep is test_rotation_overflow.py
+    'euler_matrix', 'euler_from_matrix', 'euler_from_quaternion', 'quaternion_from_euler',
+    'quaternion_about_axis', 'quaternion_from_matrix', 'quaternion_multiply',
+    'quaternion_conjugate', 'quaternion_slerp',
+}
+# nothing to overflow: no arithmetic on the inputs, or inputs in [0, 1)
+NO_ARITHMETIC = {'identity_matrix', 'translation_matrix', 'translation_from_matrix',
+                 'random_quaternion', 'random_rotation_matrix', 'random_vector'}
+
+
+def test_every_adapter_function_is_accounted_for_near_the_limits():
+    functions = {n for n in tft.__all__ if n != 'RotationError'}
+    assert functions == NEAR_LIMITS | NO_ARITHMETIC
+
+
 def test_matrix_helpers():
     rng = numpy.random.default_rng(17)
     m0 = tft.random_rotation_matrix(rng.random(3))
