@@ -65,6 +65,11 @@ def layout(fields, point_step, row_step, width, height, is_bigendian, size):
                              f'not fit in point_step {point_step}')
         dtypes.append(numpy.dtype(order + ('f4' if datatype == FLOAT32 else 'f8')))
         offsets.append(offset)
+    spans = sorted((o, o + d.itemsize, a) for o, d, a in zip(offsets, dtypes, 'xyz'))
+    for (_, end, first), (start, _, second) in zip(spans, spans[1:]):
+        if start < end:
+            raise InputError(f'fields {first!r} and {second!r} overlap (offsets '
+                             f'{offsets[0]}, {offsets[1]}, {offsets[2]} for x, y, z)')
     if width * height and row_step < width * point_step:
         raise InputError(f'row_step {row_step} is less than width {width} x point_step '
                          f'{point_step}')

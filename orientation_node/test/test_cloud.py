@@ -149,6 +149,10 @@ XYZ = [('x', 0, F32, 1), ('y', 4, F32, 1), ('z', 8, F32, 1)]
     (XYZ[:2] + [('z', 8, F32, 3)], 12, 12, 1, 1, 12, "fields 'z' has count 3, not 1"),
     (XYZ[:2] + [('z', 8, F64, 1)], 12, 12, 1, 1, 12,
      "fields 'z' at offset 8 (FLOAT64) does not fit in point_step 12"),
+    ([('x', 0, F32, 1), ('y', 2, F32, 1), ('z', 8, F32, 1)], 12, 12, 1, 1, 12,
+     "fields 'x' and 'y' overlap (offsets 0, 2, 8 for x, y, z)"),
+    ([('x', 8, F64, 1), ('y', 0, F32, 1), ('z', 12, F32, 1)], 16, 16, 1, 1, 16,
+     "fields 'x' and 'z' overlap (offsets 8, 0, 12 for x, y, z)"),
     (XYZ, 12, 20, 2, 1, 20, 'row_step 20 is less than width 2 x point_step 12'),
     (XYZ, 12, 24, 2, 1, 23, 'data has 23 bytes, not row_step 24 x height 1 = 24'),
     (XYZ, 12, 24, 2, 2, 50, 'data has 50 bytes, not row_step 24 x height 2 = 48'),
@@ -158,3 +162,9 @@ def test_bad_layouts_are_refused_naming_the_field(fields, point_step, row_step, 
     with pytest.raises(InputError) as info:
         cloud.layout(fields, point_step, row_step, width, height, False, size)
     assert str(info.value).startswith(text), str(info.value)
+
+
+def test_fields_that_touch_but_do_not_overlap_are_accepted():
+    grid = cloud.layout([('x', 8, F64, 1), ('y', 0, F32, 1), ('z', 4, F32, 1)], 16, 16, 1, 1,
+                        False, 16)
+    assert grid.offsets == (8, 0, 4) and [d.itemsize for d in grid.dtypes] == [8, 4, 4]
