@@ -151,6 +151,8 @@ XYZ = [('x', 0, F32, 1), ('y', 4, F32, 1), ('z', 8, F32, 1)]
      "fields 'z' at offset 8 (FLOAT64) does not fit in point_step 12"),
     ([('x', 0, F32, 1), ('y', 2, F32, 1), ('z', 8, F32, 1)], 12, 12, 1, 1, 12,
      "fields 'x' and 'y' overlap (offsets 0, 2, 8 for x, y, z)"),
+    ([('x', 0, F32, 1), ('y', 3, F32, 1), ('z', 8, F32, 1)], 12, 12, 1, 1, 12,
+     "fields 'x' and 'y' overlap (offsets 0, 3, 8 for x, y, z)"),     # by one byte
     ([('x', 8, F64, 1), ('y', 0, F32, 1), ('z', 12, F32, 1)], 16, 16, 1, 1, 16,
      "fields 'x' and 'z' overlap (offsets 8, 0, 12 for x, y, z)"),
     (XYZ, 12, 20, 2, 1, 20, 'row_step 20 is less than width 2 x point_step 12'),
