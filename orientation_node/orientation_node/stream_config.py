@@ -78,8 +78,10 @@ STREAM_PARAMETERS = (
     Spec('mount.representation', 'quaternion',
          'How mount.rotation is written: ' + '; '.join(
              f'{name} ({count} numbers: {what})'
-             for name, (count, what) in REPRESENTATIONS.items()) + '.',
-         choices=tuple(REPRESENTATIONS)),
+             for name, (count, what) in REPRESENTATIONS.items()) + '. Read-only (rclpy '
+         'sets the parameters of one request one at a time, so a representation and a rotation '
+         'of another length could not change together).',
+         read_only=True, choices=tuple(REPRESENTATIONS)),
     Spec('mount.rotation', _IDENTITY_XYZW,
          'The mount: the orientation of the sensor frame in frame_id (a vector measured by '
          'the sensor is R v in frame_id), written as mount.representation says.',

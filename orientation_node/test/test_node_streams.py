@@ -333,8 +333,10 @@ def test_mount_parameter_changes_at_run_time(harness, imu_pipe):
         assert imu_pipe.send(imu_msg()).header.frame_id == 'imu_base'
         (bad,) = harness.set_parameters(eul0__frame_id='')
         assert not bad.successful and bad.reason == 'eul0.frame_id must not be empty'
-        (bad,) = harness.set_parameters(eul0__type='magnetic_field')
-        assert not bad.successful      # read-only: rclpy refuses it
+        for name, value in (('eul0__type', 'magnetic_field'),
+                            ('eul0__mount__representation', 'quaternion')):
+            (bad,) = harness.set_parameters(**{name: value})
+            assert not bad.successful and 'read-only' in bad.reason, bad.reason
     finally:
         assert all(r.successful for r in harness.set_parameters(
             eul0__mount__rotation=list(old[1]), eul0__frame_id='base_link'))

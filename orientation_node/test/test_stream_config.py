@@ -109,3 +109,21 @@ def test_parameter_names_follow_the_table():
     names = config.parameter_names('imu0')
     assert names[:4] == ['imu0.type', 'imu0.input', 'imu0.output', 'imu0.frame_id']
     assert 'imu0.mount.rotation' in names and len(names) == len(config.STREAM_PARAMETERS)
+
+
+def test_readme_table_lists_every_stream_parameter_with_its_default():
+    import re
+    from pathlib import Path
+    text = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
+    rows = re.findall(r'^\| `N\.([a-z_.]+)` \| [^|]+ \| ([^|]+) \|', text, re.M)
+    assert [name for name, _ in rows] == [s.name for s in config.STREAM_PARAMETERS]
+    for (name, default), spec in zip(rows, config.STREAM_PARAMETERS):
+        literal = re.fullmatch(r'`(.*)`', default.strip())
+        if literal:
+            assert literal.group(1) == str(spec.default).replace("'", ''), name
+        else:   # required strings and empty defaults
+            assert spec.default == '' and default.strip() in ('(required)', 'empty'), name
+        if spec.read_only:
+            row = next(line for line in text.splitlines()
+                       if line.startswith(f'| `N.{name}` |'))
+            assert 'read-only' in row, name
