@@ -7,6 +7,7 @@ and stops it with a signal. :class:`Harness` is an rclpy node in the test proces
 with helpers to call services, publish and wait for messages.
 """
 
+import contextlib
 import functools
 import importlib
 import os
@@ -133,6 +134,29 @@ class NodeProcess:
                 if line.startswith('VmRSS:'):
                     return int(line.split()[1])
         raise RuntimeError('no VmRSS')
+
+
+@contextlib.contextmanager
+def node_with_params(harness, text, prefix='params_'):
+    """
+    Run the node with a params file holding ``text`` for the ``with`` block; yield it.
+
+    The node must come up and, after the block, stop with exit code 0; the file is
+    removed and the node stopped also when the block fails.
+    """
+    handle, path = tempfile.mkstemp(prefix=prefix, suffix='.yaml')
+    with os.fdopen(handle, 'w') as f:
+        f.write(text)
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess('--params-file', path)
+    try:
+        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+        yield proc
+        assert proc.stop() == 0, proc.output()
+        harness.wait_gone()
+    finally:
+        proc.stop()
+        os.unlink(path)
 
 
 class Harness:

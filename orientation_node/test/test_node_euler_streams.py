@@ -1,8 +1,6 @@
 """Euler angles of a re-framed Imu stream over DDS: the source's stamp, the robot's angles."""
 
 import math
-import os
-import tempfile
 
 from geometry_msgs.msg import Vector3Stamped
 import pytest
@@ -10,7 +8,7 @@ from sensor_msgs.msg import Imu
 import yaml
 
 from orientation_node import rotation as rot
-from ros_harness import NodeProcess
+from ros_harness import node_with_params
 
 TIMEOUT = 20.0
 #: an IMU mounted upside down (roll π) on the robot, re-framed into base_link
@@ -27,19 +25,8 @@ PARAMS = {'/**': {'ros__parameters': {
 
 @pytest.fixture(scope='module')
 def streams_node(harness):
-    handle, path = tempfile.mkstemp(prefix='euler_streams_', suffix='.yaml')
-    with os.fdopen(handle, 'w') as f:
-        yaml.safe_dump(PARAMS, f)
-    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
-    proc = NodeProcess('--params-file', path)
-    try:
-        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+    with node_with_params(harness, yaml.safe_dump(PARAMS), 'euler_streams_') as proc:
         yield proc
-        assert proc.stop() == 0, proc.output()
-        harness.wait_gone()
-    finally:
-        proc.stop()
-        os.unlink(path)
 
 
 def sensor_reading(robot):

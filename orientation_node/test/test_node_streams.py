@@ -27,7 +27,7 @@ import yaml
 from orientation_node.policy import InputError
 from orientation_node.streams import TF_STATIC_QOS
 
-from ros_harness import NodeProcess  # noqa: I100
+from ros_harness import node_with_params, NodeProcess  # noqa: I100
 
 G = 9.80665
 S = math.sqrt(0.5)
@@ -74,19 +74,8 @@ BEST_EFFORT = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
 @pytest.fixture(scope='module')
 def streams_node(harness):
     """Start the node with the stream params file; stop it after the module."""
-    handle, path = tempfile.mkstemp(prefix='streams_', suffix='.yaml')
-    with os.fdopen(handle, 'w') as f:
-        f.write(params_text())
-    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
-    proc = NodeProcess('--params-file', path)
-    try:
-        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+    with node_with_params(harness, params_text(), 'streams_') as proc:
         yield proc
-        assert proc.stop() == 0, proc.output()
-        harness.wait_gone()
-    finally:
-        proc.stop()
-        os.unlink(path)
 
 
 class Pipe:
