@@ -21,7 +21,8 @@ setup(
         # exists (console_scripts land in lib/<package>, for `ros2 run`, only)
         ('bin', glob('bin/*')),
     ],
-    scripts=['scripts/orientation_node'],
+    # plain scripts (their stop handler before anything loads); orientation-echo also in bin/
+    scripts=['scripts/orientation_node', 'bin/orientation-echo'],
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='orientation_node developers',
@@ -33,7 +34,6 @@ setup(
     entry_points={
         'console_scripts': [
             'orientation-convert = orientation_node.convert:main',
-            'orientation-echo = orientation_node.echo:main',
         ],
     },
 )

@@ -51,8 +51,8 @@ def executable():
 class Echo:
     """orientation-echo in its own process; its stdout and stderr lines read as they come."""
 
-    def __init__(self, *args):
-        self.proc = subprocess.Popen([executable(), *args], stdout=subprocess.PIPE,
+    def __init__(self, *args, exe=None):
+        self.proc = subprocess.Popen([exe or executable(), *args], stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
                                      text=True)
         self.out = queue.Queue()
@@ -135,8 +135,8 @@ def echo_runs():
     """Start echoes; kill whatever is left running after the test (also on failure)."""
     started = []
 
-    def start(*args):
-        e = Echo(*args)
+    def start(*args, exe=None):
+        e = Echo(*args, exe=exe)
         started.append(e)
         return e
     yield start
@@ -280,8 +280,19 @@ def test_child_on_a_type_without_transforms_is_one_line(publish, echo_runs):
                    f'topics; {topic} has type geometry_msgs/msg/Pose']
 
 
-def test_ctrl_c_while_waiting_for_the_topic_exits_0(echo_runs):
-    e = echo_runs(f'/echo_later_{os.getpid()}', '--wait', '0')
+def ros2_run_executable():
+    """Return the copy ``ros2 run orientation_node orientation-echo`` starts."""
+    from ament_index_python.packages import get_package_prefix
+    return os.path.join(get_package_prefix('orientation_node'), 'lib', 'orientation_node',
+                        'orientation-echo')
+
+
+@pytest.mark.parametrize('where', ['PATH', 'ros2 run'])
+def test_ctrl_c_in_start_up_or_while_waiting_exits_0(echo_runs, where):
+    # sent as soon as the handler is in place: during start-up (rclpy still loading) or
+    # while the echo waits for a publisher
+    exe = executable() if where == 'PATH' else ros2_run_executable()
+    e = echo_runs(f'/echo_later_{os.getpid()}', '--wait', '0', exe=exe)
     assert e.interrupt() == (0, [], [])
 
 
