@@ -1,7 +1,8 @@
-"""Euler angles of a re-framed Imu stream over DDS: the source's stamp, the robot's angles."""
+"""A re-framed Imu stream over DDS: its Euler angles (source stamp, robot angles), its health."""
 
 import math
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Vector3Stamped
 import pytest
 from sensor_msgs.msg import Imu
@@ -71,3 +72,34 @@ def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
         assert all(m.header.stamp.sec != 2000 for m in euler)
     finally:
         h.node.destroy_publisher(pub)
+
+
+def test_diagnostics_count_the_stream(streams_node, harness):
+    h = harness
+    statuses = []
+    sub = h.node.create_subscription(
+        DiagnosticArray, '/diagnostics',
+        lambda m: statuses.extend(s for s in m.status if s.name == 'orientation_node'), 10)
+    pub = h.node.create_publisher(Imu, '/euler_test/imu_raw', 10)
+    try:
+        assert h.spin_until(lambda: pub.get_subscription_count() > 0 and statuses, TIMEOUT)
+        keys = [kv.key for kv in statuses[-1].values]
+        for key in ('in euler_test/imu_raw [Hz]', 'in euler_test/mag_raw [Hz]',
+                    'out euler_test/imu [Hz]', 'out euler_test/mag [Hz]',
+                    'out euler_test/imu/euler [Hz]'):
+            assert key in keys, keys
+        before = int(dict((kv.key, kv.value) for kv in statuses[-1].values)['dropped inputs'])
+        bad = Imu()
+        bad.orientation.x = float('nan')
+        pub.publish(bad)
+
+        def counted():
+            v = {kv.key: kv.value for kv in statuses[-1].values}
+            return int(v['dropped inputs']) == before + 1
+        assert h.spin_until(counted, TIMEOUT)
+        last = {kv.key: kv.value for kv in statuses[-1].values}['last drop']
+        assert last.startswith('euler_test/imu_raw: orientation '), last
+        assert any(s.level == DiagnosticStatus.WARN for s in statuses)
+    finally:
+        h.node.destroy_publisher(pub)
+        h.node.destroy_subscription(sub)
