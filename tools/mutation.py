@@ -52,6 +52,10 @@ MODULES = {
     'transformations.py': (['orientation_node/transformations.py'],
                            ['test/test_transformations.py', 'test/test_doctests.py']),
 }
+# Modules whose tests start rclpy in the test process: a process forked from one that
+# already ran rclpy hangs in rclpy.init, so their mutants are forked from a server that
+# only collected the tests (mutmut's forkserver isolation; slower, but each is real).
+FORKSERVER = {'parameters.py'}
 # These run what a user's shell runs (a bare interpreter with no venv, `. ./env.sh` in the
 # repository, the installed script): they cannot import mutmut's trampoline in a mutated
 # module, or do not run the mutated copy at all. What they check is where the code runs,
@@ -98,7 +102,8 @@ def _prepare(root, name, only, tests):
         f'only_mutate = {toml_list(only)}\n'
         f'also_copy = {toml_list(also)}\n'
         f'pytest_add_cli_args_test_selection = {toml_list(tests)}\n'
-        f'pytest_add_cli_args = {toml_list(pytest_args)}\n')
+        f'pytest_add_cli_args = {toml_list(pytest_args)}\n'
+        + ('process_isolation = "forkserver"\n' if name in FORKSERVER else ''))
     return work
 
 

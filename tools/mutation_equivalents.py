@@ -54,4 +54,26 @@ EQUIVALENT = [
      'before': ["'rotation_vector'), ''"], 'after': ["None), ''"],
      'why': "the library names a rotation-vector error 'rotation_vector' itself, which "
             'field_error keeps when the prefix is falsy: the same message'},
+    # parameters.py
+    {'file': 'orientation_node/parameters.py', 'function': 'x_descriptor',
+     'before': ['d.floating_point_range = [FloatingPointRange(from_value=float(low),',
+                'to_value=float(high), step=0.0)]'],
+     'after': ['d.floating_point_range = [FloatingPointRange(to_value=float(high), step=0.0)]'],
+     'why': "FloatingPointRange's from_value defaults to 0.0, where every floating-point "
+            'range of the table starts (normalize_tolerance, tf_rate)'},
+    {'file': 'orientation_node/parameters.py', 'function': 'x_descriptor',
+     'before': ['to_value=float(high), step=0.0)]'], 'after': ['to_value=float(high), )]'],
+     'why': "FloatingPointRange's step defaults to 0.0 (no step), the value given"},
+    {'file': 'orientation_node/parameters.py',
+     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters_callback',
+     'before': ['if len(request.parameters) > 1:'], 'after': ['if len(request.parameters) >= 1:'],
+     'why': 'one parameter set atomically is that parameter set alone: accepted or refused '
+            "with the same reason (a refused one is then tried once more by rclpy's path, "
+            'which refuses it the same way)'},
+    {'file': 'orientation_node/parameters.py',
+     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters_callback',
+     'before': ['whole = SetParametersResult(successful=False)'],
+     'after': ['whole = SetParametersResult(successful=None)'],
+     'why': 'only the truth of successful is read (None is falsy, like False), and this '
+            'result is never sent'},
 ]

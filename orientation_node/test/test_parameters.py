@@ -176,3 +176,171 @@ def test_a_zero_initial_orientation_is_quoted_as_given():
         validate(Settings(), 'initial_pose.orientation', [0.0, 0.0, 0.0, 0.0])
     assert str(caught.value) == (
         'initial_pose.orientation (x=0.0, y=0.0, z=0.0, w=0.0) is zero: not a rotation')
+
+
+# ------------------------------------------------- found by make mutation (docs/mutation.md)
+# NodeParameters on a real rclpy node in this process: the values
+# given at start, every declaration, and changes through the node and through the
+# set_parameters service's callback (no other process, no DDS traffic).
+
+@pytest.fixture
+def make_node(ros_context):
+    from rclpy.node import Node
+    made = []
+
+    def make(*overrides):
+        args = ['--ros-args'] + [a for o in overrides for a in ('-p', o)] if overrides else []
+        node = Node(f'parameters_test_{len(made)}', start_parameter_services=False,
+                    cli_args=args)
+        made.append(node)
+        return node
+    yield make
+    for node in made:
+        node.destroy_node()
+
+
+def _set(node, **values):
+    from rclpy.parameter import Parameter
+    return node.set_parameters([Parameter(k, value=v) for k, v in values.items()])
+
+
+def test_declare_checks_what_is_given_then_declares_every_parameter(make_node):
+    from orientation_node.parameters import given_parameters, NodeParameters
+    node = make_node('tf_rate:=5.0', 'frame_id:=map')
+    assert given_parameters(node) == {'tf_rate': 5.0, 'frame_id': 'map'}
+    settings = NodeParameters(node).settings
+    assert settings == validate_all(Settings(), {'tf_rate': 5.0, 'frame_id': 'map'})
+    assert node.get_parameter('tf_rate').value == 5.0
+    for spec in PARAMETERS:
+        if spec.name not in ('tf_rate', 'frame_id'):
+            assert node.get_parameter(spec.name).value == spec.default, spec.name
+        described = node.describe_parameter(spec.name)
+        expected = descriptor(spec)
+        assert described.description == expected.description, spec.name
+        assert described.additional_constraints == expected.additional_constraints
+        assert described.read_only == expected.read_only
+        assert list(described.floating_point_range) == list(expected.floating_point_range)
+        assert list(described.integer_range) == list(expected.integer_range)
+
+
+def test_declare_refuses_a_bad_given_value_with_the_reason_alone(make_node):
+    from orientation_node.parameters import NodeParameters
+    from orientation_node.startup import StartupError
+    with pytest.raises(StartupError) as info:
+        NodeParameters(make_node('tf_rate:=-1.0'))
+    assert str(info.value) == 'tf_rate -1.0 is outside 0 <= value <= 10000 (or not finite)'
+
+
+@pytest.fixture
+def watched(make_node):
+    from orientation_node.parameters import NodeParameters
+    node = make_node()
+    params = NodeParameters(node)
+    changes = []
+    params.watch(lambda old, new: changes.append((old, new)))
+    return node, params, changes
+
+
+def test_a_change_is_checked_then_reported_once(watched):
+    node, params, changes = watched
+    assert [r.successful for r in _set(node, tf_rate=2.0)] == [True]
+    assert changes == [(Settings(), validate(Settings(), 'tf_rate', 2.0))]
+    assert params.settings == changes[-1][1]
+    _set(node, tf_rate=2.0)                       # the same value: the Settings do not change
+    assert len(changes) == 1
+    refused = _set(node, euler_sequence='xxy')[0]
+    assert not refused.successful
+    assert refused.reason.startswith("euler_sequence 'xxy' is not one of the 24 Euler sequences")
+    assert node.get_parameter('euler_sequence').value == 'xyz' and len(changes) == 1
+    # each change is judged on the current settings: frame_id is map now
+    _set(node, frame_id='map')
+    refused = _set(node, child_frame_id='map')[0]
+    assert refused.reason == ("child_frame_id 'map' must differ from frame_id (a transform "
+                              'from a frame to itself)')
+    assert changes[-1][1].frame_id == 'map' and changes[-1][1].child_frame_id == 'orientation'
+    assert params.settings == changes[-1][1] and changes[-1][0].frame_id == 'world'
+
+
+def _request(**values):
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.parameter import Parameter
+    request = SetParameters.Request()
+    request.parameters = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
+    return request
+
+
+def _call(service, **values):
+    from rcl_interfaces.srv import SetParameters
+    response = service._set_parameters_callback(_request(**values), SetParameters.Response())
+    return [(r.successful, r.reason) for r in response.results]
+
+
+def test_one_request_is_tried_as_a_whole_first(watched):
+    node, params, changes = watched
+    service = params.service
+    # a swap: each value alone would clash with the other's old value
+    assert [ok for ok, _ in _call(service, frame_id='orientation', child_frame_id='world')] \
+        == [True, True]
+    assert (node.get_parameter('frame_id').value,
+            node.get_parameter('child_frame_id').value) == ('orientation', 'world')
+    assert (params.settings.frame_id, params.settings.child_frame_id) == ('orientation', 'world')
+    assert changes == [(Settings(), params.settings)]        # one change, reported once
+
+
+def test_a_request_invalid_as_a_whole_keeps_its_valid_values(watched):
+    node, params, _ = watched
+    service = params.service
+    assert _call(service, tf_rate=3.0, frame_id='') == [
+        (True, ''), (False, 'frame_id must not be empty')]
+    assert node.get_parameter('tf_rate').value == 3.0
+    assert node.get_parameter('frame_id').value == 'world'
+    # a name the node does not have: refused alone, the others applied
+    results = _call(service, tf_rate=4.0, nope=1.0)
+    assert results[0] == (True, '') and not results[1][0]
+    assert node.get_parameter('tf_rate').value == 4.0
+
+
+@pytest.mark.parametrize('name,value,text', [
+    ('initial_pose.position', [1.0, 2.0], 'initial_pose.position must have 3 elements, got 2'),
+    ('frame_id', '', 'frame_id must not be empty'),
+    ('frame_id', '//map',
+     "frame_id '//map' must not start with '/' (tf2 refuses such frame ids; write 'map')"),
+    ('child_frame_id', '/Xbase',
+     "child_frame_id '/Xbase' must not start with '/' (tf2 refuses such frame ids; write "
+     "'Xbase')"),
+    ('initial_pose.orientation', [1.0, 2.0],
+     'initial_pose.orientation must have 4 elements, got 2'),
+    ('euler_sequence', 'xxy', "euler_sequence 'xxy' is not one of the 24 Euler sequences: "
+     "three letters from 'xyz', no letter twice in a row, all lower case (extrinsic) or all "
+     "upper case (intrinsic), e.g. 'xyz', 'ZYX', 'zxz'"),
+])
+def test_refusals_in_full(name, value, text):
+    with pytest.raises(ValueError) as info:
+        validate(Settings(), name, value)
+    assert str(info.value) == text
+
+
+def test_choices_are_listed_in_the_refusal_and_the_descriptor():
+    spec = next(s for s in PARAMETERS if s.name == 'composition')
+    choices = ', '.join(repr(c) for c in spec.choices)
+    assert choices.startswith("'fixed', 'moving'")
+    with pytest.raises(ValueError) as info:
+        validate(Settings(), 'composition', 'diag')
+    assert str(info.value) == f"composition 'diag' is not one of {choices}"
+    assert descriptor(spec).additional_constraints == f'one of {choices}'
+
+
+def test_descriptors_state_ranges_and_constraints():
+    by_name = {s.name: s for s in PARAMETERS}
+    tf_rate = descriptor(by_name['tf_rate'])
+    assert tf_rate.description == by_name['tf_rate'].description + \
+        ' Range: 0 <= value <= 10000.'
+    assert tf_rate.additional_constraints == '0 <= value <= 10000'
+    assert [(r.from_value, r.to_value, r.step) for r in tf_rate.floating_point_range] == [
+        (0.0, 10000.0, 0.0)]
+    depth = descriptor(by_name['qos_depth'])
+    assert [(r.from_value, r.to_value, r.step) for r in depth.integer_range] == [(1, 10000, 1)]
+    position = descriptor(by_name['initial_pose.position'])
+    assert position.description == by_name['initial_pose.position'].description
+    assert position.additional_constraints == '3 finite numbers [m]'
+    assert range_text(by_name['frame_id']) == ''
