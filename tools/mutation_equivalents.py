@@ -76,4 +76,12 @@ EQUIVALENT = [
      'after': ['whole = SetParametersResult(successful=None)'],
      'why': 'only the truth of successful is read (None is falsy, like False), and this '
             'result is never sent'},
+    {'file': 'orientation_node/parameters.py', 'function': 'xǁNodeParametersǁ__init__',
+     'before': ['self._pending = self.settings'], 'after': ['self._pending = None'],
+     'why': 'the first _pending is never read: rclpy calls _commit only after _check '
+            'accepted the change, and _check sets _pending first'},
+    {'file': 'orientation_node/parameters.py', 'function': 'xǁNodeParametersǁ_check',
+     'before': ['return SetParametersResult(successful=False, reason=str(error))'],
+     'after': ['return SetParametersResult(reason=str(error))'],
+     'why': "SetParametersResult's successful defaults to False, the value given"},
 ]

@@ -208,7 +208,9 @@ def test_declare_checks_what_is_given_then_declares_every_parameter(make_node):
     from orientation_node.parameters import given_parameters, NodeParameters
     node = make_node('tf_rate:=5.0', 'frame_id:=map')
     assert given_parameters(node) == {'tf_rate': 5.0, 'frame_id': 'map'}
-    settings = NodeParameters(node).settings
+    params = NodeParameters(node)
+    settings = params.settings
+    assert params.service is None            # no parameter services until watch()
     assert settings == validate_all(Settings(), {'tf_rate': 5.0, 'frame_id': 'map'})
     assert node.get_parameter('tf_rate').value == 5.0
     for spec in PARAMETERS:
