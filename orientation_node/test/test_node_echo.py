@@ -302,3 +302,14 @@ def test_sigterm_exits_0(publish, echo_runs):
     assert len(e.lines(1)) == 1
     e.proc.send_signal(signal.SIGTERM)
     assert e.wait() == (0, [], [])
+
+
+def test_rate_throttles_printing(harness, publish, echo_runs):
+    messages = [every_type(q)['geometry_msgs/msg/Quaternion'] for q, _ in SAMPLES]
+    topic, _ = publish(Quaternion, messages)
+    e = echo_runs(topic, '--rate', '0.001')     # one line per 1000 s
+    assert e.lines(1) == [f'stamp -  frame -  xyz [deg]  {SAMPLES[0][1]}  gimbal_lock no']
+    # the other two samples arrive with the first (one latched burst); give them time to
+    # be printed if the throttle let them through
+    harness.spin_for(1.0)
+    assert e.interrupt() == (0, [], [])
