@@ -9,6 +9,7 @@ and each documented difference.
 
 import itertools
 import math
+import warnings
 
 from geometry_msgs.msg import Quaternion
 import numpy
@@ -541,3 +542,107 @@ def test_readme_error_example_is_what_the_adapter_says():
     with pytest.raises(RotationError) as info:
         tft.quaternion_multiply([0, 0, 0, 1], [0, 0, math.nan, 1])
     assert str(info.value) == 'quaternion0 (x=0.0, y=0.0, z=nan, w=1.0) is not finite'
+
+
+# ------------------------------------------------- found by make mutation (docs/mutation.md)
+
+def _far_axis():
+    m = tft.rotation_matrix(1e-10, [0, 0, 1])
+    m[:3, 3] = [1e300, 0.0, 0.0]
+    return m
+
+
+def _screw(along):
+    m = tft.rotation_matrix(0.5, [0, 0, 1])
+    m[:3, 3] = [0.0, 0.0, along]
+    return m
+
+
+def _big():
+    m = numpy.identity(4) * 1e200
+    m[3, 3] = 1.0
+    return m
+
+
+def _tiny_w():
+    m = numpy.identity(4)
+    m[0, 0], m[3, 3] = 1e10, 1e-300
+    return m
+
+
+SCREW = ('no unit eigenvector corresponding to eigenvalue 1: the matrix translates along '
+         'its rotation axis')
+
+
+@pytest.mark.parametrize('call,kind,text', [
+    (lambda: tft.rotation_matrix(PI / 2, [0, 0, 1], [1e308, 1e308, 0]),
+     rot.RotationOverflowError, 'point [1e+308, 1e+308, 0.0] gives a translation beyond the '
+     'largest float'),
+    (lambda: tft.rotation_from_matrix(_far_axis()), rot.RotationOverflowError,
+     'matrix has its rotation axis beyond the largest float from the origin'),
+    (lambda: tft.rotation_from_matrix(_screw(1e-3)), ValueError, SCREW),
+    (lambda: tft.rotation_from_matrix(tft.translation_matrix([0, 0, 0.5])), ValueError, SCREW),
+    (lambda: tft.vector_norm([1.7e308, 1.7e308]), rot.RotationOverflowError,
+     'data has a norm above the largest float'),
+    (lambda: tft.unit_vector([math.nan, 0.0]), RotationError, 'data is not finite'),
+    (lambda: tft.unit_vector([0.0, 0.0]), RotationError,
+     'data has zero length: it has no direction'),
+    (lambda: tft.inverse_matrix([[1e-310, 0.0], [0.0, 1.0]]), rot.RotationOverflowError,
+     'inverse has entries beyond the largest float'),
+    (lambda: tft.concatenate_matrices(_big(), _big()), rot.RotationOverflowError,
+     'product has entries beyond the largest float'),
+    (lambda: tft.is_same_transform(_tiny_w(), numpy.identity(4)), rot.RotationOverflowError,
+     'matrix0 has entries beyond the largest float'),
+    (lambda: tft.is_same_transform(numpy.identity(4), _tiny_w()), rot.RotationOverflowError,
+     'matrix1 has entries beyond the largest float'),
+    (lambda: tft.random_quaternion([0.5, 0.5]), RotationError,
+     'rand must be three numbers in [0, 1), got 2'),
+    (lambda: tft.quaternion_about_axis(1.0, [0, 0, 0]), RotationError,
+     'axis (0.0, 0.0, 0.0) is zero'),
+    (lambda: tft.quaternion_about_axis(math.nan, [1, 0, 0]), RotationError,
+     'angle nan is not finite'),
+    (lambda: tft.quaternion_slerp([0, 0, 0, 1], [0, 0, 1, 0], math.nan), RotationError,
+     'fraction nan is not finite'),
+])
+def test_refusals_in_full_and_without_a_numpy_warning(call, kind, text):
+    """One clear error, and no RuntimeWarning printed on the way (errors as warnings here)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')
+        with pytest.raises(kind) as info:
+            call()
+    assert str(info.value) == text
+
+
+def test_small_translations_count_as_none():
+    # |t| up to 1e-8 next to an identity rotation is no translation (tf's eigen tolerance)
+    for along in (1e-9, 1e-8):
+        angle, _, point = tft.rotation_from_matrix(tft.translation_matrix([0, 0, along]))
+        assert angle == 0.0 and point.tolist() == [0.0, 0.0, 0.0, 1.0]
+
+
+def test_rotation_from_matrix_point_and_3x3():
+    angle, direction, point = tft.rotation_from_matrix(
+        tft.rotation_matrix(0.5, [0, 0, 1], [1e6, 2e6, 5.0]))
+    assert angle == pytest.approx(0.5) and direction.tolist() == [0.0, 0.0, 1.0]
+    assert point == pytest.approx([1e6, 2e6, 0.0, 1.0], abs=1e-6)   # the axis point nearest 0
+    angle, direction, point = tft.rotation_from_matrix(tft.rotation_matrix(0.5, [0, 0, 1])[:3, :3])
+    assert angle == pytest.approx(0.5) and point.tolist() == [0.0, 0.0, 0.0, 1.0]
+    assert tft.rotation_from_matrix(numpy.identity(4))[2].tolist() == [0.0, 0.0, 0.0, 1.0]
+
+
+def test_the_default_axes_are_sxyz():
+    q = tft.quaternion_from_euler(0.1, 0.2, 0.3, 'sxyz')
+    assert tft.quaternion_from_euler(0.1, 0.2, 0.3) == pytest.approx(q)
+    assert tft.euler_from_quaternion(q) == pytest.approx((0.1, 0.2, 0.3))
+    assert tft.euler_from_matrix(tft.quaternion_matrix(q)) == pytest.approx((0.1, 0.2, 0.3))
+    assert tft.quaternion_from_euler(0.1, 0.2, 0.3, 'rzyx') != pytest.approx(q)
+
+
+def test_random_quaternion_of_given_numbers():
+    u0, u1, u2 = 0.25, 0.1, 0.3           # Shoemake: independent of the module's formula
+    expected = [math.sin(2 * PI * u1) * math.sqrt(1 - u0), math.cos(2 * PI * u1) *
+                math.sqrt(1 - u0), math.sin(2 * PI * u2) * math.sqrt(u0),
+                math.cos(2 * PI * u2) * math.sqrt(u0)]
+    assert tft.random_quaternion([u0, u1, u2]) == pytest.approx(expected, abs=1e-15)
+    assert tft.random_rotation_matrix([u0, u1, u2]) == pytest.approx(
+        tft.quaternion_matrix(expected), abs=1e-15)
