@@ -39,11 +39,9 @@ THRESHOLD = 95.0
 sys.path.insert(0, str(REPO / 'tools'))
 from mutation_equivalents import EQUIVALENT  # noqa: E402
 
-# module: (the files mutmut mutates, relative to the package directory; the tests run)
+# module: (the files mutmut mutates, relative to the package directory; the tests run),
+# the largest last
 MODULES = {
-    'rotation/': (['orientation_node/rotation/*.py'],
-                  ['test/test_rotation.py', 'test/test_rotation_edges.py',
-                   'test/test_rotation_properties.py', 'test/test_doctests.py']),
     'policy.py': (['orientation_node/policy.py'],
                   ['test/test_policy.py', 'test/test_doctests.py']),
     'conversions.py': (['orientation_node/conversions.py'], ['test/test_conversions.py']),
@@ -51,6 +49,9 @@ MODULES = {
     'convert.py': (['orientation_node/convert.py'], ['test/test_convert.py']),
     'transformations.py': (['orientation_node/transformations.py'],
                            ['test/test_transformations.py', 'test/test_doctests.py']),
+    'rotation/': (['orientation_node/rotation/*.py'],
+                  ['test/test_rotation.py', 'test/test_rotation_edges.py',
+                   'test/test_rotation_properties.py', 'test/test_doctests.py']),
 }
 # Modules whose tests start rclpy in the test process: a process forked from one that
 # already ran rclpy hangs in rclpy.init, so their mutants are forked from a server that
@@ -249,11 +250,17 @@ def _report(results, seconds, jobs):
         '|---|---|---|---|---|---|',
     ]
     for name, (rows, tests) in results.items():
+        if rows is None:
+            lines.append(f'| `{name}` | {", ".join(f"`{t[5:]}`" for t in tests)} | mutmut '
+                         'failed (a selected test fails unmutated) | | | |')
+            continue
         killed, total, score = _score(rows)
         tests_text = ', '.join(f'`{t[5:]}`' for t in tests)
         lines.append(f'| `{name}` | {tests_text} | {total} | {killed} | {total - killed} | '
                      f'{score:.1f} % |')
     for name, (rows, _) in results.items():
+        if rows is None:
+            continue
         survivors = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped']
         lines += ['', f'## `{name}`: {len(survivors)} surviving', '']
         if not survivors:
@@ -295,11 +302,13 @@ def main(argv=None):
         began = time.monotonic()
         work = _prepare(args.work, name, only, tests)
         code, output = _run(work, args.jobs)
-        if code != 0:
+        if code != 0:   # e.g. a selected test fails without any mutant: go on with the rest
             print(output[-4000:], file=sys.stderr)
             print(f'mutation: mutmut failed on {name} (exit {code}); output above',
                   file=sys.stderr)
-            return 1
+            results[name] = (None, tests)
+            failed.append(name)
+            continue
         rows = _rechecked(work, _results(work), tests, args.jobs)
         results[name] = (rows, tests)
         killed, total, score = _score(rows)
