@@ -723,6 +723,7 @@ def test_representations_of_any_norm_are_unit_and_canonical(scale):
 
 # ------------------------------------------------- found by make mutation (docs/mutation.md)
 
+Q45 = (math.cos(PI / 8), 0.0, 0.0, math.sin(PI / 8))     # 45 degrees about z
 NOT_A_SEQUENCE = (" is not one of the 24 Euler sequences: three letters from 'xyz', no letter "
                   "twice in a row, all lower case (extrinsic) or all upper case (intrinsic), "
                   "e.g. 'xyz', 'ZYX', 'zxz'")
@@ -835,3 +836,48 @@ def test_is_unit_includes_its_tolerance():
 def test_slerp_result_is_unit_to_two_ulp(q1, q2, t):
     """The result is normalized after the arc: unit to two units in the last place."""
     assert abs(math.hypot(*rot.slerp(q1, q2, t)) - 1.0) <= UNIT_SLACK
+
+
+@pytest.mark.parametrize('call,text', [
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, -2))),
+     'matrix is not orthonormal: |R Rᵀ - I| = 3 > tolerance 1e-06 (det = -2)'),
+    # tolerance 0: an exact reflection is still called one
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, -1)), 0.0),
+     'matrix is a reflection, not a rotation: det = -1 (|R Rᵀ - I| = 0)'),
+    (lambda: rot.matrix_to_axis_angle(((1, 0, 0), (0, 1, 0), (0, 0, 1.0001))),
+     'matrix is not orthonormal: |R Rᵀ - I| = 0.0002 > tolerance 1e-06 (det = 1.0001)'),
+    (lambda: rot.angular_distance((0, 0, 0, 0), (1, 0, 0, 0)),
+     'q1 (w=0.0, x=0.0, y=0.0, z=0.0) is zero'),
+    (lambda: rot.rotate(Q45, (1.7e308, 1.7e308, 0.0)),
+     'point (1.7e+308, 1.7e+308, 0.0) overflows: the result is not finite'),
+    (lambda: rot.rotate_many(Q45, [(0.0, 0.0, 0.0), (1.7e308, 1.7e308, 0.0)]),
+     'points[1] (1.7e+308, 1.7e+308, 0.0) overflows: the result is not finite'),
+])
+def test_more_error_messages_in_full(call, text):
+    with pytest.raises(RotationError) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_tolerances_are_inclusive_and_passed_on():
+    assert rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, 1)), 0.0) == (0.0, 1)
+    # matrix_to_axis_angle hands its tolerance to the matrix check
+    assert rot.matrix_to_axis_angle(((1, 0, 0), (0, 1, 0), (0, 0, 1.0001)), 1e-3) == (
+        (1.0, 0.0, 0.0), 0.0)
+
+
+def test_points_whose_rotation_overflows_on_the_way():
+    big = (1e308, 1e308, 0.0)
+    expected = pytest.approx((0.0, math.sqrt(2.0) * 1e308, 0.0), abs=1e293)
+    assert rot.rotate(Q45, big) == expected
+    out = rot.rotate_many(Q45, [(1.0, 0.0, 0.0), big])
+    assert out[0] == pytest.approx((S, S, 0.0), abs=1e-15) and out[1] == expected
+    # only the total overflows: every point is kept as it is
+    assert rot.rotate_many((1.0, 0.0, 0.0, 0.0), [(1e308, 0.0, 0.0)] * 2) == [
+        (1e308, 0.0, 0.0)] * 2
+
+
+def test_representations_default_to_xyz():
+    q = rot.axis_angle_to_quaternion((1.0, 2.0, 3.0), 1.0)
+    assert rot.representations(q) == rot.representations(q, 'xyz')
+    assert rot.representations(q).sequence == 'xyz'
