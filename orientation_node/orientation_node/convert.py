@@ -18,13 +18,16 @@ node's ``normalize_tolerance``) are normalized with a note on stderr (exit 0), o
 refused with ``--strict``; a matrix is accepted when ``|R Rᵀ - I|`` is within
 ``--tolerance``. Exit codes: 0 converted; 1 an invalid value (one line on stderr,
 naming it); 2 a malformed command line (one line on stderr, the argparse convention:
-a missing or extra value, no input or two, a word where a number belongs).
+a missing or extra value, no input or two, a word where a number belongs); 141 when
+the reader of the output stops early (``| head -1``), quietly, as a shell tool does.
 """
 
 import argparse
 import dataclasses
 import json
 import math
+import os
+import signal
 import sys
 
 from orientation_node import conversions as conv
@@ -37,6 +40,8 @@ PROG = 'orientation-convert'
 DEFAULT_TOLERANCE = policy.NORMALIZE_TOLERANCE
 #: The default ``--sequence`` of the output Euler angles (ROS roll-pitch-yaw).
 DEFAULT_SEQUENCE = 'xyz'
+#: The exit code when the reader of the output went away: a shell's code for SIGPIPE.
+BROKEN_PIPE = 128 + signal.SIGPIPE
 
 
 @dataclasses.dataclass(frozen=True)
@@ -178,7 +183,27 @@ def _text(rep):
 
 
 def main(argv=None):
-    """Run the converter; return the exit code (0 converted, 1 invalid value)."""
+    """
+    Run the converter; return the exit code (0 converted, 1 invalid value).
+
+    When whoever reads the output stops early (``orientation-convert ... | head -1``),
+    the converter ends quietly with :data:`BROKEN_PIPE`, as a shell tool killed by
+    SIGPIPE does, instead of a BrokenPipeError traceback.
+    """
+    try:
+        code = _convert(argv)
+        sys.stdout.flush()   # inside the try: a failed flush at exit would print a traceback
+    except BrokenPipeError:
+        # nothing more can be written: point stdout at /dev/null so that Python's own
+        # flush at exit finds nothing to fail on
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        return BROKEN_PIPE
+    return code
+
+
+def _convert(argv):
     args = _parse(argv)
     rules = Rules(normalize_tolerance=args.tolerance, strict=args.strict)
     try:

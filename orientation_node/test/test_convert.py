@@ -377,3 +377,21 @@ def test_text_output_in_full(capsys):
 def test_inputs_that_need_no_normalizing_print_no_note(capsys, args):
     code, out, err = run(capsys, *args)
     assert (code, err) == (0, '') and out.startswith('quaternion (x y z w): ')
+
+
+# ----------------------------------------------------------------------------- pipes
+
+def test_a_reader_that_stopped_gets_no_traceback():
+    # `orientation-convert ... | head -1`: the reader has gone before the output is written
+    # (its end of the pipe closed first, so the write fails every time, not by chance)
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        out = subprocess.run([sys.executable, '-m', 'orientation_node.convert', '--quaternion',
+                              '0', '0', '0', '1', '--json'],
+                             stdout=write, stderr=subprocess.PIPE, text=True, timeout=60,
+                             env=dict(os.environ, PYTHONPATH=str(PKG)))
+    finally:
+        os.close(write)
+    assert out.stderr == ''
+    assert out.returncode == convert.BROKEN_PIPE == 141
