@@ -6,7 +6,8 @@ test_node_graph.py does) with stderr apart from stdout, and checks that stderr i
 exactly ``[orientation_node] cannot start: <reason>``. The security cases are real
 here although this Fast DDS has no DDS Security: rcl checks the keystore and the
 enclave before the middleware. (That exactly ``true`` starts the node secured where
-the middleware supports it is checked with Cyclone DDS elsewhere; see the README.)
+the middleware supports it is not tested: no security-capable middleware is installed
+here; see the README, "Security".)
 Then what a start accepts: unknown parameters are named in one warning, and the
 rules refused at start are refused at run time too.
 """
