@@ -226,10 +226,18 @@ def _score(rows):
     return killed, len(counted), (100.0 * killed / len(counted) if counted else 100.0)
 
 
-def _report(results, seconds, jobs):
+def _commit():
+    """Return the short hash of the work tree's HEAD ('+ changes' when it has any)."""
+    def git(*args):
+        return subprocess.run(['git', *args], cwd=REPO, capture_output=True,
+                              text=True).stdout.strip()
+    head = git('rev-parse', '--short', 'HEAD') or 'unknown'
+    return head + (' + uncommitted changes' if git('status', '--porcelain', '--',
+                                                    'orientation_node') else '')
+
+
+def _report(results, seconds, jobs, commit):
     """Return docs/mutation.md's text."""
-    commit = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=REPO,
-                            capture_output=True, text=True).stdout.strip() or 'unknown'
     lines = [
         '# Mutation testing',
         '',
@@ -295,6 +303,7 @@ def main(argv=None):
         parser.error(f'unknown module {unknown[0]!r}; choose from {", ".join(MODULES)}')
     chosen = args.modules or list(MODULES)
     start = time.monotonic()
+    commit = _commit()     # of the sources the copies are made from (taken before the first)
     results = {}
     failed = []
     for name in chosen:
@@ -318,7 +327,7 @@ def main(argv=None):
               f'{len(unexplained)} unexplained  ({time.monotonic() - began:.0f} s)', flush=True)
         if score < THRESHOLD or unexplained:
             failed.append(name)
-    report = _report(results, time.monotonic() - start, args.jobs)
+    report = _report(results, time.monotonic() - start, args.jobs, commit)
     if args.modules:
         print(report)
     else:
