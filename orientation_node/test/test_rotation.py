@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from helpers import run_bare_python, same_rotation, UNIT_SLACK
+from helpers import check_quaternion_rules, run_bare_python, same_rotation, UNIT_SLACK
 import orientation_node.rotation as rot
 from orientation_node.rotation import RotationError
 
@@ -881,3 +881,29 @@ def test_representations_default_to_xyz():
     q = rot.axis_angle_to_quaternion((1.0, 2.0, 3.0), 1.0)
     assert rot.representations(q) == rot.representations(q, 'xyz')
     assert rot.representations(q).sequence == 'xyz'
+
+
+@pytest.mark.parametrize('a', [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 0.0),
+                               (1.0, 0.0, 1.0), (0.0, 1.0, 1.0), (1.0, 1.0, 1.0),
+                               (-3.0, 2.0, -1.0)])
+def test_opposite_vectors_turn_half_about_a_cross_the_least_aligned_axis(a):
+    """The half turn's axis is a × e_k, e_k the coordinate axis a is least aligned with."""
+    b = tuple(-c for c in a)
+    q = rot.rotation_between(a, b)
+    check_quaternion_rules(q)
+    assert q[0] == 0.0
+    assert rot.rotate(q, a) == pytest.approx(b, abs=1e-15)
+    k = min(range(3), key=lambda i: (abs(a[i]), i))     # ties: x before y before z
+    axis = q[1:]
+    assert axis[k] == 0.0 and abs(sum(x * y for x, y in zip(axis, a))) < 1e-15
+
+
+@pytest.mark.parametrize('a,b', list(itertools.product(
+    [(1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, -1.0), (1.0, -2.0, 3.0),
+     (-0.0, 1.0, -0.0)], repeat=2)))
+def test_rotation_between_follows_the_canonical_rules(a, b):
+    q = rot.rotation_between(a, b)
+    check_quaternion_rules(q)
+    unit_b = tuple(c / math.hypot(*b) for c in b)
+    assert rot.rotate(q, a) == pytest.approx(tuple(c * math.hypot(*a) for c in unit_b),
+                                             abs=1e-14)
