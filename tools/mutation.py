@@ -17,6 +17,7 @@ Run inside ``. ./env.sh`` (parameters.py and conversions.py import rclpy):
 
     python tools/mutation.py                  # every module, writes docs/mutation.md
     python tools/mutation.py policy.py        # just these (prints, docs untouched)
+    python tools/mutation.py --merge policy.py   # just these, into docs/mutation.md
 """
 
 import argparse
@@ -25,6 +26,7 @@ from datetime import datetime
 import json
 import os
 from pathlib import Path
+import re
 import shutil
 import subprocess
 import sys
@@ -232,54 +234,79 @@ def _commit():
         return subprocess.run(['git', *args], cwd=REPO, capture_output=True,
                               text=True).stdout.strip()
     head = git('rev-parse', '--short', 'HEAD') or 'unknown'
-    return head + (' + uncommitted changes' if git('status', '--porcelain', '--',
-                                                    'orientation_node') else '')
+    dirty = git('status', '--porcelain', '--', 'orientation_node')
+    return head + (' + uncommitted changes' if dirty else '')
 
 
-def _report(results, seconds, jobs, commit):
-    """Return docs/mutation.md's text."""
-    lines = [
-        '# Mutation testing',
-        '',
-        'Written by `make mutation` (tools/mutation.py, mutmut '
-        f'{_mutmut_version()}); do not edit by hand. Last run: '
-        f'{datetime.now():%Y-%m-%d %H:%M} on commit {commit}, {jobs} workers, '
-        f'{seconds / 60:.1f} min.',
-        '',
-        'Each module is mutated against the tests that cover it (listed below); a mutant',
-        'counts as killed when one of those tests fails. Score = killed / mutants; a',
-        'surviving mutant and one that no listed test reaches both count against it.',
-        f'The bar is {THRESHOLD:g} % per module. Every survivor is listed with its diff; the',
-        'ones that change no observable result within the documented accuracy say why',
-        '(reasons are kept in tools/mutation_equivalents.py, matched by function and',
-        'changed lines).',
-        '',
-        '| module | tests | mutants | killed | survived | score |',
-        '|---|---|---|---|---|---|',
-    ]
-    for name, (rows, tests) in results.items():
-        if rows is None:
-            lines.append(f'| `{name}` | {", ".join(f"`{t[5:]}`" for t in tests)} | mutmut '
-                         'failed (a selected test fails unmutated) | | | |')
-            continue
-        killed, total, score = _score(rows)
-        tests_text = ', '.join(f'`{t[5:]}`' for t in tests)
-        lines.append(f'| `{name}` | {tests_text} | {total} | {killed} | {total - killed} | '
-                     f'{score:.1f} % |')
-    for name, (rows, _) in results.items():
-        if rows is None:
-            continue
-        survivors = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped']
-        lines += ['', f'## `{name}`: {len(survivors)} surviving', '']
-        if not survivors:
-            lines.append('No survivors.')
-        for path, key, status, diff in survivors:
-            why = _reason(path, key, diff)
-            lines += [f'### `{key.rpartition(".")[2]}` ({path}, {status})', '',
-                      '```diff', diff.strip('\n'), '```', '',
-                      f'Equivalent: {why}' if why else 'NOT EXPLAINED: a test should kill it.',
-                      '']
-    return '\n'.join(lines).rstrip('\n') + '\n'
+_HEAD = """# Mutation testing
+
+Written by `make mutation` (tools/mutation.py, mutmut {version}); do not edit by hand.
+`python tools/mutation.py --merge MODULE...` (inside `. ./env.sh`) reruns some modules and
+replaces just their rows and sections; each row says when and on which commit it ran.
+
+Each module is mutated against the tests that cover it (listed below); a mutant counts as
+killed when one of those tests fails. Score = killed / mutants; a surviving mutant and one
+that no listed test reaches both count against it. The bar is {threshold:g} % per module.
+Every survivor is listed with its diff; the ones that change no observable result within
+the documented accuracy say why (reasons are kept in tools/mutation_equivalents.py,
+matched by function and changed lines).
+
+| module | tests | mutants | killed | survived | score | run |
+|---|---|---|---|---|---|---|
+"""
+
+
+def _row(name, rows, tests, stamp):
+    """Return the module's table row."""
+    tests_text = ', '.join(f'`{t[5:]}`' for t in tests)
+    if rows is None:
+        return (f'| `{name}` | {tests_text} | mutmut failed (a selected test fails '
+                f'unmutated) | | | | {stamp} |')
+    killed, total, score = _score(rows)
+    return (f'| `{name}` | {tests_text} | {total} | {killed} | {total - killed} | '
+            f'{score:.1f} % | {stamp} |')
+
+
+def _section(name, rows):
+    """Return the module's section: every survivor with its diff and reason."""
+    if rows is None:
+        return f'<!-- module {name} -->\n## `{name}`: mutmut failed\n<!-- end {name} -->'
+    survivors = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped']
+    lines = [f'<!-- module {name} -->', f'## `{name}`: {len(survivors)} surviving', '']
+    if not survivors:
+        lines.append('No survivors.')
+    for path, key, status, diff in survivors:
+        why = _reason(path, key, diff)
+        lines += [f'### `{key.rpartition(".")[2]}` ({path}, {status})', '',
+                  '```diff', diff.strip('\n'), '```', '',
+                  f'Equivalent: {why}' if why else 'NOT EXPLAINED: a test should kill it.', '']
+    return '\n'.join(lines).rstrip('\n') + f'\n<!-- end {name} -->'
+
+
+def _old_parts(text):
+    """Return ({module: row}, {module: section}) of an earlier report."""
+    rows = {}
+    for line in text.splitlines():
+        found = re.match(r'\| `([^`]+)` \|', line)
+        if found and found.group(1) in MODULES:
+            rows[found.group(1)] = line
+    sections = {m.group(1): m.group(0) for m in
+                re.finditer(r'<!-- module (\S+) -->\n.*?<!-- end \1 -->', text, re.S)}
+    return rows, sections
+
+
+def _report(done, old_text=''):
+    """
+    Return docs/mutation.md's text: ``done`` maps module -> (row, section).
+
+    Modules not in ``done`` keep their row and section from ``old_text``.
+    """
+    old_rows, old_sections = _old_parts(old_text)
+    names = [n for n in MODULES if n in done or n in old_rows]
+    head = _HEAD.format(version=_mutmut_version(), threshold=THRESHOLD)
+    table = '\n'.join(done[n][0] if n in done else old_rows[n] for n in names)
+    sections = '\n\n'.join(done[n][1] if n in done else old_sections.get(n, '') for n in names)
+    return head + table + '\n\n' + sections + '\n'
 
 
 def _mutmut_version():
@@ -292,6 +319,8 @@ def main(argv=None):
     parser.add_argument('modules', nargs='*', metavar='MODULE',
                         help=f'subset of {", ".join(MODULES)} (then docs/mutation.md is kept)')
     parser.add_argument('--jobs', type=int, default=2, help='mutants tested at once')
+    parser.add_argument('--merge', action='store_true',
+                        help='write the modules run into docs/mutation.md, keeping the others')
     parser.add_argument('--deselect', action='append', default=[], metavar='NODEID',
                         help='leave this test out too (a test failing on main blocks mutmut)')
     parser.add_argument('--work', type=Path, default=WORK,
@@ -302,24 +331,25 @@ def main(argv=None):
     if unknown:
         parser.error(f'unknown module {unknown[0]!r}; choose from {", ".join(MODULES)}')
     chosen = args.modules or list(MODULES)
-    start = time.monotonic()
     commit = _commit()     # of the sources the copies are made from (taken before the first)
-    results = {}
+    done = {}
     failed = []
     for name in chosen:
         only, tests = MODULES[name]
         began = time.monotonic()
         work = _prepare(args.work, name, only, tests)
         code, output = _run(work, args.jobs)
+        stamp = f'{datetime.now():%Y-%m-%d %H:%M}, {commit}, {args.jobs} workers, ' \
+                f'{(time.monotonic() - began) / 60:.1f} min'
         if code != 0:   # e.g. a selected test fails without any mutant: go on with the rest
             print(output[-4000:], file=sys.stderr)
             print(f'mutation: mutmut failed on {name} (exit {code}); output above',
                   file=sys.stderr)
-            results[name] = (None, tests)
+            done[name] = (_row(name, None, tests, stamp), _section(name, None))
             failed.append(name)
             continue
         rows = _rechecked(work, _results(work), tests, args.jobs)
-        results[name] = (rows, tests)
+        done[name] = (_row(name, rows, tests, stamp), _section(name, rows))
         killed, total, score = _score(rows)
         unexplained = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped'
                        and _reason(r[0], r[1], r[3]) is None]
@@ -327,11 +357,11 @@ def main(argv=None):
               f'{len(unexplained)} unexplained  ({time.monotonic() - began:.0f} s)', flush=True)
         if score < THRESHOLD or unexplained:
             failed.append(name)
-    report = _report(results, time.monotonic() - start, args.jobs, commit)
-    if args.modules:
-        print(report)
+    if args.modules and not args.merge:
+        print(_report(done))
     else:
-        REPORT.write_text(report)
+        old = REPORT.read_text() if args.merge and REPORT.exists() else ''
+        REPORT.write_text(_report(done, old))
         print(f'mutation: wrote {REPORT.relative_to(REPO)}')
     if failed:
         print(f'mutation: below {THRESHOLD:g} % or with unexplained survivors: '

@@ -20,8 +20,9 @@ EQUIVALENT = [
      'before': ["raise field_error('', error) from None"],
      'after': ['raise field_error(None, error) from None'], 'why': _FALSY_PREFIX},
     {'file': 'orientation_node/policy.py', 'function': 'x_from_matrix',
-     'before': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]))'],
-     'after': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:10]))'],
+     'before': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]), tol)'],
+     'after': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:10]), '
+               'tol)'],
      'why': 'the length is checked to be 9 just above, so the slice [6:10] is [6:9]'},
     # conversions.py
     *({'file': 'orientation_node/conversions.py', 'function': 'x_points_to_msgs',

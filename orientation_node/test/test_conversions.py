@@ -157,3 +157,12 @@ def test_only_conversions_reorders_quaternions():
              for place in _reorders(path)]
     assert found == []
     assert list(_reorders(package / 'conversions.py'))    # the check sees a reorder
+
+
+def test_vector3_stamped_carries_the_header_and_the_vector():
+    from geometry_msgs.msg import Vector3, Vector3Stamped
+    from std_msgs.msg import Header
+    header = Header(frame_id='imu')
+    header.stamp.sec = 7
+    msg = conv.vector3_stamped_to_msg(header, (0.1, 0.2, 0.3))
+    assert msg == Vector3Stamped(header=header, vector=Vector3(x=0.1, y=0.2, z=0.3))

@@ -193,3 +193,18 @@ def test_compose_poses_frame_under_follow_mode():
     with pytest.raises(InputError, match=r"^frame 'replace' is not one of 'fixed', 'moving'"):
         policy.frame('replace', follow)
     assert policy.COMPOSITIONS == ('fixed', 'moving', 'replace')
+
+
+def test_a_strict_refusal_names_the_converters_options():
+    """The converter's Rules name its own options; the node's Settings its parameters."""
+    from orientation_node.convert import Rules
+    assert refused(policy.unit, (2.0, 0.0, 0.0, 0.0), 'quaternion', Rules(strict=True)) == (
+        'quaternion has norm 2, not 1 within --tolerance 1e-06, and --strict is given')
+
+
+def test_a_matrix_is_checked_with_the_tolerance_given():
+    nearly = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0001]
+    assert policy.from_matrix(nearly, 'rotation_matrix', 1e-3) == (1.0, 0.0, 0.0, 0.0)
+    assert refused(policy.from_matrix, nearly, 'rotation_matrix') == (
+        'rotation_matrix is not orthonormal: |R Rᵀ - I| = 0.0002 > tolerance 1e-06 '
+        '(det = 1.0001)')
