@@ -123,12 +123,17 @@ def render():
 
 
 def main(argv=None):
-    """Write the SVG to the path given, or to standard output."""
+    """Write the SVG to the path given, or to standard output; exit 1 if it cannot be written."""
     argv = sys.argv[1:] if argv is None else argv
     svg = render()
     if argv:
-        with open(argv[0], 'w', encoding='utf-8') as handle:
-            handle.write(svg)
+        try:
+            with open(argv[0], 'w', encoding='utf-8') as handle:
+                handle.write(svg)
+        except OSError as error:
+            print(f'cube_svg: cannot write {argv[0]!r}: {error.strerror or error}',
+                  file=sys.stderr)
+            return 1
     else:
         sys.stdout.write(svg)
     return 0

@@ -234,6 +234,15 @@ def test_cube_svg_is_committed_current_and_valid():
     assert len(polygons) == 6
 
 
+def test_cube_svg_to_a_path_it_cannot_write_is_one_line(tmp_path, capsys):
+    missing = tmp_path / 'no_such_folder' / 'cube.svg'
+    assert cube_svg.main([str(missing)]) == 1
+    out = capsys.readouterr()
+    assert out.out == ''
+    assert out.err == f"cube_svg: cannot write {str(missing)!r}: No such file or directory\n"
+    assert not missing.parent.exists()
+
+
 def makefile_colcon_env():
     """Return the environment the Makefile's build recipe gives colcon (COLCON_ENV)."""
     text = (REPO / 'Makefile').read_text()
