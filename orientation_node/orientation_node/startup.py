@@ -124,11 +124,17 @@ def _params_file_problem(path):
         where = f' (line {mark.line + 1})' if mark is not None else ''
         problem = getattr(error, 'problem', None) or 'a syntax error'
         return f'--params-file {path!r} is not YAML: {problem}{where}'
-    if not isinstance(tree, dict) or not all(
-            isinstance(v, dict) and 'ros__parameters' in v for v in tree.values()):
+    if tree is not None and not _parameters_tree(tree):   # rcl accepts an empty file
         return (f'--params-file {path!r} is not a ROS parameters file: it must map node names '
                 "(or '/**') to 'ros__parameters:'")
     return ''
+
+
+def _parameters_tree(tree):
+    """Return whether ``tree`` maps node names, or namespaces holding them, to ros__parameters."""
+    return isinstance(tree, dict) and bool(tree) and all(
+        isinstance(v, dict) and ('ros__parameters' in v or _parameters_tree(v))
+        for v in tree.values())
 
 
 def _rule_problem(flag, rule):

@@ -175,6 +175,16 @@ def test_with_security_on_a_bad_rule_is_still_named(keystore):
                    "':=' between the name and the value")
 
 
+def test_a_namespaced_params_file_is_not_blamed_for_the_keystore(tmp_path):
+    # rcl accepts node names under namespaces; what it refused here is the keystore
+    path = tmp_path / 'arm.yaml'
+    path.write_text('arm:\n  orientation_node:\n    ros__parameters:\n      composition: moving\n')
+    assert_refused(start('-r', '__ns:=/arm', params_file=str(path), env=security_env(tmp_path)),
+                   f'DDS security is on (ROS_SECURITY_ENABLE=true) but the keystore '
+                   f"{str(tmp_path)!r} has no enclaves/ folder, so it is not a keystore (create "
+                   f"one with 'ros2 security create_keystore {tmp_path}')")
+
+
 @pytest.mark.parametrize('value', ['True', 'TRUE', '1', 'yes', 'on'])
 def test_security_values_meant_as_on_are_refused(keystore, value):
     env = security_env(keystore, ROS_SECURITY_ENABLE=value)

@@ -127,6 +127,18 @@ def test_a_bad_params_file_is_named(tmp_path):
     good = tmp_path / 'good.yaml'
     good.write_text('/**:\n  ros__parameters:\n    a: 1\n')
     assert reason(good) == "rcl refused the command line: Couldn't parse params file"
+    # files rcl accepts too: node names under namespaces (arm: orientation_node:), empty
+    nested = tmp_path / 'nested.yaml'
+    nested.write_text('arm:\n  orientation_node:\n    ros__parameters:\n      a: 1\n'
+                      '/**:\n  ros__parameters:\n    b: 2\n')
+    assert reason(nested) == "rcl refused the command line: Couldn't parse params file"
+    empty = tmp_path / 'empty.yaml'
+    empty.write_text('')
+    assert reason(empty) == "rcl refused the command line: Couldn't parse params file"
+    deep = tmp_path / 'deep.yaml'
+    deep.write_text('arm:\n  orientation_node:\n    composition: moving\n')
+    assert reason(deep) == (f'--params-file {str(deep)!r} is not a ROS parameters file: it must '
+                            "map node names (or '/**') to 'ros__parameters:'")
     assert startup.init_failure(['prog', '--ros-args', '--params-file'], {}, False,
                                 error) == '--params-file is not followed by a file'
 
