@@ -46,7 +46,7 @@ from orientation_node.policy import InputError
 
 __all__ = ['Mount', 'PRESETS', 'preset', 'ImuData', 'reframe_imu', 'reframe_magnetic_field',
            'rotate_vector', 'rotate_covariance', 'reframe_orientation', 'static_chain',
-           'ChainError', 'UNKNOWN']
+           'ChainError', 'static_transform', 'UNKNOWN']
 
 #: The first covariance element that marks a sensor_msgs element as not provided.
 UNKNOWN = -1.0
@@ -223,6 +223,25 @@ class ChainError(LookupError):
     """No chain of known static transforms links the two frames; the text names them."""
 
 
+def static_transform(translation, rotation, field, settings):
+    """
+    Return ``((x, y, z), unit (w, x, y, z))`` and a note for one transform read from /tf_static.
+
+    ``field`` names the transform in its message (``transforms[2].transform``). A
+    rotation off unit is normalized with a note (refused when ``settings.strict``), as
+    the node's other inputs are.
+
+    :raises InputError: naming ``<field>.translation`` (not finite) or
+        ``<field>.rotation`` (zero or not finite)
+    """
+    try:
+        translation = rot.finite3(translation, 'translation')
+    except rot.RotationError as error:
+        raise policy.field_error(field, error) from None
+    q, note = policy.unit(rotation, policy._join(field, 'rotation'), settings)
+    return (translation, q), note
+
+
 def _path_to_root(transforms, frame):
     """Return ``[(frame, parent, pose), ...]`` from ``frame`` up to the root of its tree."""
     path = []
@@ -247,7 +266,7 @@ def static_chain(transforms, target, source):
     ``T_target_source = T_a_target⁻¹ T_a_source`` (tf-style ``moving`` composition).
 
     :raises ChainError: naming the frames that are not known, or that the two are
-        in different trees
+        in different trees, or that the chain's translations add up beyond the floats
     """
     if target == source:
         return rot.IDENTITY_POSE
@@ -267,10 +286,14 @@ def static_chain(transforms, target, source):
         raise ChainError(f'no /tf_static chain links {target!r} and {source!r} yet '
                          f'(their trees end at {frames_target[-1]!r} and '
                          f'{frames_source[-1]!r})')
-    a_source = rot.IDENTITY_POSE
-    for _, _, pose in reversed(up_source[:frames_source.index(common)]):
-        a_source = rot.compose_poses(a_source, pose, 'moving')
-    a_target = rot.IDENTITY_POSE
-    for _, _, pose in reversed(up_target[:frames_target.index(common)]):
-        a_target = rot.compose_poses(a_target, pose, 'moving')
-    return rot.compose_poses(rot.invert_pose(a_target), a_source, 'moving')
+    try:
+        a_source = rot.IDENTITY_POSE
+        for _, _, pose in reversed(up_source[:frames_source.index(common)]):
+            a_source = rot.compose_poses(a_source, pose, 'moving')
+        a_target = rot.IDENTITY_POSE
+        for _, _, pose in reversed(up_target[:frames_target.index(common)]):
+            a_target = rot.compose_poses(a_target, pose, 'moving')
+        return rot.compose_poses(rot.invert_pose(a_target), a_source, 'moving')
+    except rot.RotationError as error:   # finite transforms whose sum is beyond the floats
+        raise ChainError(f'the /tf_static chain from {target!r} to {source!r} cannot be '
+                         f'composed: {error}') from None

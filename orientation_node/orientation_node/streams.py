@@ -49,15 +49,29 @@ class StaticTransforms:
     def __init__(self, node, on_change):
         """Subscribe to /tf_static (absolute, as tf2 expects); call ``on_change()`` per message."""
         self.transforms = {}
+        self._node = node
         self._on_change = on_change
         self.subscription = node.create_subscription(TFMessage, '/tf_static', self._callback,
                                                      TF_STATIC_QOS)
 
     def _callback(self, msg):
-        for t in msg.transforms:
+        problems = []
+        for i, t in enumerate(msg.transforms):
             # tf2 strips a leading '/' from frame ids
-            self.transforms[t.child_frame_id.lstrip('/')] = (
-                t.header.frame_id.lstrip('/'), conv.transform_from_msg(t.transform))
+            child, parent = t.child_frame_id.lstrip('/'), t.header.frame_id.lstrip('/')
+            try:
+                pose, note = reframe.static_transform(
+                    *conv.transform_from_msg(t.transform), f'transforms[{i}].transform',
+                    self._node.settings)
+            except InputError as error:   # ignored; a frame known before keeps its pose
+                problems.append(f'ignored {parent!r} -> {child!r}: {error}')
+                continue
+            if note:
+                problems.append(note)
+            self.transforms[child] = (parent, pose)
+        if problems:
+            self._node.get_logger().warning('/tf_static: ' + '; '.join(problems),
+                                            throttle_duration_sec=WARN_THROTTLE_SEC)
         self._on_change()
 
     def lookup(self, target, source):

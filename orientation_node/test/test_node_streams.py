@@ -295,6 +295,30 @@ def test_mount_from_a_tf_static_chain(streams_node, harness):
         pipe.close()
 
 
+def test_a_bad_tf_static_transform_is_ignored_and_the_node_keeps_running(streams_node,
+                                                                         harness):
+    # a zero rotation for the tfimu stream's own sensor frame (it crashed the node when
+    # the stream composed its chain); ignored, so the frame stays unknown
+    tf_pub = harness.node.create_publisher(TFMessage, '/tf_static', TF_STATIC_QOS)
+    try:
+        tf_pub.publish(TFMessage(transforms=[
+            static_tf('base_link', 'test_bad_neighbour', (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)),
+            static_tf('base_link', 'test_imu_link', (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0))]))
+        assert harness.spin_until(
+            lambda: "/tf_static: ignored 'base_link' -> 'test_imu_link': transforms[1]."
+                    'transform.rotation (x=0.0, y=0.0, z=0.0, w=0.0) is zero'
+                    in streams_node.output() or not streams_node.alive(), 10.0)
+        assert streams_node.alive(), streams_node.output()
+        assert 'Traceback' not in streams_node.output()
+    finally:
+        harness.node.destroy_publisher(tf_pub)
+    imu = Pipe(harness, Imu, '/test_streams/imu_raw', '/test_streams/imu')
+    try:
+        assert imu.send(imu_msg()) is not None     # the node still re-frames
+    finally:
+        imu.close()
+
+
 def test_mount_parameter_changes_at_run_time(harness, imu_pipe):
     names = ['eul0.mount.representation', 'eul0.mount.rotation']
     old = harness.get_parameters(*names)

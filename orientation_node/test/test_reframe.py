@@ -343,3 +343,30 @@ def test_static_chain_names_what_is_missing():
     loop = {'a': ('b', rot.IDENTITY_POSE), 'b': ('a', rot.IDENTITY_POSE)}
     with pytest.raises(reframe.ChainError, match='loop'):
         reframe.static_chain(loop, 'c', 'a')
+
+
+def test_a_static_transform_is_checked_naming_its_field():
+    field = 'transforms[2].transform'
+    pose, note = reframe.static_transform((0.1, 0.0, 1.0), (2.0, 0.0, 0.0, 0.0), field, SETTINGS)
+    assert pose == ((0.1, 0.0, 1.0), rot.IDENTITY)
+    assert note == 'transforms[2].transform.rotation was normalized (its norm was 2)'
+    with pytest.raises(InputError) as info:
+        reframe.static_transform((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), field, SETTINGS)
+    assert str(info.value) == ('transforms[2].transform.rotation (x=0.0, y=0.0, z=0.0, w=0.0) '
+                               'is zero')
+    with pytest.raises(InputError) as info:
+        reframe.static_transform((math.nan, 0.0, 0.0), rot.IDENTITY, field, SETTINGS)
+    assert str(info.value).startswith('transforms[2].transform.translation (nan, 0.0, 0.0) '), (
+        str(info.value))
+    with pytest.raises(InputError, match='strict is true'):
+        reframe.static_transform((0.0, 0.0, 0.0), (2.0, 0.0, 0.0, 0.0), field,
+                                 Settings(strict=True))
+
+
+def test_a_static_chain_beyond_the_floats_is_a_chain_error():
+    # two finite translations whose sum overflows: the chain cannot be composed
+    tf = {'a': ('base_link', ((1e308, 0.0, 0.0), rot.IDENTITY)),
+          'imu_link': ('a', ((1e308, 0.0, 0.0), rot.IDENTITY))}
+    with pytest.raises(reframe.ChainError, match="^the /tf_static chain from 'base_link' to "
+                                                 "'imu_link' cannot be composed: "):
+        reframe.static_chain(tf, 'base_link', 'imu_link')
