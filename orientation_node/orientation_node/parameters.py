@@ -34,7 +34,7 @@ from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
-           'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS']
+           'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
@@ -58,15 +58,24 @@ class Spec:
     check: object = None
 
 
-def _frame(spec, value):
+def check_frame_id(name, value):
+    """
+    Return the frame id ``value`` of parameter ``name``: not empty, no leading '/'.
+
+    :raises ValueError: naming the parameter
+    """
     if not value:
-        raise ValueError(f'{spec.name} must not be empty')
+        raise ValueError(f'{name} must not be empty')
     if value.startswith('/'):
         # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
         # '/map' and 'map' would be one frame to tf2 and two to us
-        raise ValueError(f'{spec.name} {value!r} must not start with \'/\' (tf2 refuses such '
+        raise ValueError(f'{name} {value!r} must not start with \'/\' (tf2 refuses such '
                          f'frame ids; write {value.lstrip("/")!r})')
-    return {spec.name: value}
+    return value
+
+
+def _frame(spec, value):
+    return {spec.name: check_frame_id(spec.name, value)}
 
 
 def _sequence(spec, value):

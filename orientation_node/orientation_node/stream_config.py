@@ -33,7 +33,7 @@ import re
 from orientation_node import reframe
 from orientation_node import rotation as rot
 from orientation_node.conversions import EULER_PARAMETERS, quaternion_from_xyzw, XYZW
-from orientation_node.parameters import PARAMETERS, Spec
+from orientation_node.parameters import check_frame_id, PARAMETERS, Spec
 
 __all__ = ['STREAMS', 'STREAM_TYPES', 'REPRESENTATIONS', 'STREAM_PARAMETERS', 'StreamConfig',
            'check_names', 'parse_stream', 'parameter_names']
@@ -70,7 +70,7 @@ STREAM_PARAMETERS = (
     Spec('output', '', 'Topic the re-framed messages go to; not the input. Read-only.',
          read_only=True),
     Spec('frame_id', '', 'The target frame: header.frame_id of the re-framed messages; not '
-         'empty.'),
+         "empty, no leading '/' (tf2 refuses it)."),
     Spec('preset', '', "A convention change instead of a mount: 'ned_to_enu' (world NED to "
          "ENU and body FRD to FLU, as MAVROS converts), 'enu_to_ned' (the way back) or "
          "'frd_to_flu' (the body only); empty = the mount.* parameters.",
@@ -94,7 +94,8 @@ STREAM_PARAMETERS = (
          'of Imu data are out of scope).', constraints='3 finite numbers [m]'),
     Spec('mount.sensor_frame', '',
          'If set, the mount is read from /tf_static instead: the static chain from frame_id '
-         'to this frame (input is dropped, with a throttled warning, until it is known).'),
+         "to this frame (input is dropped, with a throttled warning, until it is known); no "
+         "leading '/'."),
     Spec('reliability', 'reliable',
          "QoS reliability of the input and output: 'reliable' or 'best_effort' (what many "
          'sensor drivers publish). Read-only.', read_only=True,
@@ -207,7 +208,7 @@ def parse_stream(name, values):
     topic_out = _not_empty(name, 'output', v['output'])
     if topic_out == topic_in:
         raise ValueError(f'{name}.output {topic_out!r} must differ from {name}.input')
-    frame_id = _not_empty(name, 'frame_id', v['frame_id'])
+    frame_id = check_frame_id(f'{name}.frame_id', v['frame_id'])
     reliability = _choice(name, _BY_SUFFIX['reliability'], v['reliability'])
     preset = _choice(name, _BY_SUFFIX['preset'], v['preset'])
     representation = _choice(name, _BY_SUFFIX['mount.representation'],
@@ -226,6 +227,7 @@ def parse_stream(name, values):
     common = dict(name=name, type=kind, input=topic_in, output=topic_out, frame_id=frame_id,
                   reliability=reliability)
     if sensor_frame:
+        check_frame_id(f'{name}.mount.sensor_frame', sensor_frame)
         if preset or explicit:
             raise ValueError(f'{name}.mount.sensor_frame {sensor_frame!r} reads the mount from '
                              f'/tf_static: leave ' + ', '.join(

@@ -64,6 +64,12 @@ def test_presets_and_sensor_frames():
     ({'output': ''}, 'imu0.output must not be empty'),
     ({'output': 'imu/data_raw'}, "imu0.output 'imu/data_raw' must differ from imu0.input"),
     ({'frame_id': ''}, 'imu0.frame_id must not be empty'),
+    # tf2 strips the '/' of a frame on /tf_static: a stream's '/imu_link' would never match
+    ({'frame_id': '/base_link'}, "imu0.frame_id '/base_link' must not start with '/' (tf2 "
+                                 "refuses such frame ids; write 'base_link')"),
+    ({'mount__sensor_frame': '/imu_link'}, "imu0.mount.sensor_frame '/imu_link' must not start "
+                                           "with '/' (tf2 refuses such frame ids; write "
+                                           "'imu_link')"),
     ({'reliability': 'sometimes'}, "imu0.reliability 'sometimes' is not one of 'reliable', "
                                    "'best_effort'"),
     ({'preset': 'nwu'}, "imu0.preset 'nwu' is not one of 'ned_to_enu', 'enu_to_ned', "
