@@ -15,7 +15,9 @@ the message belongs to the callback, so no 1.6 MB copy is made per 100 000 point
 
 A point with a NaN coordinate (an invalid point of a non-dense cloud) comes out
 with every coordinate NaN: the rotation mixes the three. An infinite coordinate
-comes out NaN or infinite likewise; finite points are exact to rounding.
+comes out NaN or infinite likewise, and so does a finite one whose result is beyond its
+field's type (FLOAT32 above 3.4e38), without a warning; finite points are exact to
+rounding.
 """
 
 import collections
@@ -99,9 +101,12 @@ def transform_into(buffer, grid, matrix, translation):
         return buffer
     views = [_view(buffer, d, o, grid) for d, o in zip(grid.dtypes, grid.offsets)]
     x, y, z = (v.astype(numpy.float64) for v in views)
-    for view, row, t in zip(views, matrix, translation):
-        a, b, c = row
-        view[...] = a * x + b * y + c * z + t
+    # an infinite coordinate (0 · inf) or a result beyond FLOAT32 comes out as the module
+    # docstring says, not with a numpy RuntimeWarning on the node's stderr
+    with numpy.errstate(over='ignore', invalid='ignore'):
+        for view, row, t in zip(views, matrix, translation):
+            a, b, c = row
+            view[...] = a * x + b * y + c * z + t
     return buffer
 
 

@@ -10,6 +10,7 @@ order or matrix shows up as a mismatch.
 import math
 import random
 import struct
+import warnings
 
 import pytest
 
@@ -122,6 +123,21 @@ def test_nan_points_stay_nan_and_others_are_exact():
     assert all(math.isnan(got[0][a]) for a in 'xyz')
     assert (got[1]['x'], got[1]['y'], got[1]['z']) == pytest.approx((0.0, 1.0, 1.0), abs=1e-7)
     assert all(math.isnan(got[2][a]) for a in 'xyz')   # a partly NaN point: wholly NaN
+
+
+def test_infinite_and_overflowing_points_warn_nothing():
+    # some drivers mark a point without a return with inf; 0 · inf in the rotation is NaN
+    fields = [('x', 0, F32), ('y', 4, F32), ('z', 8, F32)]
+    points = [[{'x': math.inf, 'y': 1.0, 'z': 0.0}, {'x': 0.0, 'y': -3e38, 'z': 1.0}]]
+    q = (math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5))     # yaw 90°
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')
+        _, out, row_step, width, height = run(points, fields, 12, q, (3e38, 0.0, 0.0))
+    first, second = unpack(out, fields, 12, row_step, width, height)[0]
+    assert math.isnan(first['x']) and first['y'] == math.inf and math.isnan(first['z'])
+    # turned 90° the second point is at x = 3e38, moved by 3e38: beyond FLOAT32
+    assert second['x'] == math.inf
+    assert abs(second['y']) < 1e32 and second['z'] == 1.0
 
 
 def test_identity_mount_returns_the_same_bytes():
