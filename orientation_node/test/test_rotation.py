@@ -525,6 +525,14 @@ def test_slerp_t_outside_range(t):
     assert info.value.field == 't'
 
 
+@pytest.mark.parametrize('t', [None, '0.5', [0.5]])
+def test_slerp_t_that_is_not_a_number_is_named(t):
+    # the comparison with [0, 1] itself fails for these: still a RotationError naming t
+    with pytest.raises(RotationError) as info:
+        rot.slerp((1, 0, 0, 0), (0, 1, 0, 0), t)
+    assert str(info.value) == f't must be a number, got {t!r}'
+
+
 # ----------------------------------------------------------------------------- poses, vectors
 
 def test_pose_composition_and_inverse():

@@ -56,7 +56,11 @@ def slerp(q1, q2, t):
     :returns: unit quaternion
     :raises RotationError: if ``t`` is outside ``[0, 1]`` or an input is invalid
     """
-    if not 0.0 <= t <= 1.0:
+    try:
+        inside = 0.0 <= t <= 1.0
+    except TypeError:   # not a number (None, a string): finite_number below names it
+        inside = False
+    if not inside:
         finite_number(t, 't')
         raise RotationError('t', f'{t!r} is outside [0, 1]')
     w, x, y, z = slerp_arc(unit4(q1, 'q1'), unit4(q2, 'q2'), t)
