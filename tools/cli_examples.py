@@ -23,6 +23,7 @@ from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertRotationMatrix, Interpolate, RotatePoints)
+from orientation_node.startup import rcl_text
 import rclpy
 from std_srvs.srv import Trigger
 
@@ -56,7 +57,11 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if not args.timeout > 0:
         parser.error(f'--timeout {args.timeout:g} must be more than 0 seconds')
-    rclpy.init()
+    try:
+        rclpy.init()
+    except RuntimeError as error:   # rcl refused the environment (e.g. ROS_DOMAIN_ID=abc)
+        print(f'cli_examples: rcl cannot start: {rcl_text(error)}', file=sys.stderr)
+        return 1
     node = rclpy.create_node('cli_examples')
     try:
         run(node, args.timeout)

@@ -35,6 +35,16 @@ def test_no_node_is_one_clear_line_and_exit_1(harness):
         'start the node with `make run` in another shell with the same ROS_DOMAIN_ID\n')
 
 
+def test_a_domain_rcl_refuses_is_one_line_and_exit_1():
+    env = dict(os.environ, ROS_DOMAIN_ID='abc')
+    out = subprocess.run([sys.executable, str(TOOL), '--timeout', '2'], capture_output=True,
+                         text=True, timeout=180, env=env)
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert out.stdout == ''
+    assert out.stderr == ('cli_examples: rcl cannot start: ROS_DOMAIN_ID is not an integral '
+                          'number\n')
+
+
 def test_bad_timeout_is_a_usage_error():
     out = run_tool('--timeout', '0')
     assert out.returncode == 2
