@@ -34,6 +34,19 @@ def message_class(type_name):
     return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
+def resolve_topic(node, name):
+    """
+    Return the topic ``name`` resolved for ``node`` (namespace, ``~``), as rcl resolves it.
+
+    :raises ValueError: ``is not a valid topic name: <rcl's reason>``, one line
+    """
+    try:
+        return node.resolve_topic_name(name)
+    except (InvalidTopicNameException, _rclpy.RCLError) as error:
+        reason = str(error).splitlines()[0].removeprefix('failed to resolve name: ')
+        raise ValueError(f'is not a valid topic name: {reason.split(", at ")[0]}') from None
+
+
 def adapted_qos(infos):
     """
     Return the QoS that matches every publisher in ``infos``, as ``ros2 topic echo`` does.
@@ -111,11 +124,9 @@ def run(args, style):
         node = Node(f'_orientation_echo_{os.getpid()}', enable_rosout=False,
                     start_parameter_services=False)
         try:
-            topic = node.resolve_topic_name(args.topic)
-        except (InvalidTopicNameException, _rclpy.RCLError) as error:
-            reason = str(error).splitlines()[0].removeprefix('failed to resolve name: ')
-            raise echo.EchoError(f'{args.topic!r} is not a valid topic name: '
-                                 f'{reason.split(", at ")[0]}') from None
+            topic = resolve_topic(node, args.topic)
+        except ValueError as error:
+            raise echo.EchoError(f'{args.topic!r} {error}') from None
         infos = _wait_for_publishers(node, topic, args.wait)
         if not infos:
             return 0   # stopped while waiting

@@ -26,6 +26,7 @@ from orientation_node import cloud
 from orientation_node import conversions as conv
 from orientation_node import reframe
 from orientation_node import stream_config as config
+from orientation_node.echo_ros import resolve_topic
 from orientation_node.parameters import descriptor
 from orientation_node.policy import InputError
 from orientation_node.startup import StartupError
@@ -208,6 +209,24 @@ class Stream:
         self.publisher.publish(out)
 
 
+def _check_topics(node, stream):
+    """
+    Refuse a stream whose input or output rcl cannot resolve, or that would read its output.
+
+    :raises orientation_node.startup.StartupError: naming the parameter
+    """
+    resolved = []
+    for suffix in ('input', 'output'):
+        value = getattr(stream, suffix)
+        try:
+            resolved.append(resolve_topic(node, value))
+        except ValueError as error:
+            raise StartupError(f'{stream.name}.{suffix} {value!r} {error}') from None
+    if resolved[0] == resolved[1]:
+        raise StartupError(f'{stream.name}.output {stream.output!r} and {stream.name}.input '
+                           f'{stream.input!r} are the same topic, {resolved[0]}')
+
+
 class SensorStreams:
     """
     The streams named by the ``streams`` parameter, declared and created at start-up.
@@ -254,6 +273,7 @@ class SensorStreams:
             except ValueError as error:
                 raise StartupError(str(error)) from None
         for name, stream in configs.items():
+            _check_topics(node, stream)
             self.streams[name] = Stream(node, stream, None, self.orientation_listeners)
         if any(c.mount is None for c in configs.values()):
             self._listen_to_tf_static()

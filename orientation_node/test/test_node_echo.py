@@ -272,6 +272,13 @@ def test_a_topic_without_orientation_is_one_line(publish, echo_runs):
                              'std_msgs/msg/String, which carries no orientation field')
 
 
+def test_a_topic_name_rcl_refuses_is_one_line(echo_runs):
+    code, out, err = echo_runs('imu data', '--wait', '1').wait()
+    assert (code, out) == (1, [])
+    assert err == ["orientation-echo: error: 'imu data' is not a valid topic name: topic name "
+                   "must not contain characters other than alphanumerics, '_', '~', '{', or '}'"]
+
+
 def test_child_on_a_type_without_transforms_is_one_line(publish, echo_runs):
     topic, _ = publish(Pose, [Pose()])
     code, out, err = echo_runs(topic, '--child', 'base_link').wait()

@@ -393,6 +393,15 @@ def test_flood_leaves_the_stream_working(streams_node, imu_pipe):
     ('imu0: {type: imu, input: a, output: b, frame_id: f, preset: ned_to_enu, mount: '
      '{rotation: [1.0, 0.0, 0.0, 0.0]}}',
      "imu0.preset 'ned_to_enu' is the mount: leave imu0.mount.rotation unset"),
+    # topic names as rcl resolves them (they raised InvalidTopicNameException before)
+    ("imu0: {type: imu, input: 'imu raw', output: b, frame_id: f}",
+     "imu0.input 'imu raw' is not a valid topic name: topic name must not contain "
+     "characters other than alphanumerics, '_', '~', '{', or '}'"),
+    ('imu0: {type: imu, input: a, output: imu/, frame_id: f}',
+     "imu0.output 'imu/' is not a valid topic name: topic name must not end with a forward "
+     'slash'),
+    ('imu0: {type: imu, input: imu, output: /imu, frame_id: f}',
+     "imu0.output '/imu' and imu0.input 'imu' are the same topic, /imu"),
 ])
 def test_bad_stream_parameter_at_start_is_one_line_and_exit_1(harness, block, reason):
     handle, path = tempfile.mkstemp(prefix='streams_bad_', suffix='.yaml')
