@@ -49,6 +49,13 @@ def test_every_test_import_is_declared():
     assert not missing, missing
 
 
+def test_each_dependency_is_declared_once():
+    tags = ('depend', 'exec_depend', 'build_depend', 'test_depend')
+    entries = [(e.tag, e.text) for tag in tags for e in MANIFEST.iter(tag)]
+    assert len(entries) == len(set(entries)), sorted(
+        {e for e in entries if entries.count(e) > 1})
+
+
 def test_license_matches_the_manifest():
     assert MANIFEST.find('license').text == 'Apache-2.0'
     text = (PKG / 'LICENSE').read_text()
