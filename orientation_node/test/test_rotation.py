@@ -915,3 +915,11 @@ def test_rotation_between_follows_the_canonical_rules(a, b):
     unit_b = tuple(c / math.hypot(*b) for c in b)
     assert rot.rotate(q, a) == pytest.approx(tuple(c * math.hypot(*a) for c in unit_b),
                                              abs=1e-14)
+
+
+@pytest.mark.parametrize('q2', [(1e308, 0.0, 0.0, 1e308), (1e308, -1e308, 0.0, 0.0),
+                                (1e308, 0.0, -1e308, 0.0), (1e308, 0.0, 0.0, -1e308),
+                                (-1e308, 1e308, 1e308, 1e308)])
+def test_a_finite_product_is_returned_even_where_its_components_sum_overflows(q2):
+    assert rot.multiply((1.0, 0.0, 0.0, 0.0), q2) == q2
+    assert rot.multiply(q2, (1.0, 0.0, 0.0, 0.0)) == q2

@@ -101,6 +101,8 @@ def multiply(q1, q2):
     for name, q in (('q1', q1), ('q2', q2)):
         if not all(_isfinite(c) for c in q):
             raise RotationError(name, '{} is not finite', quoted=[q])
+    if _isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z):
+        return (w, x, y, z)    # only the check's sum overflowed: the product is finite
     raise RotationOverflowError('q1', '{} times {} overflows', quoted=[q1, q2])
 
 
