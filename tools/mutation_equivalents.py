@@ -11,6 +11,48 @@ matches survivors against these; one that matches none is reported as a gap.
 _FALSY_PREFIX = ("field_error only tests its prefix for truth (`prefix or ...`, `_join`), so "
                  "None and '' name the same field")
 
+_SUM_CHECK = ('the sum is computed only to raise TypeError for what cannot be added and to '
+              'turn a non-finite component into a non-finite sum; + and - do both alike, an '
+              'overflowing sum falls through to the per-component check, and the sum itself '
+              'is never returned')
+_SAME_AT_BOUNDARY = ('at the boundary value both paths compute the same result (the safe '
+                     'range is chosen with margin; the other path is the scaled one)')
+_OUTSIDE_FAST_RANGE = ('here |v| is outside (SAFE_NORM_MIN, SAFE_NORM_MAX): below 1e-154 '
+                       'or above 1e+154, never between 1 and 2')
+_SINGULAR = ('_matrix_error / this test is reached only when err > tol or det <= 0; a '
+             'matrix with det in [0, 1) is at least 1 from orthonormal in |R Rᵀ - I|, so it '
+             'would need a tolerance of 1 or more, which no caller uses')
+_SUM_CHECKS = (
+    ('orientation_node/rotation/_base.py', 'x_finite3', 's = x + y + z'),
+    ('orientation_node/rotation/quaternion.py', 'x_conjugate', 's = w + x + y + z'),
+    ('orientation_node/rotation/matrix.py', 'x__unpack', 'a + b + c + d + e + f + g + h + i'),
+)
+
+
+_TF = 'orientation_node/transformations.py'
+_FLOATS = ("float64 is numpy's own type for Python floats; for integer input the later "
+           'arithmetic (true division, products with float arrays, float() of entries, '
+           'assignment into a float matrix) gives the same float64 values')
+_FLOAT64 = (
+    ('x__rotation_part', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
+    ('x_rotation_matrix', 'd = numpy.asarray(direction, dtype=numpy.float64)[:3]'),
+    ('x_rotation_matrix', 'p = numpy.asarray(point, dtype=numpy.float64)[:3]'),
+    ('x_rotation_from_matrix', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
+    ('x_translation_matrix', 'm[:3, 3] = numpy.asarray(direction, dtype=numpy.float64)[:3]'),
+    ('x_vector_norm', 'data = numpy.array(data, dtype=numpy.float64)'),
+    ('x_unit_vector', 'data = numpy.array(data, dtype=numpy.float64)'),
+    ('x__finite_result', 'numpy.all(numpy.isfinite(numpy.asarray(m, dtype=numpy.float64))) '
+                         'for m in inputs):'),
+    ('x_is_same_transform', 'm = numpy.array(matrix, dtype=numpy.float64)'),
+)
+
+
+def _sign_flips(expression):
+    """Return the expression with one of its ' + ' made ' - ' (mutmut's variants)."""
+    parts = expression.split(' + ')
+    return [' + '.join(parts[:i]) + ' - ' + ' + '.join(parts[i:]) for i in range(1, len(parts))]
+
+
 EQUIVALENT = [
     # policy.py
     {'file': 'orientation_node/policy.py', 'function': 'x_compose',
@@ -33,14 +75,15 @@ EQUIVALENT = [
       for value in ('None', 'True')),
     # convert.py
     *({'file': 'orientation_node/convert.py', 'function': 'x__parser',
-       'before': ["parser.add_argument('--sequence', default='xyz', help='Euler sequence of the "
-                  "output')"],
-       'after': [after],
+       'before': before, 'after': [after],
        'why': "policy.sequence reads a missing (None) sequence like an empty one: the Rules' "
-              "euler_sequence, 'xyz', the same default"}
-      for after in ("parser.add_argument('--sequence', default=None, help='Euler sequence of "
-                    "the output')",
-                    "parser.add_argument('--sequence', help='Euler sequence of the output')")),
+              "euler_sequence, DEFAULT_SEQUENCE, the same default"}
+      for before, after in (
+          (["parser.add_argument('--sequence', default=DEFAULT_SEQUENCE,"],
+           "parser.add_argument('--sequence', default=None,"),
+          (["parser.add_argument('--sequence', default=DEFAULT_SEQUENCE,",
+            "help='Euler sequence of the output')"],
+           "parser.add_argument('--sequence', help='Euler sequence of the output')"))),
     *({'file': 'orientation_node/convert.py', 'function': 'x_read_input',
        'before': [before], 'after': [before.replace(field, 'None', 1)],
        'why': (_FALSY_PREFIX + '; a whole-argument error (matrix) is named by the library '
@@ -85,4 +128,128 @@ EQUIVALENT = [
      'before': ['return SetParametersResult(successful=False, reason=str(error))'],
      'after': ['return SetParametersResult(reason=str(error))'],
      'why': "SetParametersResult's successful defaults to False, the value given"},
+    # rotation/: sums that only detect what cannot be added (or a non-finite value)
+    *({'file': file, 'function': function, 'before': [before], 'after': [after],
+       'why': _SUM_CHECK}
+      for file, function, before in _SUM_CHECKS for after in _sign_flips(before)),
+    *({'file': 'orientation_node/rotation/_base.py', 'function': 'x_finite3',
+       'before': [before], 'after': [after], 'why': _SUM_CHECK}
+      for before, after in (('s = s - s', 's = None'), ('s = s - s', 's = s + s'),
+                            ('if s == 0.0:', 'if s == 1.0:'))),
+    # boundaries between two paths that compute the same value there
+    *({'file': file, 'function': function, 'before': [before],
+       'after': [before.replace(' < ', ' <= ', 1) if first else
+                 before[::-1].replace(' < '[::-1], ' <= '[::-1], 1)[::-1]],
+       'why': _SAME_AT_BOUNDARY}
+      for file, function, before in (
+          ('orientation_node/rotation/_base.py', 'x_rotation_parts',
+           'if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:'),
+          ('orientation_node/rotation/quaternion.py', 'x_inverse',
+           'if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:'),
+          ('orientation_node/rotation/axis_angle.py', 'x_rotation_vector_to_quaternion',
+           'if SAFE_NORM_MIN < angle < SAFE_NORM_MAX:'))
+      for first in (True, False)),
+    *({'file': 'orientation_node/rotation/axis_angle.py',
+       'function': 'x_rotation_vector_to_quaternion', 'before': [before], 'after': [after],
+       'why': why}
+      for before, after, why in (
+          ('if w < 0.0:', 'if w <= 0.0:',
+           'w = cos(|v|/2) of a float |v| is never exactly 0.0 (π/2 is not a float)'),
+          ('if angle == 0.0:', 'if angle == 1.0:',
+           'a zero vector then takes the tiny-vector branch, which gives (1, 0, 0, 0) too '
+           '(0.5 * ±0.0 + 0.0 is 0.0); |v| = 1 never reaches this line (fast range)'),
+          ('if angle < 1.0:', 'if angle <= 1.0:', _OUTSIDE_FAST_RANGE),
+          ('if angle < 1.0:', 'if angle < 2.0:', _OUTSIDE_FAST_RANGE))),
+    *({'file': 'orientation_node/rotation/_base.py', 'function': 'x_flip_at_pi',
+       'before': ['return x < 0.0 or (x == 0.0 and (y < 0.0 or (y == 0.0 and z < 0.0)))'],
+       'after': [f'return x < 0.0 or (x == 0.0 and (y < 0.0 or (y == 0.0 and {after})))'],
+       'why': 'at x == y == 0 the vector part of a unit quaternion at π is (0, 0, ±1): z is '
+              'never in [0, 1)'}
+      for after in ('z <= 0.0', 'z < 1.0')),
+    *({'file': 'orientation_node/rotation/matrix.py', 'function': 'x__matrix_error',
+       'before': ['if err <= tol and det < 0.0:'], 'after': [after], 'why': _SINGULAR}
+      for after in ('if err <= tol and det <= 0.0:', 'if err <= tol and det < 1.0:')),
+    {'file': 'orientation_node/rotation/matrix.py', 'function': 'x_check_matrix',
+     'before': ['if err <= tol and det > 0.0:'], 'after': ['if err <= tol and det >= 0.0:'],
+     'why': _SINGULAR},
+    # transformations.py
+    *({'file': _TF, 'function': function,
+       'before': [f"def {name}({args}, axes='sxyz'):"],
+       'after': [f"def {name}({args}, axes='SXYZ'):"],
+       'why': "axes strings are read case-insensitively (_sequence lowers them): 'SXYZ' is "
+              "'sxyz'"}
+      for function, name, args in (
+          ('x_euler_matrix', 'euler_matrix', 'ai, aj, ak'),
+          ('x_euler_from_matrix', 'euler_from_matrix', 'matrix'),
+          ('x_euler_from_quaternion', 'euler_from_quaternion', 'quaternion'),
+          ('x_quaternion_from_euler', 'quaternion_from_euler', 'ai, aj, ak'))),
+    {'file': _TF, 'function': 'x__wxyz',
+     'before': ['values = quaternion.tolist() if isinstance(quaternion, numpy.ndarray) else '
+                'quaternion'],
+     'after': ['values = quaternion.tolist() if (isinstance(quaternion, numpy.ndarray)) and '
+               'False else quaternion'],
+     'why': 'quaternion_from_xyzw unpacks an array as it unpacks its list: the same four '
+            'values (reordering only); an error quotes the argument itself either way'},
+    *({'file': _TF, 'function': function, 'before': [before],
+       'after': [before.replace(', dtype=numpy.float64)', ', dtype=None)')], 'why': _FLOATS}
+      for function, before in _FLOAT64),
+    *({'file': _TF, 'function': function, 'before': [before],
+       'after': [before.replace(', dtype=numpy.float64)', ', )')], 'why': _FLOATS}
+      for function, before in _FLOAT64),
+    {'file': _TF, 'function': 'x_rotation_matrix',
+     'before': ['if numpy.all(numpy.isfinite(p)) and not numpy.all(numpy.isfinite(m[:3, 3])):'],
+     'after': ['if numpy.all(numpy.isfinite(p)) and not numpy.all(numpy.isfinite(m[:4, 3])):'],
+     'why': 'm[3, 3] is the homogeneous 1.0, always finite'},
+    {'file': _TF, 'function': 'x_vector_norm',
+     'before': ['lengths = _lengths(data, axis, keepdims=False)'],
+     'after': ['lengths = _lengths(data, axis, keepdims=None)'],
+     'why': '_lengths only tests keepdims for truth; None is falsy like False'},
+    {'file': _TF, 'function': 'x__lengths',
+     'before': ['return lengths.reshape(()) if axis is None else numpy.squeeze(lengths, '
+                'axis=axis)'],
+     'after': ['return lengths.reshape(()) if (axis is None) and False else '
+               'numpy.squeeze(lengths, axis=axis)'],
+     'why': 'with axis None every axis of lengths has length 1 (keepdims): squeezing them all '
+            'gives the same 0-d array as reshape(())'},
+    {'file': _TF, 'function': 'x__lengths',
+     'before': ['scale = numpy.where((big > 0.0) & numpy.isfinite(big), big, 1.0)'],
+     'after': ['scale = numpy.where((big > 0.0) & numpy.isfinite(big), big, 2.0)'],
+     'why': 'the fallback scale is used only where the components are all zero or one is not '
+            'finite; any positive scale then gives the same 0, inf or nan'},
+    *({'file': _TF, 'function': 'x__lengths',
+       'before': ["with numpy.errstate(invalid='ignore', over='ignore'):"], 'after': [after],
+       'why': 'nothing here can be an invalid operation: the scale is positive and finite, '
+              'then squares, a sum of non-negative values and a square root (a nan input '
+              'propagates without a warning)'}
+      for after in ("with numpy.errstate(invalid=None, over='ignore'):",
+                    "with numpy.errstate(over='ignore'):")),
+    *({'file': _TF, 'function': 'x_rotation_from_matrix',
+       'before': ["with numpy.errstate(over='ignore', invalid='ignore'):"], 'after': [after],
+       'why': 'nothing here can be invalid: t and u are finite, u × t/2 is finite, only its '
+              'division by tan(φ/2) can overflow, and a finite plus an infinite value is not '
+              'invalid'}
+      for after in ("with numpy.errstate(over='ignore', invalid=None):",
+                    "with numpy.errstate(over='ignore', ):")),
+    {'file': _TF, 'function': 'x_rotation_from_matrix',
+     'before': ['scale = float(numpy.max(numpy.abs(t))) or 1.0'],
+     'after': ['scale = float(numpy.max(numpy.abs(t))) or 2.0'],
+     'why': 'the fallback is used only for t = 0, where tn = 0 and size = 0 whatever the '
+            'scale: both checks see 0'},
+    *({'file': _TF, 'function': 'x_inverse_matrix',
+       'before': ["with numpy.errstate(over='ignore', invalid='ignore', divide='ignore'):"],
+       'after': [after],
+       'why': 'numpy.linalg.inv (LAPACK) sets no numpy floating-point error flags: the '
+              'context changes nothing (its overflow is tested with warnings as errors)'}
+      for after in ("with numpy.errstate(over=None, invalid='ignore', divide='ignore'):",
+                    "with numpy.errstate(over='ignore', invalid=None, divide='ignore'):",
+                    "with numpy.errstate(over='ignore', invalid='ignore', divide=None):",
+                    "with numpy.errstate(invalid='ignore', divide='ignore'):",
+                    "with numpy.errstate(over='ignore', divide='ignore'):",
+                    "with numpy.errstate(over='ignore', invalid='ignore', ):")),
+    *({'file': _TF, 'function': 'x_concatenate_matrices',
+       'before': ["with numpy.errstate(over='ignore', invalid='ignore'):"], 'after': [after],
+       'why': 'numpy.dot of float matrices (BLAS) sets no numpy floating-point error flags '
+              'for invalid results: the context changes nothing'}
+      for after in ("with numpy.errstate(over='ignore', invalid=None):",
+                    "with numpy.errstate(over='ignore', ):")),
 ]

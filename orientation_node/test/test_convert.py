@@ -395,3 +395,18 @@ def test_a_reader_that_stopped_gets_no_traceback():
         os.close(write)
     assert out.stderr == ''
     assert out.returncode == convert.BROKEN_PIPE == 141
+
+
+def test_a_reader_that_goes_away_ends_it_quietly(monkeypatch):
+    """`orientation-convert ... | head -1`: the broken pipe ends it with 141, no traceback."""
+    read, write = os.pipe()
+    os.close(read)
+    out = os.fdopen(write, 'w')
+    monkeypatch.setattr(sys, 'stdout', out)
+    try:
+        assert convert.main(['--quaternion', '0', '0', '0', '1']) == convert.BROKEN_PIPE == 141
+        print('more', file=out)
+        out.flush()                  # stdout now leads to /dev/null: Python's exit flush works
+    finally:
+        monkeypatch.undo()
+        out.close()

@@ -646,3 +646,77 @@ def test_random_quaternion_of_given_numbers():
     assert tft.random_quaternion([u0, u1, u2]) == pytest.approx(expected, abs=1e-15)
     assert tft.random_rotation_matrix([u0, u1, u2]) == pytest.approx(
         tft.quaternion_matrix(expected), abs=1e-15)
+
+
+NOT_AXES = (" is not one of the 24 axes strings ('sxyz' ... 'rzyx': s = static, r = rotating, "
+            'then three axis letters) or their tuple encoding')
+
+
+@pytest.mark.parametrize('call,text', [
+    (lambda: tft.euler_matrix(0, 0, 0, 'abc'), "axes 'abc'" + NOT_AXES),
+    (lambda: tft.euler_matrix(0, 0, 0, (9, 9, 9, 9)), 'axes (9, 9, 9, 9)' + NOT_AXES),
+    (lambda: tft.quaternion_matrix([0, 0, 0]),
+     'quaternion must be four numbers x, y, z, w, got [0, 0, 0]'),
+    (lambda: tft.quaternion_multiply([0, 0, 0], [0, 0, 0, 1]),
+     'quaternion1 must be four numbers x, y, z, w, got [0, 0, 0]'),
+    (lambda: tft.quaternion_multiply([0, 0, 0, 1], [0, 0, 0]),
+     'quaternion0 must be four numbers x, y, z, w, got [0, 0, 0]'),
+    (lambda: tft.quaternion_multiply([0, 0, 0, 1e200], [0, 0, 0, 1e200]),
+     'quaternion1 (x=0.0, y=0.0, z=0.0, w=1e+200) times (x=0.0, y=0.0, z=0.0, w=1e+200) '
+     'overflows'),
+    *((lambda shape=shape: tft.euler_from_matrix(numpy.zeros(shape)),
+       f'matrix must be 3×3 or 4×4, got shape {shape}') for shape in ((2, 2), (3, 2), (2, 3))),
+    (lambda: tft.euler_from_matrix(numpy.zeros(9)), 'matrix must be 3×3 or 4×4, got shape (9,)'),
+])
+def test_argument_errors_in_full(call, text):
+    with pytest.raises(RotationError) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_homogeneous_vectors_and_float_results():
+    # a fourth (homogeneous) component is ignored, as in tf_transformations
+    assert numpy.array_equal(tft.translation_matrix([1, 2, 3, 1]),
+                             tft.translation_matrix([1, 2, 3]))
+    assert numpy.array_equal(tft.rotation_matrix(0.5, [0, 0, 1, 0]),
+                             tft.rotation_matrix(0.5, [0, 0, 1]))
+    assert tft.quaternion_about_axis(1.0, [1, 0, 0, 5]) == pytest.approx(
+        tft.quaternion_about_axis(1.0, [1, 0, 0]))
+    t = tft.translation_from_matrix(numpy.identity(4, dtype=int))
+    assert t.dtype == numpy.float64 and t.tolist() == [0.0, 0.0, 0.0]
+    assert numpy.array_equal(tft.euler_matrix(0.1, 0.2, 0.3),
+                             tft.euler_matrix(0.1, 0.2, 0.3, 'sxyz'))
+
+
+def test_a_non_finite_point_gives_a_non_finite_translation_quietly():
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')
+        m = tft.rotation_matrix(PI / 2, [0, 0, 1], [math.inf, 0, 0])
+    assert not numpy.all(numpy.isfinite(m[:3, 3]))
+    assert numpy.allclose(m[:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-15)
+
+
+def test_norms_keep_the_shape_and_zero_has_norm_zero():
+    assert tft.vector_norm(numpy.ones((2, 1, 3)), axis=2).shape == (2, 1)   # as numpy's sum
+    assert tft.vector_norm([0.0, 0.0]) == 0.0
+
+
+@pytest.mark.parametrize('along,screw', [(5e-9, False), (1.5e-8, True)])
+def test_a_translation_along_the_axis_within_the_tolerance_is_no_screw(along, screw):
+    """|t · u| against 1e-8 (1 + |t|): 5e-9 is rounding, 1.5e-8 a screw motion."""
+    m = tft.rotation_matrix(0.5, [0, 0, 1])
+    m[:3, 3] = [0.0, 0.0, along]
+    if screw:
+        with pytest.raises(ValueError, match='translates along its rotation axis'):
+            tft.rotation_from_matrix(m)
+    else:
+        assert tft.rotation_from_matrix(m)[0] == pytest.approx(0.5)
+
+
+def test_is_same_transform_of_a_zero_scale_is_false_and_quiet():
+    zero = numpy.identity(4)
+    zero[3, 3] = 0.0
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')
+        assert tft.is_same_transform(zero, zero) is False
+        assert tft.is_same_transform(zero, numpy.identity(4)) is False
