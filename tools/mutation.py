@@ -321,6 +321,9 @@ def main(argv=None):
     parser.add_argument('--jobs', type=int, default=2, help='mutants tested at once')
     parser.add_argument('--merge', action='store_true',
                         help='write the modules run into docs/mutation.md, keeping the others')
+    parser.add_argument('--rerender', action='store_true',
+                        help='no new run: rewrite the sections of the last run (e.g. with new '
+                             'reasons in tools/mutation_equivalents.py)')
     parser.add_argument('--deselect', action='append', default=[], metavar='NODEID',
                         help='leave this test out too (a test failing on main blocks mutmut)')
     parser.add_argument('--work', type=Path, default=WORK,
@@ -334,13 +337,20 @@ def main(argv=None):
     commit = _commit()     # of the sources the copies are made from (taken before the first)
     done = {}
     failed = []
+    old_rows, _ = _old_parts(REPORT.read_text() if REPORT.exists() else '')
     for name in chosen:
         only, tests = MODULES[name]
         began = time.monotonic()
-        work = _prepare(args.work, name, only, tests)
-        code, output = _run(work, args.jobs)
-        stamp = f'{datetime.now():%Y-%m-%d %H:%M}, {commit}, {args.jobs} workers, ' \
-                f'{(time.monotonic() - began) / 60:.1f} min'
+        if args.rerender:
+            # the copy and mutmut's verdicts of the last run stay; only the reasons are new
+            work = args.work / name.rstrip('/').replace('.py', '')
+            code, output = (0, '') if (work / 'mutants').is_dir() else (1, f'no {work}')
+            stamp = old_rows.get(name, '|  |').rstrip(' |').rpartition('| ')[2]
+        else:
+            work = _prepare(args.work, name, only, tests)
+            code, output = _run(work, args.jobs)
+            stamp = f'{datetime.now():%Y-%m-%d %H:%M}, {commit}, {args.jobs} workers, ' \
+                    f'{(time.monotonic() - began) / 60:.1f} min'
         if code != 0:   # e.g. a selected test fails without any mutant: go on with the rest
             print(output[-4000:], file=sys.stderr)
             print(f'mutation: mutmut failed on {name} (exit {code}); output above',
@@ -357,10 +367,10 @@ def main(argv=None):
               f'{len(unexplained)} unexplained  ({time.monotonic() - began:.0f} s)', flush=True)
         if score < THRESHOLD or unexplained:
             failed.append(name)
-    if args.modules and not args.merge:
+    if args.modules and not (args.merge or args.rerender):
         print(_report(done))
     else:
-        old = REPORT.read_text() if args.merge and REPORT.exists() else ''
+        old = REPORT.read_text() if (args.merge or args.rerender) and REPORT.exists() else ''
         REPORT.write_text(_report(done, old))
         print(f'mutation: wrote {REPORT.relative_to(REPO)}')
     if failed:
