@@ -413,6 +413,17 @@ class OrientationNode(Node):
         return response
 
 
+def _refuses_environment():
+    """Return whether rcl refuses this process's environment with no arguments at all."""
+    context = rclpy.Context()
+    try:
+        rclpy.init(args=[], context=context, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError:
+        return True
+    context.try_shutdown()
+    return False
+
+
 def main(args=None):
     """Run the node until SIGINT or SIGTERM; exit 1 with one clear line on bad start-up."""
     stop.install()   # also when started as `python -m orientation_node.node`
@@ -431,7 +442,8 @@ def main(args=None):
                 rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
             except RuntimeError as error:   # rcl refused the command line or the keystore
                 raise startup.StartupError(startup.init_failure(
-                    sys.argv if args is None else args, os.environ, secured, error)) from None
+                    sys.argv if args is None else args, os.environ, secured, error,
+                    environment=not secured and _refuses_environment())) from None
             if stop.requested:
                 return 0
             with warnings.catch_warnings():

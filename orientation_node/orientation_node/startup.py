@@ -157,13 +157,15 @@ def _rule_problem(flag, rule):
     return ''
 
 
-def init_failure(args, environ, secured, error):
+def init_failure(args, environ, secured, error, environment=False):
     """
     Return why rcl refused to start (``rclpy.init`` raised ``error``), in the user's terms.
 
     rcl reads the command line before the keystore, so the first bad ``-p`` rule or
     params file of ``args`` is named first; then, with security on, what is wrong
-    with the keystore (:func:`security_failure`); else rcl's own words.
+    with the keystore (:func:`security_failure`); else rcl's own words, about the
+    environment when ``environment`` (rcl refuses it with no arguments too, e.g.
+    ``ROS_DOMAIN_ID=abc``), else about the command line.
     """
     for flag, value in _ros_arguments(args):
         if flag == '--params-file':
@@ -174,6 +176,8 @@ def init_failure(args, environ, secured, error):
             return problem
     if secured:
         return security_failure(environ, error)
+    if environment:
+        return f'rcl refused the environment: {rcl_text(error)}'
     return f'rcl refused the command line: {rcl_text(error)}'
 
 

@@ -94,6 +94,12 @@ def test_p_rule_with_equals_instead_of_colon_equals():
                    "':=' between the name and the value")
 
 
+def test_an_environment_rcl_refuses_is_not_blamed_on_the_command_line():
+    env = dict(os.environ, ROS_DOMAIN_ID='abc')
+    assert_refused(start('-p', 'composition:=moving', env=env),
+                   'rcl refused the environment: ROS_DOMAIN_ID is not an integral number')
+
+
 # ---------------------------------------------------------------- the values
 
 @pytest.mark.parametrize('rules,reason', [

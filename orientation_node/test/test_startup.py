@@ -103,6 +103,18 @@ def test_p_rules_outside_ros_args_are_not_rcls():
         '-p is not followed by a name:=value rule')
 
 
+def test_an_environment_rcl_refuses_is_named_as_such():
+    error = RuntimeError('failed to initialize rcl: ROS_DOMAIN_ID is not an integral number, '
+                         'at /project/src/rcl/domain_id.c:49')
+    args = ['prog', '--ros-args', '-p', 'qos_depth:=3']
+    assert startup.init_failure(args, {}, False, error, environment=True) == (
+        'rcl refused the environment: ROS_DOMAIN_ID is not an integral number')
+    # a bad rule is still named first: rcl reads the command line first
+    assert startup.init_failure(args + ['-p', 'a=b'], {}, False, error, environment=True) == (
+        "-p a=b is not a parameter rule: it is name:=value, with ':=' between the name and "
+        'the value')
+
+
 def test_a_bad_params_file_is_named(tmp_path):
     error = RuntimeError("failed to initialize rcl: Couldn't parse params file")
 
