@@ -345,12 +345,15 @@ def main(argv=None):
             # the copy and mutmut's verdicts of the last run stay; only the reasons are new
             work = args.work / name.rstrip('/').replace('.py', '')
             code, output = (0, '') if (work / 'mutants').is_dir() else (1, f'no {work}')
-            stamp = old_rows.get(name, '|  |').rstrip(' |').rpartition('| ')[2]
+            saved = work / 'run.txt'
+            stamp = saved.read_text().strip() if saved.is_file() else \
+                old_rows.get(name, '|  |').rstrip(' |').rpartition('| ')[2]
         else:
             work = _prepare(args.work, name, only, tests)
             code, output = _run(work, args.jobs)
             stamp = f'{datetime.now():%Y-%m-%d %H:%M}, {commit}, {args.jobs} workers, ' \
                     f'{(time.monotonic() - began) / 60:.1f} min'
+            (work / 'run.txt').write_text(stamp + '\n')
         if code != 0:   # e.g. a selected test fails without any mutant: go on with the rest
             print(output[-4000:], file=sys.stderr)
             print(f'mutation: mutmut failed on {name} (exit {code}); output above',

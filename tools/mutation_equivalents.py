@@ -26,6 +26,7 @@ _SUM_CHECKS = (
     ('orientation_node/rotation/_base.py', 'x_finite3', 's = x + y + z'),
     ('orientation_node/rotation/quaternion.py', 'x_conjugate', 's = w + x + y + z'),
     ('orientation_node/rotation/matrix.py', 'x__unpack', 'a + b + c + d + e + f + g + h + i'),
+    ('orientation_node/rotation/quaternion.py', 'x_rotate_many', 'x + y + z'),
 )
 
 
@@ -45,6 +46,10 @@ _FLOAT64 = (
                          'for m in inputs):'),
     ('x_is_same_transform', 'm = numpy.array(matrix, dtype=numpy.float64)'),
 )
+
+
+_CONJ = ('if {} and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and '
+         '_isfinite(z)):')
 
 
 def _sign_flips(expression):
@@ -252,4 +257,44 @@ EQUIVALENT = [
               'for invalid results: the context changes nothing'}
       for after in ("with numpy.errstate(over='ignore', invalid=None):",
                     "with numpy.errstate(over='ignore', ):")),
+    # rotation/: more
+    *({'file': 'orientation_node/rotation/quaternion.py', 'function': 'x_conjugate',
+       'before': [_CONJ.format('s - s != 0')], 'after': [_CONJ.format(after)],
+       'why': 'the finiteness test decides: a non-finite component makes s inf or nan, and '
+              'then s + s != 0 and s - s != 1 hold as s - s != 0 does; for finite '
+              'components the second test is false either way'}
+      for after in ('s + s != 0', 's - s != 1')),
+    *({'file': 'orientation_node/rotation/quaternion.py', 'function': 'x_rotate_many',
+       'before': ['if total - total != 0.0:'], 'after': [after],
+       'why': 'it only decides whether to look at the points one by one; a finite point is '
+              'then kept as it is, so looking more often changes nothing'}
+      for after in ('if total + total != 0.0:', 'if total - total != 1.0:')),
+    *({'file': 'orientation_node/rotation/quaternion.py', 'function': 'x_rotate_many',
+       'before': ['if (x - x) + (y - y) + (z - z) != 0.0:'], 'after': [after],
+       'why': 'each term is 0.0 or nan; a sum or difference of them is 0.0 exactly when all '
+              'are 0.0'}
+      for after in ('if (x - x) + (y - y) - (z - z) != 0.0:',
+                    'if (x - x) - (y - y) + (z - z) != 0.0:')),
+    *({'file': 'orientation_node/rotation/vectors.py', 'function': 'x_rotation_between',
+       'before': ['if _hypot(dx, dy, dz) < h:'], 'after': [after],
+       'why': 'both branches compute â × b̂ (as d × â or as â × h); the test only picks the '
+              'better-conditioned one, and the other stays within the documented accuracy '
+              '(the 1e-12 edge sweeps pass with either)'}
+      for after in ('if _hypot(dy, dz) < h:', 'if _hypot(dx, dz) < h:',
+                    'if _hypot(dx, dy, ) < h:', 'if _hypot(dx, dy, dz) <= h:')),
+    {'file': 'orientation_node/rotation/vectors.py', 'function': 'x_rotation_between',
+     'before': ['if h > tol:'], 'after': ['if h >= tol:'],
+     'why': 'only |â + b̂| exactly equal to ANTIPARALLEL_TOLERANCE changes side; both '
+            'results there are within the documented antiparallel tolerance'},
+    *({'file': 'orientation_node/rotation/vectors.py', 'function': 'x_rotation_between',
+       'before': ['x, y, z = x / n + 0.0, y / n + 0.0, z / n + 0.0'],
+       'after': [after],
+       'why': 'canonical() turns -0.0 into 0.0 on the next line'}
+      for after in ('x, y, z = x / n + 0.0, y / n - 0.0, z / n + 0.0',
+                    'x, y, z = x / n + 0.0, y / n + 0.0, z / n - 0.0')),
+    {'file': 'orientation_node/rotation/representations.py', 'function': 'x_representations',
+     'before': ['if abs(n2 - 1.0) > _UNIT_TO_ROUNDING:'],
+     'after': ['if abs(n2 - 1.0) >= _UNIT_TO_ROUNDING:'],
+     'why': 'at |n2 - 1| exactly 1e-15 the input is unit to rounding either way; the bound '
+            'only keeps the last bit of inputs that are'},
 ]

@@ -923,3 +923,62 @@ def test_rotation_between_follows_the_canonical_rules(a, b):
 def test_a_finite_product_is_returned_even_where_its_components_sum_overflows(q2):
     assert rot.multiply((1.0, 0.0, 0.0, 0.0), q2) == q2
     assert rot.multiply(q2, (1.0, 0.0, 0.0, 0.0)) == q2
+
+
+QX45 = (math.cos(PI / 8), math.sin(PI / 8), 0.0, 0.0)     # 45 degrees about x
+
+
+@pytest.mark.parametrize('call,kind,text', [
+    (lambda: rot.pose_axes(((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)), math.nan), RotationError,
+     'length nan is not finite'),
+    (lambda: rot.pose_axes(((1e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)), 1e308),
+     rot.RotationOverflowError,
+     'length 1e+308 from (1e+308, 0.0, 0.0) draws axes beyond the largest float'),
+    (lambda: rot.invert_pose(((1.7e308, 1.7e308, 0.0), Q45)), rot.RotationOverflowError,
+     'pose position (1.7e+308, 1.7e+308, 0.0) inverts to a position beyond the largest float'),
+    (lambda: rot.inverse((1e-310, 0.0, 0.0, 0.0)), rot.RotationOverflowError,
+     'quaternion (w=1e-310, x=0.0, y=0.0, z=0.0) has an inverse beyond the largest float'),
+    (lambda: rot.rotate(Q45, (1.7e308, 1.7e308, 0.0)), rot.RotationOverflowError,
+     'point (1.7e+308, 1.7e+308, 0.0) overflows: the result is not finite'),
+    *((lambda q=q: rot.conjugate(q), RotationError, f'quaternion {label} is not finite')
+      for q, label in (((0.0, math.nan, 0.0, 0.0), '(w=0.0, x=nan, y=0.0, z=0.0)'),
+                       ((0.0, 0.0, math.inf, 0.0), '(w=0.0, x=0.0, y=inf, z=0.0)'),
+                       ((0.0, 0.0, 0.0, -math.inf), '(w=0.0, x=0.0, y=0.0, z=-inf)'))),
+])
+def test_refusals_by_type_and_message(call, kind, text):
+    with pytest.raises(kind) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_large_and_tiny_points_and_quaternions_by_value():
+    assert rot.conjugate((1e308, 1e308, 0.0, 0.0)) == (1e308, -1e308, -0.0, -0.0)
+    big = (1e308, 1e308, 1e308)
+    # each axis keeps its coordinate: the rescaled path keeps x (about x) and z (about z)
+    assert rot.rotate(QX45, big) == pytest.approx((1e308, 0.0, math.sqrt(2.0) * 1e308),
+                                                  abs=1e293)
+    assert rot.rotate(Q45, big) == pytest.approx((0.0, math.sqrt(2.0) * 1e308, 1e308),
+                                                 abs=1e293)
+    tiny = rot.rotate_many(Q45, [(1e-300, 1e-300, 1e-300)])[0]
+    assert tiny == pytest.approx((0.0, math.sqrt(2.0) * 1e-300, 1e-300), abs=1e-315)
+
+
+@pytest.mark.parametrize('q', [rot.axis_angle_to_quaternion((1.0, 2.0, 3.0), 2.0),
+                               rot.euler_to_quaternion((0.3, -1.2, 2.9), 'ZYX'),
+                               rot.axis_angle_to_quaternion((0.0, 0.0, 1.0), 0.1)])
+def test_representations_carry_every_field_of_a_unit_input_as_it_is(q):
+    r = rot.representations(q, 'ZYX')
+    assert r.quaternion == rot.canonical(q)              # a unit input is not renormalized
+    assert (r.axis, r.angle) == rot.quaternion_to_axis_angle(r.quaternion)
+    assert r.rotation_vector == rot.axis_angle_to_rotation_vector(r.axis, r.angle)
+    assert r.matrix == rot.quaternion_to_matrix(r.quaternion)
+    assert (r.euler_angles, r.gimbal_lock) == rot.quaternion_to_euler(r.quaternion, 'ZYX')
+    assert r.sequence == 'ZYX' and r.gimbal_lock is False
+
+
+def test_compose_pose_list_uses_the_frame_given():
+    turn = ((0.0, 0.0, 0.0), (S, 0.0, 0.0, S))
+    step = ((1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
+    assert rot.compose_pose_list([turn, step], 'fixed')[0] == pytest.approx((1.0, 0.0, 0.0))
+    moving = rot.compose_pose_list([turn, step], 'moving')[0]
+    assert moving == pytest.approx((0.0, 1.0, 0.0), abs=1e-15)
