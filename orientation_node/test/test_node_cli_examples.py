@@ -105,3 +105,15 @@ def test_readme_shows_the_no_answer_line(monkeypatch):
     line = tool.no_answer_line('no orientation_node on the graph', 10.0)
     assert '\n' + line + '\n' in README
     assert 'python tools/cli_examples.py\n' in README
+
+
+def test_readme_says_which_examples_the_tool_performs():
+    """Every `ros2 service call` of the README is one the tool makes, as the README says."""
+    names = {line.split()[3] for line in README.splitlines()
+             if line.startswith('ros2 service call ')}
+    assert len(names) >= 7
+    source = TOOL.read_text()
+    assert [name for name in sorted(names) if f"'{name}'" not in source] == []
+    # and it says which ones it leaves out: it has no parameter client
+    assert 'the other `ros2` examples\n(`ros2 param`' in README
+    assert 'SetParameters' not in source
