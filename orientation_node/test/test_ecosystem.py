@@ -206,6 +206,24 @@ def test_systemd_exec_start_without_setup_script_is_one_line(tmp_path):
                           f'(set it in {ENV_FILE})\n')
 
 
+def test_systemd_env_file_security_lines_give_the_enclave_the_readme_creates():
+    """Uncommented, the SROS2 lines secure the node in its enclave: the unit has no --enclave."""
+    import re
+    assert '--enclave' not in systemd_unit()['Service']['ExecStart']
+    commented = {}
+    for line in (SYSTEMD / 'orientation_node.env').read_text().splitlines():
+        if line.startswith('#ROS_SECURITY_'):
+            key, _, value = line[1:].partition('=')
+            commented[key] = value
+    assert commented['ROS_SECURITY_ENABLE'] == 'true'
+    assert commented['ROS_SECURITY_STRATEGY'] == 'Enforce'
+    readme = (REPO / 'README.md').read_text()
+    created = re.findall(r'^ros2 security create_enclave \S+ (\S+)$', readme, re.M)
+    assert created == [commented['ROS_SECURITY_ENCLAVE_OVERRIDE']]
+    # the enclave the launch example uses is the same one
+    assert f'enclave:={created[0]}\n' in readme
+
+
 @pytest.mark.skipif(not shutil.which('systemd-analyze'), reason='needs systemd-analyze')
 def test_systemd_analyze_accepts_the_unit(tmp_path):
     unit = tmp_path / 'orientation_node.service'
