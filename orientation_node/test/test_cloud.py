@@ -113,6 +113,28 @@ def test_points_match_the_quaternion_sandwich(datatype, big, offsets, point_step
     assert all(out[i] == data[i] for i in range(len(data)) if i not in coord)
 
 
+@pytest.mark.parametrize('big', [False, True])
+def test_coordinates_of_different_types_in_one_cloud(big):
+    # x FLOAT64, y FLOAT32, z FLOAT64, unaligned after a one-byte field: each read and
+    # written back in its own type
+    fields = [('ring', 0, U8), ('x', 1, F64), ('y', 9, F32), ('z', 13, F64)]
+    points = random_points(random.Random(7), 2, 3, extra=('ring',))
+    for row in points:
+        for p in row:
+            p['y'] = struct.unpack('f', struct.pack('f', p['y']))[0]
+    q = rot.normalize((0.3, -0.5, 0.7, 0.2))
+    t = (0.5, -1.0, 2.0)
+    _, out, row_step, width, height = run(points, fields, 21, q, t, big)
+    got = unpack(out, fields, 21, row_step, width, height, big)
+    for row_in, row_out in zip(points, got):
+        for p, g in zip(row_in, row_out):
+            x, y, z = expected(p, q, t)
+            assert abs(g['x'] - x) <= 1e-12 * max(1.0, abs(x))
+            assert abs(g['y'] - y) <= 1.2e-7 * max(1.0, abs(y))     # rounded to FLOAT32
+            assert abs(g['z'] - z) <= 1e-12 * max(1.0, abs(z))
+            assert g['ring'] == p['ring']
+
+
 def test_nan_points_stay_nan_and_others_are_exact():
     fields = [('x', 0, F32), ('y', 4, F32), ('z', 8, F32)]
     points = [[{'x': math.nan, 'y': math.nan, 'z': math.nan}, {'x': 1.0, 'y': 0.0, 'z': 0.0},
