@@ -11,7 +11,8 @@ and ``publishing #1: <repr(msg)>``; ``ros2 topic echo`` prints each message
 as YAML followed by ``---``. Run: ``. ./env.sh && python tools/cli_examples.py``.
 
 Every wait is bounded (``--timeout``, default 10 s): when no node answers, it prints
-one line saying so, with the ROS_DOMAIN_ID it looked in, and exits with code 1.
+one line saying so, with the ROS_DOMAIN_ID it looked in, and exits with code 1. Ctrl-C
+(or SIGTERM) at any moment, also while rclpy loads, ends it with code 130 and no output.
 """
 
 import argparse
@@ -19,13 +20,19 @@ import os
 import sys
 import time
 
-from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
-from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters
-from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
-                                        ConvertRotationMatrix, Interpolate, RotatePoints)
-from orientation_node.startup import rcl_text
-import rclpy
-from std_srvs.srv import Trigger
+from orientation_node import stop
+
+# before rclpy loads: from here a Ctrl-C only sets a flag, never a KeyboardInterrupt traceback
+stop.install()
+
+from geometry_msgs.msg import Point, Pose, Quaternion, Vector3  # noqa: E402, I100
+from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters  # noqa: E402
+from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle,  # noqa: E402
+                                        ConvertEulerAngles, ConvertRotationMatrix,
+                                        Interpolate, RotatePoints)
+from orientation_node.startup import rcl_text  # noqa: E402
+import rclpy  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
 
 
 def _yaml(msg):
@@ -34,6 +41,10 @@ def _yaml(msg):
 
 class NoAnswer(Exception):
     """Nothing answered within the timeout; the argument says what was awaited."""
+
+
+class Stopped(Exception):
+    """Ctrl-C or SIGTERM arrived (:data:`orientation_node.stop.requested`)."""
 
 
 def where():
@@ -57,8 +68,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if not args.timeout > 0:
         parser.error(f'--timeout {args.timeout:g} must be more than 0 seconds')
+    if stop.requested:
+        return 130
     try:
-        rclpy.init()
+        rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     except RuntimeError as error:   # rcl refused the environment (e.g. ROS_DOMAIN_ID=abc)
         print(f'cli_examples: rcl cannot start: {rcl_text(error)}', file=sys.stderr)
         return 1
@@ -68,7 +81,7 @@ def main(argv=None):
     except NoAnswer as error:
         print(no_answer_line(error, args.timeout), file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
+    except Stopped:
         return 130
     finally:
         node.destroy_node()
@@ -81,6 +94,8 @@ def run(node, timeout):
     def wait(what, predicate):
         deadline = time.monotonic() + timeout
         while not predicate():
+            if stop.requested:
+                raise Stopped()
             if time.monotonic() > deadline:
                 raise NoAnswer(what)
             rclpy.spin_once(node, timeout_sec=0.05)
@@ -123,8 +138,7 @@ def run(node, timeout):
         # as ros2cli: the line appears when discovery has not found the service yet
         if not client.wait_for_service(timeout_sec=0.0):
             print('waiting for service to become available...')
-            if not client.wait_for_service(timeout_sec=timeout):
-                raise NoAnswer(f'{name} is not available')
+            wait(f'{name} is not available', client.service_is_ready)
         future = client.call_async(request)
         wait(f'{name} did not answer', future.done)
         print(f'requester: making request: {request!r}\n\nresponse:\n{future.result()!r}\n')

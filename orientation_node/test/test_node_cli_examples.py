@@ -11,7 +11,9 @@ import re
 import subprocess
 import sys
 
-from ros_harness import NodeProcess
+import pytest
+
+from ros_harness import catches_sigterm, NodeProcess
 
 REPO = Path(__file__).resolve().parents[2]
 TOOL = REPO / 'tools' / 'cli_examples.py'
@@ -93,6 +95,33 @@ def test_with_the_node_it_prints_what_the_readme_shows(harness):
     assert len(outputs) >= 12     # 3 pub + 3 echo + 7 service calls in the README
     for block in outputs:
         assert block in out.stdout, block
+
+
+@pytest.mark.parametrize('when', ['loading', 'waiting'])
+def test_ctrl_c_exits_130_with_no_output(harness, when):
+    """A Ctrl-C while rclpy loads (as soon as the handler is in) or while it waits."""
+    import signal
+    import time
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = subprocess.Popen([sys.executable, str(TOOL), '--timeout', '60'], text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=os.environ)
+    try:
+        deadline = time.monotonic() + 60
+        while proc.poll() is None and not catches_sigterm(proc.pid):
+            assert time.monotonic() < deadline, 'no signal handler installed'
+            time.sleep(0.005)
+        if when == 'waiting':
+            # rclpy has loaded and the tool waits for a node that is not there
+            assert harness.spin_until(
+                lambda: any(name == 'cli_examples' for name in harness.node.get_node_names()),
+                30.0)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert (proc.returncode, out, err) == (130, '', '')
 
 
 def test_readme_shows_the_no_answer_line(monkeypatch):
