@@ -28,6 +28,7 @@ __all__ = [
     'XYZW', 'EULER_PARAMETERS', 'quaternion_from_msg', 'quaternion_to_msg',
     'euler_parameters_from_msg',
     'vector3_from_msg', 'vector3_to_msg', 'points_from_msgs', 'points_to_msgs',
+    'points_columns', 'fill_points',
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
     'quaternion_from_xyzw', 'quaternion_to_xyzw', 'imu_from_msg', 'fill_imu',
     'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
@@ -117,6 +118,20 @@ def vector3_stamped_to_msg(header, v):
 def points_from_msgs(msgs):
     """Return a list of ``(x, y, z)`` tuples of geometry_msgs/Point messages."""
     return [(p._x, p._y, p._z) for p in msgs]
+
+
+def points_columns(msgs):
+    """Return ``(xs, ys, zs)``: three lists of the coordinates of geometry_msgs/Point messages."""
+    return [p._x for p in msgs], [p._y for p in msgs], [p._z for p in msgs]
+
+
+def fill_points(msgs, xs, ys, zs):
+    """Set the coordinates of geometry_msgs/Point messages in place from three float lists."""
+    for p, x, y, z in zip(msgs, xs, ys, zs):
+        p._x = x
+        p._y = y
+        p._z = z
+    return msgs
 
 
 def points_to_msgs(points):

@@ -19,6 +19,7 @@ The status (one, named after the node, e.g. ``orientation_node``):
   (``<topic or service>: <reason>``, empty until one happens).
 """
 
+import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -74,6 +75,8 @@ class Health:
         self.last_refusal = ''
         self._since = clock()
         self._at_last = ({}, {}, 0)
+        # the services are answered on two threads of their own (orientation_node.batch)
+        self._refusals = threading.Lock()
 
     def input(self, topic):
         """Register a subscribed topic (listed, at 0 Hz, before its first message)."""
@@ -94,9 +97,10 @@ class Health:
         self.last_drop = f'{topic}: {reason}'
 
     def refuse(self, service, reason):
-        """Count one service call refused, for ``reason``."""
-        self.refused += 1
-        self.last_refusal = f'{service}: {reason}'
+        """Count one service call refused, for ``reason`` (from any thread)."""
+        with self._refusals:
+            self.refused += 1
+            self.last_refusal = f'{service}: {reason}'
 
     def report(self):
         """Return the :class:`Report` of the period since the last one, and start a new one."""

@@ -30,7 +30,8 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
                                         ConvertRotationMatrix, ConvertRotationVector,
                                         Interpolate, RotatePoints)
 import rclpy
-from rclpy.event_handler import PublisherEventCallbacks
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.exceptions import ParameterException
 from rclpy.signals import SignalHandlerOptions
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -42,6 +43,7 @@ from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
+from orientation_node import batch
 from orientation_node import conversions as conv
 from orientation_node import diagnostics
 from orientation_node import markers
@@ -132,6 +134,10 @@ class OrientationNode(Node):
 
         :raises orientation_node.startup.StartupError: if a value given at start is invalid
         """
+        # one thread executes the node's callbacks (the worker's have their own group),
+        # so they need no mutual exclusion: a reentrant group is the cheaper one to ask
+        # on each of the executor's wake-ups
+        self._main_group = ReentrantCallbackGroup()
         super().__init__('orientation_node', start_parameter_services=False, **kwargs)
         self.parameter_state = NodeParameters(self)
         s = self.settings
@@ -160,12 +166,17 @@ class OrientationNode(Node):
         self.pose_pub = out(self.create_publisher(PoseStamped, 'pose', latched), 'pose')
         self.markers_pub = out(self.create_publisher(
             MarkerArray, 'markers', latched,
-            event_callbacks=PublisherEventCallbacks(matched=self._markers_matched)), 'markers')
+            event_callbacks=PublisherEventCallbacks(matched=self._markers_matched,
+                                                    use_default_callbacks=False)), 'markers')
         self._last_input = None
         # /tf is absolute, as tf2 expects, also under a namespace (remap it for
         # namespaced trees: -r /tf:=tf)
         self.tf_pub = out(self.create_publisher(TFMessage, '/tf', TF_QOS), '/tf')
         self._tf_msg = TFMessage(transforms=[TransformStamped()])
+        # the messages published per input, filled anew each time (publish() serializes
+        # at once, so nothing keeps a reference)
+        self._quaternion_msg = Quaternion()
+        self._pose_msg = PoseStamped()
         self.tf_timer = None
         self._schedule_tf(s.tf_rate)
 
@@ -184,30 +195,79 @@ class OrientationNode(Node):
         # Euler angles of the inputs and of the Imu streams, for plotting
         self.euler_streams = EulerStreams(self, self.health, self.sensor_streams)
 
+        # the services are served beside the executor, on two threads of their own
+        # (orientation_node.batch): the conversions, and the ones with arrays (a big
+        # request is read and answered there without holding up anything else)
+        threads = s.executor == 'single_threaded'
+        self.worker = batch.Worker(self, 'orientation-batch', threads)
+        self.converter = batch.Worker(self, 'orientation-services', threads)
+        convert = self.converter.group
         self.service_handles = [
             self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
-                                self.convert_axis_angle_callback),
+                                self.convert_axis_angle_callback, callback_group=convert),
             self.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
-                                self.convert_euler_parameters_callback),
+                                self.convert_euler_parameters_callback,
+                                callback_group=convert),
             self.create_service(ConvertQuaternion, '~/convert_quaternion',
-                                self.convert_quaternion_callback),
+                                self.convert_quaternion_callback, callback_group=convert),
             self.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
-                                self.convert_rotation_matrix_callback),
+                                self.convert_rotation_matrix_callback, callback_group=convert),
             self.create_service(ConvertRotationVector, '~/convert_rotation_vector',
-                                self.convert_rotation_vector_callback),
+                                self.convert_rotation_vector_callback, callback_group=convert),
             self.create_service(ConvertEulerAngles, '~/convert_euler_angles',
-                                self.convert_euler_angles_callback),
-            self.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback),
-            self.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback),
-            self.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
+                                self.convert_euler_angles_callback, callback_group=convert),
+            self.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback,
+                                callback_group=self.worker.group),
+            self.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback,
+                                callback_group=self.worker.group),
+            self.create_service(Interpolate, '~/interpolate', self.interpolate_callback,
+                                callback_group=self.worker.group),
             self.create_service(Trigger, '~/reset', self.reset_callback),
         ]
         self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
         self.publish_pose()
         self.parameter_state.watch(self._on_settings_changed)
+        self.worker.start()
+        self.converter.start()
         self.get_logger().info(
             f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
             f'frame_id={s.frame_id}')
+
+    # ------------------------------------------------------------------ entities
+
+    def create_publisher(self, *args, event_callbacks=None, **kwargs):
+        """
+        Create a publisher with no QoS event handlers unless some are asked for.
+
+        rclpy gives every publisher and subscription two default handlers (warnings
+        about an incompatible QoS or type), each one more entity in the wait set the
+        executor rebuilds on every wake-up: they were 22 of the node's 45 entities,
+        for a warning the peer with the mismatched QoS or type logs on its own side
+        too (docs/benchmarks.md, "Where the time goes"). rclpy's own publisher made by
+        ``Node.__init__`` (/parameter_events) comes through here as well.
+        """
+        if event_callbacks is None:
+            event_callbacks = PublisherEventCallbacks(use_default_callbacks=False)
+        return super().create_publisher(*args, event_callbacks=event_callbacks, **kwargs)
+
+    def create_subscription(self, *args, event_callbacks=None, **kwargs):
+        """Create a subscription with no QoS event handlers unless some are asked for."""
+        if event_callbacks is None:
+            event_callbacks = SubscriptionEventCallbacks(use_default_callbacks=False)
+        return super().create_subscription(*args, event_callbacks=event_callbacks, **kwargs)
+
+    @property
+    def default_callback_group(self):
+        """Return the group of every entity not on the worker thread (reentrant)."""
+        return self._main_group
+
+    def destroy_node(self):
+        """Stop the service threads (a call in progress ends first), then destroy the node."""
+        for name in ('converter', 'worker'):
+            worker = getattr(self, name, None)
+            if worker is not None:
+                worker.stop()
+        return super().destroy_node()
 
     # ------------------------------------------------------------------ settings
 
@@ -239,16 +299,21 @@ class OrientationNode(Node):
         """Return a Header in frame_id, stamped now."""
         return Header(frame_id=self.settings.frame_id, stamp=self.get_clock().now().to_msg())
 
-    def publish_pose(self):
-        """Publish the composed pose (transient local, so late subscribers get it) and tf."""
-        msg = PoseStamped(header=self._header())
+    def publish_pose(self, header=None):
+        """
+        Publish the composed pose (transient local, so late subscribers get it) and tf.
+
+        ``header`` is the input's (one clock read per input), or None for a fresh one.
+        """
+        msg = self._pose_msg
+        msg.header = header = header if header is not None else self._header()
         position, q = self._composed
         pose = (position, rot.canonical(q))
         conv.pose_to_msg(pose, msg.pose)
         self.pose_pub.publish(msg)
-        self.publish_tf(msg.header, pose)
+        self.publish_tf(header, pose)
         if self.settings.publish_markers and self.markers_pub.get_subscription_count():
-            self.publish_markers(msg.header)
+            self.publish_markers(header)
 
     def publish_tf(self, header=None, pose=None):
         """
@@ -282,15 +347,22 @@ class OrientationNode(Node):
             self.publish_markers(self._header())
 
     def _publish_input(self, q):
-        """Publish one valid input rotation on every output topic and compose it."""
-        self.quaternion_pub.publish(conv.quaternion_to_msg(q))
+        """
+        Publish one valid input rotation on every output topic and compose it.
+
+        The quaternion goes out first (what a client waits for), the secondary outputs
+        after it; one header (one clock read) serves the Euler angles, pose and /tf.
+        """
+        self.quaternion_pub.publish(conv.quaternion_to_msg(q, self._quaternion_msg))
+        s = self.settings
         if self.orientation_pub.get_subscription_count():
             self.orientation_pub.publish(
-                conv.fill_orientation(Orientation(), q, self.settings.euler_sequence))
-        self.euler_streams.input(self._header(), q)
-        self._composed = policy.follow(self._composed, q, self.settings.composition)
+                conv.fill_orientation(Orientation(), q, s.euler_sequence))
+        header = self._header()
+        self.euler_streams.input(header, q)
+        self._composed = policy.follow(self._composed, q, s.composition)
         self._last_input = q
-        self.publish_pose()
+        self.publish_pose(header)
 
     # ------------------------------------------------------------------ topics
 
@@ -383,8 +455,7 @@ class OrientationNode(Node):
         s = self.settings
         policy.check_size(len(request.points), 'points', s)
         q, note = policy.unit(conv.quaternion_from_msg(request.rotation), 'rotation', s)
-        rotated = policy.rotate_points(q, conv.points_from_msgs(request.points))
-        response.points = conv.points_to_msgs(rotated)
+        response.points = policy.rotate_points(q, request.points, batch.rotate_in_place)
         response.success = True
         response.message = note
         return response
@@ -467,11 +538,19 @@ def main(args=None):
         gc.freeze()
         if node.settings.executor == 'events':
             executor = EventsExecutor()
+            executor.add_node(node)
+            while not stop.requested and rclpy.ok():
+                executor.spin_once(timeout_sec=0.1)
         else:
+            # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
+            # A signal triggers a guard condition instead, whose (empty) callback ends
+            # the wait, and the loop sees stop.requested (stop.wake_on_signal).
             executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        while not stop.requested and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+            executor.add_node(node)
+            woken = node.create_guard_condition(lambda: None)
+            stop.wake_on_signal(woken.trigger)
+            while not stop.requested and rclpy.ok():
+                executor.spin_once()
     except ExternalShutdownException:
         pass
     except (startup.StartupError, ParameterException) as error:

@@ -209,10 +209,15 @@ def compose(checked_poses, frame_name):
     return position, rot.canonical(q)
 
 
-def rotate_points(q, points):
-    """Return the points rotated by the (checked) rotation ``q``."""
+def rotate_points(q, points, rotate=rot.rotate_many):
+    """
+    Return the points rotated by the (checked) rotation ``q``.
+
+    ``rotate`` is rotate_many or another function with its results and errors (the
+    node's numpy batch, orientation_node.batch.rotate_in_place).
+    """
     try:
-        return rot.rotate_many(q, points)
+        return rotate(q, points)
     except RotationError as error:
         raise field_error('', error) from None
 

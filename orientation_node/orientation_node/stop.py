@@ -9,9 +9,15 @@ process (``pybind11::error_already_set``, exit -6). This handler never raises:
 any number of signals, at any moment, only set :data:`requested`, and the node
 stops at its next loop turn with exit code 0. Standard library only, so it can be
 installed before rclpy and the message packages load.
+
+:func:`wake_on_signal` lets the spin loop wait without a timeout: a Python signal
+handler runs only when the main thread next executes Python, which it does not while
+it blocks in the middleware's wait.
 """
 
+import os
 import signal
+import threading
 
 #: True once SIGINT or SIGTERM arrived.
 requested = False
@@ -39,3 +45,23 @@ def ignore_further():
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
+def wake_on_signal(callback):
+    """
+    Call ``callback()`` from a thread of its own each time SIGINT or SIGTERM arrives.
+
+    The interpreter's C-level handler writes the signal's number to a wake-up pipe
+    (:func:`signal.set_wakeup_fd`) at once, also while the main thread blocks in C;
+    a daemon thread reading the pipe calls ``callback`` (the node's: end the
+    executor's wait), so the spin loop needs no timeout and wakes only for work.
+    :data:`requested` is still set by the handler above.
+    """
+    read_fd, write_fd = os.pipe()
+    os.set_blocking(write_fd, False)
+    signal.set_wakeup_fd(write_fd, warn_on_full_buffer=False)
+
+    def watch():
+        while os.read(read_fd, 64):
+            callback()
+    threading.Thread(target=watch, name='signal-wake', daemon=True).start()

@@ -104,6 +104,17 @@ def test_write_docs_rewrites_docs_and_headline(tmp_path):
     assert text.endswith('<!-- bench:end -->\nrest\n') and 'old headline' not in text
 
 
+def test_every_report_ends_with_the_hand_written_analysis(tmp_path):
+    docs, readme = _tracked_copies(tmp_path)
+    results = tmp_path / 'results' / 'benchmarks.md'
+    report.finish(['Measured now.'], sample_targets(), 'now', True,
+                  results=str(results), docs=str(docs), readme=str(readme))
+    analysis = (REPO / 'bench' / 'where_the_time_goes.md').read_text()
+    assert analysis.startswith('### Where the time goes\n')
+    assert results.read_text().endswith('\n\n' + analysis)
+    assert docs.read_text() == results.read_text()
+
+
 @pytest.mark.parametrize('argv,error', [
     (['--only', 'lidar'], '--only lidar: sections are math, node, sensors, startup'),
     (['--only', ','], '--only (empty): sections are'),

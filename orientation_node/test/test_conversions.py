@@ -166,3 +166,13 @@ def test_vector3_stamped_carries_the_header_and_the_vector():
     header.stamp.sec = 7
     msg = conv.vector3_stamped_to_msg(header, (0.1, 0.2, 0.3))
     assert msg == Vector3Stamped(header=header, vector=Vector3(x=0.1, y=0.2, z=0.3))
+
+
+def test_points_columns_and_fill_points_in_place():
+    given = [Point(x=1.0, y=2.0, z=3.0), Point(x=-4.0, y=5.5, z=0.0)]
+    assert conv.points_columns(given) == ([1.0, -4.0], [2.0, 5.5], [3.0, 0.0])
+    assert conv.fill_points(given, [7.0, 8.0], [0.5, 0.25], [-1.0, 1e300]) is given
+    assert given == [Point(x=7.0, y=0.5, z=-1.0), Point(x=8.0, y=0.25, z=1e300)]
+    assert [serialize_message(m) for m in given] == [
+        serialize_message(Point(x=7.0, y=0.5, z=-1.0)),
+        serialize_message(Point(x=8.0, y=0.25, z=1e300))]

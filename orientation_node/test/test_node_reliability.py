@@ -11,7 +11,7 @@ import subprocess
 import sys
 import time
 
-from geometry_msgs.msg import Point, Pose, PoseStamped, Quaternion
+from geometry_msgs.msg import Point, Pose, PoseStamped, Quaternion, Vector3
 from hypothesis import given, HealthCheck, settings, strategies as st
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
@@ -377,6 +377,61 @@ def test_large_requests_finish_and_limit_refuses(node, harness):
         assert res.success
     finally:
         assert set_param(harness, 'max_request_elements', 1_000_000).successful
+
+
+BIG_CALLER = '''
+import sys, time, rclpy
+from geometry_msgs.msg import Point, Quaternion
+from orientation_interfaces.srv import RotatePoints
+rclpy.init()
+node = rclpy.create_node("big_caller")
+client = node.create_client(RotatePoints, "/orientation_node/rotate_points")
+client.wait_for_service(timeout_sec=10)
+req = RotatePoints.Request(rotation=Quaternion(w=1.0),
+                           points=[Point(x=float(i)) for i in range(int(sys.argv[1]))])
+future = client.call_async(req)
+while not future.done():
+    rclpy.spin_once(node, timeout_sec=0.01)
+print(time.monotonic(), future.result().message, flush=True)
+'''
+
+
+def test_inputs_are_answered_while_a_big_request_is_read(node, harness):
+    """
+    The worker thread reads and serves it: an input sent meanwhile is answered first.
+
+    The request is over max_request_elements, so its answer is a short refusal that
+    leaves as soon as the node has read it (a long read: 600 000 Point objects); the
+    input goes out once the node's memory shows it is reading. On one thread the
+    input would wait until the refusal had gone out.
+    """
+    answered = []
+    sub = harness.node.create_subscription(Quaternion, 'quaternion',
+                                           lambda m: answered.append(time.monotonic()), 100)
+    pub = harness.node.create_publisher(AxisAngle, 'axis_angle', 10)
+    assert set_param(harness, 'max_request_elements', 1000).successful
+    try:
+        assert harness.spin_until(lambda: pub.get_subscription_count() > 0)
+        base = node.rss_kib()
+        caller = subprocess.Popen([sys.executable, '-c', BIG_CALLER, '600000'],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            assert harness.spin_until(lambda: node.rss_kib() > base + 30_000
+                                      or caller.poll() is not None, 120.0)
+            pub.publish(AxisAngle(axis=Vector3(z=1.0), angle=0.5))
+            assert harness.spin_until(lambda: caller.poll() is not None, 120.0)
+            out, err = caller.communicate(timeout=30)
+        finally:
+            if caller.poll() is None:
+                caller.kill()
+        refused_at, message = out.split(' ', 1)
+        assert message.startswith('points has 600000 elements, more than'), err
+        assert harness.spin_until(lambda: answered, 10.0)
+        assert answered[0] < float(refused_at), 'the input waited for the big request'
+    finally:
+        assert set_param(harness, 'max_request_elements', 1_000_000).successful
+        harness.node.destroy_publisher(pub)
+        harness.node.destroy_subscription(sub)
 
 
 # ----------------------------------------------------------------------------- faults

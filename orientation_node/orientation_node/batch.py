@@ -1,0 +1,162 @@
+"""
+Services on threads of their own, so /tf, the topic inputs and small calls keep flowing.
+
+rclpy turns a request into Python objects before any callback sees it (a
+``geometry_msgs/Point`` object per point: about 3 s for 1 000 000 points here) and
+the response back after it returns, both on the thread that executes the service.
+On the node's single-threaded executor that thread is the one that also re-stamps
+/tf and handles every input, so one big call would stop them for seconds.
+
+:class:`Worker` serves some of the node's services on one thread of its own: they
+are created in its :class:`WorkerGroup`, which the node's executor never waits on
+(its ``can_execute`` is false on any other thread), and the worker waits on exactly
+those services with an executor of its own that takes only that group. The node has
+two: one for the services whose requests have arrays (``~/rotate_points``,
+``~/compose_poses``, ``~/interpolate``: a big one takes seconds) and one for the six
+``~/convert_*`` services (answered at once, also while a big request is served).
+Both kinds of callback only read the node's settings and count refusals. The
+topics, timers, ``~/reset`` and the parameter services stay on the node's executor,
+which is unchanged and now waits on 8 services instead of 17 on each wake-up. While
+a big request is (de)serialized the threads share the interpreter lock, which the
+busy one hands over every ``sys.getswitchinterval()`` (5 ms), so the others wait at
+most that long for it.
+
+:func:`rotate_in_place` is the batch rotation of ``~/rotate_points`` with numpy:
+the same nine multiplications per point, in the same order, as
+:func:`orientation_node.rotation.rotate_many` (so the same floats), written back
+into the request's own Point objects, which then become the response's (no second
+set of objects: a request of n points takes about half the memory it took before).
+"""
+
+import gc
+import threading
+
+import numpy
+from rclpy.callback_groups import CallbackGroup
+from rclpy.executors import (ConditionReachedException, ExternalShutdownException,
+                             ShutdownException, SingleThreadedExecutor, TimeoutException)
+
+from orientation_node import conversions as conv
+from orientation_node import rotation as rot
+
+__all__ = ['Worker', 'WorkerGroup', 'rotate_in_place']
+
+
+class WorkerGroup(CallbackGroup):
+    """A callback group whose entities only the worker thread executes."""
+
+    def __init__(self):
+        super().__init__()
+        self.thread_id = None
+
+    def can_execute(self, entity):
+        return threading.get_ident() == self.thread_id
+
+    def beginning_execution(self, entity):
+        return threading.get_ident() == self.thread_id
+
+    def ending_execution(self, entity):
+        pass
+
+
+class _GroupExecutor(SingleThreadedExecutor):
+    """An executor that waits on the entities of one callback group only."""
+
+    def __init__(self, group, context):
+        super().__init__(context=context)
+        self._group = group
+
+    def can_execute(self, entity):
+        return entity.callback_group is self._group and not entity._executor_event
+
+
+class Worker:
+    """The thread that serves the node's :class:`WorkerGroup` entities."""
+
+    def __init__(self, node, name, enabled=True):
+        """
+        Make the group; :meth:`start` once its services exist (thread ``name``).
+
+        Not ``enabled`` (the node on rclpy's EventsExecutor, which runs every entity of
+        a node whatever its group), :attr:`group` is None, the node's default group,
+        and start and stop do nothing.
+        """
+        self.node = node
+        self.name = name
+        self.group = WorkerGroup() if enabled else None
+        self._stopping = False
+        self._executor = None
+        self._thread = None
+
+    def start(self):
+        """Start serving the group's entities on a thread of their own."""
+        if self.group is None:
+            return
+        self._executor = _GroupExecutor(self.group, self.node.context)
+        self._thread = threading.Thread(target=self._run, name=self.name, daemon=True)
+        self._thread.start()
+
+    def _stopped(self):
+        return self._stopping
+
+    def _run(self):
+        self.group.thread_id = threading.get_ident()
+        nodes = [self.node]
+        while not self._stopping:
+            try:
+                handler, _, _ = self._executor.wait_for_ready_callbacks(
+                    None, nodes, self._stopped)
+            except (ConditionReachedException, ShutdownException, TimeoutException):
+                continue
+            except ExternalShutdownException:
+                return
+            # rclpy takes the request and sends the response inside handler(): with the
+            # cyclic collector off meanwhile, (de)serializing a million Point objects
+            # does not trigger collections that rescan them (40 % of the time here)
+            gc.disable()
+            try:
+                handler()
+            finally:
+                gc.enable()
+            if handler.exception() is not None:   # the services answer their own errors
+                self.node.get_logger().error(f'{self.name}: {handler.exception()!r}')
+
+    def stop(self, timeout=5.0):
+        """Let a call in progress finish (up to ``timeout`` s), then end the thread."""
+        self._stopping = True
+        if self._thread is not None:
+            self._executor.wake()
+            self._thread.join(timeout)
+            self._executor.shutdown(0)
+
+
+#: Points rotated per numpy pass: bounds the temporary lists and arrays (about 150 B
+#: per point of a chunk) whatever the size of the request.
+CHUNK = 65536
+
+
+def rotate_in_place(q, points):
+    """
+    Rotate geometry_msgs/Point messages by the unit rotation ``q`` in place; return them.
+
+    The result equals :func:`orientation_node.rotation.rotate_many` for every point;
+    when any point is not finite or a rotated one overflows, the points are left
+    unchanged and rotate_many's answer (or its error naming the point) is used.
+
+    :raises orientation_node.rotation.RotationError: as rotate_many does
+    """
+    (a, b, c), (d, e, f), (g, h, i) = rot.quaternion_to_matrix(q)
+    chunks = []
+    with numpy.errstate(all='ignore'):
+        for start in range(0, len(points), CHUNK):
+            x, y, z = (numpy.array(column, dtype=float)
+                       for column in conv.points_columns(points[start:start + CHUNK]))
+            rotated = (a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
+            if not all(numpy.isfinite(column).all() for column in rotated):
+                return conv.points_to_msgs(rot.rotate_many(q, conv.points_from_msgs(points)))
+            chunks.append(rotated)
+    # only now, with every point known to be fine, are the messages changed
+    for index, rotated in enumerate(chunks):
+        start = index * CHUNK
+        conv.fill_points(points[start:start + CHUNK], *(column.tolist() for column in rotated))
+    return points

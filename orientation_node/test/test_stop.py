@@ -1,0 +1,33 @@
+"""orientation_node.stop without ROS: a signal sets the flag and wakes the spin loop."""
+
+import subprocess
+import sys
+import textwrap
+
+from helpers import PKG
+
+CHILD = textwrap.dedent('''
+    import os, signal, sys, threading
+    sys.path.insert(0, sys.argv[1])
+    from orientation_node import stop
+    stop.install()
+    woken = threading.Event()
+    callers = []
+    def wake():
+        callers.append(threading.current_thread().name)
+        woken.set()
+    stop.wake_on_signal(wake)
+    os.kill(os.getpid(), signal.SIGTERM)
+    print(woken.wait(30.0), stop.requested, callers[0])
+    woken.clear()
+    os.kill(os.getpid(), signal.SIGINT)
+    print(woken.wait(30.0), flush=True)
+''')
+
+
+def test_each_signal_calls_the_wake_callback_from_its_own_thread_and_sets_the_flag():
+    # in a process of its own: signal handlers and the wake-up fd are process-wide
+    out = subprocess.run([sys.executable, '-c', CHILD, str(PKG)], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ['True', 'True', 'signal-wake', 'True']
