@@ -4,19 +4,25 @@ The bare rclpy relay the node is measured against: AxisAngle in, Quaternion out.
 What a user would write with no validation or other outputs: subscribe to
 ``axis_angle``, publish the half-angle quaternion on ``quaternion`` (same QoS as
 the node: reliable, keep last 10), a bare ``std_srvs/Trigger`` service
-``~/trigger`` and a bare ``~/convert_axis_angle`` of the node's service type that
-fills only the quaternion; spun with ``rclpy.spin``, the default executor.
+``~/trigger``, a bare ``~/convert_axis_angle`` of the node's service type that fills
+the same response as the node (every representation, by the same library, with no
+checks) and a bare ``~/rotate_points`` that echoes the points it gets (what
+(de)serializing them costs, the floor of any server of that type); spun with
+``rclpy.spin``, the default executor.
 """
 
 import math
 
 from geometry_msgs.msg import Quaternion
 from orientation_interfaces.msg import AxisAngle
-from orientation_interfaces.srv import ConvertAxisAngle
+from orientation_interfaces.srv import ConvertAxisAngle, RotatePoints
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_srvs.srv import Trigger
+
+from orientation_node import conversions as conv
+from orientation_node import rotation as rot
 
 
 class BareRelay(Node):
@@ -29,6 +35,7 @@ class BareRelay(Node):
         self.srv = self.create_service(Trigger, '~/trigger', self.trigger)
         self.convert = self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
                                            self.convert_axis_angle)
+        self.echo = self.create_service(RotatePoints, '~/rotate_points', self.echo_points)
 
     def relay(self, msg):
         a = msg.axis
@@ -37,13 +44,19 @@ class BareRelay(Node):
         self.pub.publish(Quaternion(x=a.x * s, y=a.y * s, z=a.z * s, w=math.cos(msg.angle / 2)))
 
     def convert_axis_angle(self, request, response):
-        """Answer the same service type with the quaternion only, unchecked."""
+        """Answer the same service type with the same response, unchecked."""
         a = request.axis_angle.axis
         angle = request.axis_angle.angle
         n = math.hypot(a.x, a.y, a.z)
         s = math.sin(angle / 2) / n
-        q = response.orientation.quaternion
-        q.x, q.y, q.z, q.w = a.x * s, a.y * s, a.z * s, math.cos(angle / 2)
+        q = (math.cos(angle / 2), a.x * s, a.y * s, a.z * s)
+        conv.fill_orientation(response.orientation, q, request.euler_sequence or 'xyz')
+        response.success = True
+        return response
+
+    def echo_points(self, request, response):
+        """Answer the points as they came: the (de)serialization floor."""
+        response.points = request.points
         response.success = True
         return response
 

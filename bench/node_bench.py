@@ -6,6 +6,7 @@ Both the node and the bare relay run as their own processes, started the same wa
 the same client in the same run.
 """
 
+import json
 import math
 import os
 import statistics
@@ -192,3 +193,97 @@ def convert_request():
 
 def trigger_request():
     return Trigger.Request()
+
+
+CALLER = os.path.join(HERE, 'call_client.py')
+
+
+def lean_calls(points, calls, services, warmup=1):
+    """
+    Time ``~/rotate_points`` calls from a lean client process of their own.
+
+    The services are called in turn (interleaved) by bench/call_client.py; return
+    service name -> list of seconds, each from ``call_async`` to the response in hand.
+    """
+    out = subprocess.run([sys.executable, CALLER, str(points), str(calls), str(warmup),
+                          *services], capture_output=True, text=True, timeout=900)
+    if out.returncode:
+        raise RuntimeError(f'call_client failed: {out.stderr.strip()[-500:]}')
+    return json.loads(out.stdout)
+
+
+def rss_kib(pid):
+    """Return the resident set size [KiB] of process ``pid``."""
+    with open(f'/proc/{pid}/status') as handle:
+        for line in handle:
+            if line.startswith('VmRSS:'):
+                return int(line.split()[1])
+    return 0
+
+
+def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0):
+    """
+    Serve one ``points``-point ``~/rotate_points`` call and watch the rest of the node.
+
+    Meanwhile this process receives /tf (only ``child_frame``'s transforms, the node's)
+    and sends ``axis_angle`` at ``input_rate`` Hz, timing each until its quaternion
+    returns; the node's RSS is sampled all along. Returns a dict: ``call`` [s], ``tf_gap``
+    (largest gap between two /tf messages while the call ran [s]), ``tf_count``,
+    ``sent``, ``received``, ``input_max`` (the slowest input round trip [s]),
+    ``rss_before``, ``rss_peak``, ``rss_after`` [KiB].
+    """
+    node = client.node
+    tf_times = []
+
+    def on_tf(msg):
+        if any(t.child_frame_id == child_frame for t in msg.transforms):
+            tf_times.append(time.perf_counter())
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+    from tf2_msgs.msg import TFMessage
+    tf_sub = node.create_subscription(TFMessage, '/tf', on_tf, QoSProfile(
+        depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.VOLATILE))
+    pub, sub, got = client.topic_pair(namespace, depth=100)
+    client.spin_until(lambda: len(tf_times) > 3, 10.0)
+    msg = AxisAngle()
+    msg.axis.z = 1.0
+    msg.angle = 0.001
+    rss_before = rss_kib(pid)
+    rss_peak = rss_before
+    sent_at = []
+    caller = subprocess.Popen([sys.executable, CALLER, str(points), '1', '0',
+                               f'{namespace}/orientation_node/rotate_points'],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    t0 = time.perf_counter()
+    del tf_times[:]
+    next_send = t0
+    received_at = {}
+    while caller.poll() is None:
+        now = time.perf_counter()
+        if now >= next_send:
+            sent_at.append(now)
+            pub.publish(msg)
+            next_send += 1.0 / input_rate
+        client.executor.spin_once(timeout_sec=0.002)
+        for index in range(len(received_at), min(len(got), len(sent_at))):
+            received_at[index] = time.perf_counter()
+        rss_peak = max(rss_peak, rss_kib(pid))
+    t1 = time.perf_counter()
+    out, err = caller.communicate()
+    if caller.returncode:
+        raise RuntimeError(f'call_client failed: {err.strip()[-500:]}')
+    call = json.loads(out)[f'{namespace}/orientation_node/rotate_points'][0]
+    client.spin_until(lambda: len(got) >= len(sent_at), 5.0)
+    for index in range(len(received_at), min(len(got), len(sent_at))):
+        received_at[index] = time.perf_counter()
+    marks = [t0] + [t for t in tf_times if t <= t1] + [t1]
+    client.spin_until(lambda: False, 2.0)    # what the node keeps after the call
+    rss_after = rss_kib(pid)
+    node.destroy_subscription(tf_sub)
+    node.destroy_subscription(sub)
+    node.destroy_publisher(pub)
+    return {'call': call, 'tf_gap': max(b - a for a, b in zip(marks, marks[1:])),
+            'tf_count': len(marks) - 2, 'sent': len(sent_at), 'received': len(received_at),
+            'input_max': max((received_at[i] - sent_at[i] for i in received_at), default=math.nan),
+            'rss_before': rss_before, 'rss_peak': rss_peak, 'rss_after': rss_after,
+            'seconds': t1 - t0}

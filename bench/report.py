@@ -16,6 +16,8 @@ SECTIONS = ('math', 'node', 'sensors', 'startup')
 RESULTS = os.path.join(HERE, 'results', 'benchmarks.md')
 DOCS = os.path.join(REPO, 'docs', 'benchmarks.md')
 README = os.path.join(REPO, 'README.md')
+#: The hand-written analysis every report ends with.
+NOTES = os.path.join(HERE, 'where_the_time_goes.md')
 # the targets the README headline quotes, in this order
 HEADLINE = ('math_floor', 'math_transforms3d', 'topic', 'service')
 
@@ -68,9 +70,16 @@ def parse_args(argv=None):
     return args
 
 
+def notes(path=NOTES):
+    """Return the hand-written analysis (bench/where_the_time_goes.md) without its end."""
+    with open(path) as handle:
+        return handle.read().rstrip('\n')
+
+
 def finish(sections, targets, stamp, write_docs, results=RESULTS, docs=DOCS, readme=README):
-    """Print the verdicts; write the report, and the tracked docs only if asked."""
+    """Print the verdicts; write the report (ending with :func:`notes`), docs only if asked."""
     sections.insert(1, '### Targets\n\n' + targets.table() + f'\n\n{targets.summary()}.')
+    sections = sections + [notes()]
     text = '\n\n'.join(sections) + '\n'
     print(text)
     print('\n'.join(targets.report()))

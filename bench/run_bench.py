@@ -165,32 +165,98 @@ def bench_node(sections, targets, client):
             '\n\nTarget: at least 3000 msg/s.')
         targets.check('throughput', 'the node\'s zero-loss input rate', best_node or 0, '>=',
                       3000, unit='msg/s')
-        print('batch ...', flush=True)
-        import numpy as np
-        from scipy.spatial.transform import Rotation
-        rows = []
-        for count in (10_000, 100_000):
-            times = node_bench.rotate_points_times(client, '/bench_node', count,
-                                                   count=3 if count > 10_000 else 5)
-            pts = np.array([[float(i), 1.0, -1.0] for i in range(count)])
-            r = Rotation.from_quat([0.5, 0.5, 0.5, 0.5])
-            t0 = time.perf_counter()
-            for _ in range(5):
-                r.apply(pts)
-            scipy_t = (time.perf_counter() - t0) / 5
-            rows.append(f'| {count} | {min(times) * 1e3:.1f} | {scipy_t * 1e3:.2f} |')
-            if count == 10_000:
-                targets.check('batch', '`~/rotate_points` with 10 000 points (best call)',
-                              min(times) * 1e3, '<', 50, unit='ms')
-        sections.append('### Batch rotation\n\n`~/rotate_points` end to end (best call, '
-                        'client request to response) against scipy `Rotation.apply` on a '
-                        'numpy array in-process, for scale.\n\n'
-                        '| points | node [ms] | scipy in-process [ms] |\n|---:|---:|---:|\n'
-                        + '\n'.join(rows) + '\n\nTarget: 10 000 points under 50 ms.')
+        bench_batch(sections, targets, client)
     finally:
         node_bench.stop(node)
         node_bench.stop(events)
         node_bench.stop(bare)
+
+
+def spaced(n):
+    """Return ``n`` with its thousands apart, as the docs write them: 100 000."""
+    return f'{n:,}'.replace(',', ' ')
+
+
+def p90(values):
+    """Return the 90th percentile (nearest rank below) of ``values``."""
+    s = sorted(values)
+    return s[int(0.9 * (len(s) - 1))]
+
+
+def bench_batch(sections, targets, client):
+    """
+    ``~/rotate_points`` as a client sees it, against a bare echo server of the same type.
+
+    A lean client process of its own calls the node and the bare relay's echo in turn
+    (bench/call_client.py); the same 10 000-point call is also timed from this process,
+    as the bench did before, to show what that measured instead.
+    """
+    print('batch ...', flush=True)
+    node_srv = '/bench_node/orientation_node/rotate_points'
+    bare_srv = '/bench_bare/bare_relay/rotate_points'
+    rows = []
+    for count, calls in ((10_000, 6 if QUICK else 20), (100_000, 2 if QUICK else 6)):
+        times = node_bench.lean_calls(count, calls, [node_srv, bare_srv])
+        ours, bare = times[node_srv], times[bare_srv]
+        ratio = statistics.median(ours) / statistics.median(bare)
+        rows.append(f'| {spaced(count)} | {statistics.median(ours) * 1e3:.1f} / {p90(ours) * 1e3:.1f} | '
+                    f'{statistics.median(bare) * 1e3:.1f} / {p90(bare) * 1e3:.1f} | '
+                    f'{ratio:.2f} |')
+        targets.check(f'batch_{count // 1000}k', f'`~/rotate_points` with {spaced(count)} '
+                      'points against a bare echo server of the same type (median, as a '
+                      'client sees it)', ratio, '<=', 1.10, unit='x')
+    inside = node_bench.rotate_points_times(client, '/bench_node', 10_000, count=5)
+    sections.append(
+        '### Batch rotation\n\n`~/rotate_points` end to end as a client sees it: a lean '
+        'client process (bench/call_client.py) calls the node and a bare server of the same '
+        'type that echoes the points (bench/bare_relay.py: the (de)serialization floor) in '
+        'turn, each call timed from `call_async` to the response in hand. Median / p90 '
+        '[ms].\n\n'
+        '| points | node | bare echo | node / bare (median) |\n|---:|---:|---:|---:|\n'
+        + '\n'.join(rows) +
+        '\n\nThe same 10 000-point call timed from the bench\'s own process (after the '
+        'sections before it, as `make bench` measured it up to now): median '
+        f'{statistics.median(inside) * 1e3:.1f} ms, best {min(inside) * 1e3:.1f} ms. '
+        'Why the two differ: docs/benchmarks.md, "Where the time goes".\n\n'
+        'Target: the node within 1.10x of the bare echo at 10 000 and 100 000 points.')
+
+
+def bench_stall(sections, targets, client):
+    """A 1 000 000-point call against the /tf re-stamp, the inputs and the node's memory."""
+    print('large request ...', flush=True)
+    points = 100_000 if QUICK else 1_000_000
+    child = 'bench_stall'
+    proc = node_bench.start('node', '/bench_stall', ('-p', f'child_frame_id:={child}'))
+    try:
+        client.wait_service(node_bench.RotatePoints,
+                            '/bench_stall/orientation_node/rotate_points')
+        r = node_bench.big_call_stall(client, '/bench_stall', proc.pid, points, child)
+    finally:
+        node_bench.stop(proc)
+    tf_rate = 20.0
+    per_point = (r['rss_peak'] - r['rss_before']) * 1024 / points
+    sections.append(
+        f'### A large request\n\nOne `~/rotate_points` call of {spaced(points)} points (a lean '
+        'client process of its own), while this process receives the node\'s /tf '
+        f'(`tf_rate` {tf_rate:g} Hz) and sends `axis_angle` at 50 Hz, each timed until its '
+        'quaternion returns; the node\'s resident memory is sampled all along.\n\n'
+        '| what | measured |\n|---|---:|\n'
+        f'| the call, client to result | {r["call"]:.2f} s |\n'
+        f'| largest gap between two /tf messages meanwhile ({r["tf_count"]} received in '
+        f'{r["seconds"]:.1f} s) | {r["tf_gap"] * 1e3:.0f} ms |\n'
+        f'| inputs sent / answered meanwhile | {r["sent"]} / {r["received"]} |\n'
+        f'| slowest input round trip meanwhile | {r["input_max"] * 1e3:.0f} ms |\n'
+        f'| node RSS before / peak / 2 s after [MB] | {r["rss_before"] / 1024:.0f} / '
+        f'{r["rss_peak"] / 1024:.0f} / {r["rss_after"] / 1024:.0f} |\n'
+        f'| peak growth per point | {per_point:.0f} B |\n\n'
+        'Targets: the largest /tf gap within 2 / tf_rate, every input answered, the slowest '
+        'within 2 / tf_rate too.')
+    targets.check('stall_tf', f'the largest /tf gap while a {spaced(points)}-point call is '
+                  'served', r['tf_gap'] * 1e3, '<=', 2000 / tf_rate, unit='ms')
+    targets.check('stall_inputs', 'inputs not answered while it is served',
+                  r['sent'] - r['received'], '<=', 0)
+    targets.check('stall_latency', 'the slowest input round trip while it is served',
+                  r['input_max'] * 1e3, '<=', 2000 / tf_rate, unit='ms')
 
 
 def bench_sensors(sections, targets, client):
@@ -278,6 +344,7 @@ def main(argv=None):
         try:
             if 'node' in args.only:
                 bench_node(sections, targets, client)
+                bench_stall(sections, targets, client)
             if 'sensors' in args.only:
                 bench_sensors(sections, targets, client)
             if 'startup' in args.only:
