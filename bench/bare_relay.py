@@ -22,7 +22,6 @@ from rclpy.node import Node
 from std_srvs.srv import Trigger
 
 from orientation_node import conversions as conv
-from orientation_node import rotation as rot
 
 
 class BareRelay(Node):

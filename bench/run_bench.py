@@ -11,12 +11,12 @@ made in this one run.
 """
 
 import datetime
+import gc
 import math
 import os
 import platform
 import statistics
 import sys
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
@@ -199,13 +199,19 @@ def bench_batch(sections, targets, client):
         times = node_bench.lean_calls(count, calls, [node_srv, bare_srv])
         ours, bare = times[node_srv], times[bare_srv]
         ratio = statistics.median(ours) / statistics.median(bare)
-        rows.append(f'| {spaced(count)} | {statistics.median(ours) * 1e3:.1f} / {p90(ours) * 1e3:.1f} | '
+        rows.append(f'| {spaced(count)} | {statistics.median(ours) * 1e3:.1f} / '
+                    f'{p90(ours) * 1e3:.1f} | '
                     f'{statistics.median(bare) * 1e3:.1f} / {p90(bare) * 1e3:.1f} | '
                     f'{ratio:.2f} |')
         targets.check(f'batch_{count // 1000}k', f'`~/rotate_points` with {spaced(count)} '
                       'points against a bare echo server of the same type (median, as a '
                       'client sees it)', ratio, '<=', 1.10, unit='x')
     inside = node_bench.rotate_points_times(client, '/bench_node', 10_000, count=5)
+    gc.freeze()     # the same with this process's heap out of the collector's scans
+    try:
+        frozen = node_bench.rotate_points_times(client, '/bench_node', 10_000, count=5)
+    finally:
+        gc.unfreeze()
     sections.append(
         '### Batch rotation\n\n`~/rotate_points` end to end as a client sees it: a lean '
         'client process (bench/call_client.py) calls the node and a bare server of the same '
@@ -216,13 +222,16 @@ def bench_batch(sections, targets, client):
         + '\n'.join(rows) +
         '\n\nThe same 10 000-point call timed from the bench\'s own process (after the '
         'sections before it, as `make bench` measured it up to now): median '
-        f'{statistics.median(inside) * 1e3:.1f} ms, best {min(inside) * 1e3:.1f} ms. '
-        'Why the two differ: docs/benchmarks.md, "Where the time goes".\n\n'
+        f'{statistics.median(inside) * 1e3:.1f} ms, best {min(inside) * 1e3:.1f} ms; with '
+        'this process\'s heap frozen (`gc.freeze()`, so the collections that the response\'s '
+        '10 000 new Point objects trigger do not scan it) median '
+        f'{statistics.median(frozen) * 1e3:.1f} ms. Why they differ: "Where the time goes" '
+        'below.\n\n'
         'Target: the node within 1.10x of the bare echo at 10 000 and 100 000 points.')
 
 
 def bench_stall(sections, targets, client):
-    """A 1 000 000-point call against the /tf re-stamp, the inputs and the node's memory."""
+    """Serve a 1 000 000-point call; watch the /tf re-stamp, the inputs and the memory."""
     print('large request ...', flush=True)
     points = 100_000 if QUICK else 1_000_000
     child = 'bench_stall'

@@ -70,6 +70,21 @@ class _GroupExecutor(SingleThreadedExecutor):
         return entity.callback_group is self._group and not entity._executor_event
 
 
+class _GroupView:
+    """
+    What the executor reads of a node, cut to one group's services.
+
+    rclpy's executor rebuilds its wait set from every entity of the nodes it is given
+    on each wake-up (and asks each one's group); given this instead of the node, the
+    worker's executor looks at its own few services only.
+    """
+
+    subscriptions = timers = clients = guards = waitables = ()
+
+    def __init__(self, node, group):
+        self.services = [srv for srv in node.services if srv.callback_group is group]
+
+
 class Worker:
     """The thread that serves the node's :class:`WorkerGroup` entities."""
 
@@ -101,7 +116,7 @@ class Worker:
 
     def _run(self):
         self.group.thread_id = threading.get_ident()
-        nodes = [self.node]
+        nodes = [_GroupView(self.node, self.group)]
         while not self._stopping:
             try:
                 handler, _, _ = self._executor.wait_for_ready_callbacks(
