@@ -31,7 +31,7 @@ from rclpy.parameter_service import ParameterService
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw, XYZW
 from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
-from orientation_node.startup import StartupError
+from orientation_node.startup import StartupError, with_closest
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
            'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id']
@@ -360,7 +360,14 @@ class _WholeRequestParameterService(ParameterService):
             if whole.successful:
                 response.results = [whole] * len(request.parameters)
                 return response
-        return super()._set_parameters_callback(request, response)
+        response = super()._set_parameters_callback(request, response)
+        # rclpy's reason for a name the node lacks names none ("...undeclared parameter(s): []")
+        node = self._get_node()
+        for given, result in zip(request.parameters, response.results):
+            if not result.successful and not node.has_parameter(given.name):
+                known = node.list_parameters([], 0).names
+                result.reason = f'this node has no parameter {with_closest(given.name, known)}'
+        return response
 
 
 class NodeParameters:

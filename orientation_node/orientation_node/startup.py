@@ -189,14 +189,16 @@ def unknown_parameters(given, known):
     declared once its construction was complete. Each unknown name is listed with the
     closest known name (difflib), when one is close.
     """
-    known = sorted(known)
-    parts = []
-    for name in sorted(set(given) - set(known)):
-        close = difflib.get_close_matches(name, known, n=1)
-        parts.append(f'{name!r} (did you mean {close[0]!r}?)' if close else f'{name!r}')
+    parts = [with_closest(name, known) for name in sorted(set(given) - set(known))]
     if not parts:
         return ''
     return ('ignored parameters this node does not have: ' + ', '.join(parts))
+
+
+def with_closest(name, known):
+    """Return ``name`` quoted, with the closest of ``known`` (difflib) when one is close."""
+    close = difflib.get_close_matches(name, sorted(known), n=1)
+    return f'{name!r} (did you mean {close[0]!r}?)' if close else f'{name!r}'
 
 
 @contextlib.contextmanager

@@ -298,8 +298,20 @@ def test_a_request_invalid_as_a_whole_keeps_its_valid_values(watched):
     assert node.get_parameter('frame_id').value == 'world'
     # a name the node does not have: refused alone, the others applied
     results = _call(service, tf_rate=4.0, nope=1.0)
-    assert results[0] == (True, '') and not results[1][0]
+    assert results == [(True, ''), (False, "this node has no parameter 'nope'")]
     assert node.get_parameter('tf_rate').value == 4.0
+
+
+def test_a_name_the_node_does_not_have_is_named_with_the_closest_one(watched):
+    """As at start-up: ros2 param set of a typo names it (rclpy's own reason names none)."""
+    node, params, changes = watched
+    assert _call(params.service, compositon='moving') == [
+        (False, "this node has no parameter 'compositon' (did you mean 'composition'?)")]
+    assert _call(params.service, composition='moving', publish_tf_=False) == [
+        (True, ''), (False, "this node has no parameter 'publish_tf_' (did you mean "
+                            "'publish_tf'?)")]
+    assert not node.has_parameter('compositon') and not node.has_parameter('publish_tf_')
+    assert params.settings.composition == 'moving' and len(changes) == 1
 
 
 @pytest.mark.parametrize('name,value,text', [
