@@ -311,6 +311,11 @@ def finite3(v, field='vector'):
     return (x, y, z)
 
 
+def number_error(field, value):
+    """Return the RotationError for ``value`` given as ``field`` where a number belongs."""
+    return RotationError(field, f'must be a number, got {value!r}')
+
+
 def finite_number(a, field):
     """
     Return ``a`` if it is a finite real number.
@@ -323,7 +328,7 @@ def finite_number(a, field):
     try:
         ok = a - a == 0.0
     except TypeError:
-        raise RotationError(field, f'must be a number, got {a!r}') from None
+        raise number_error(field, a) from None
     if not ok:
         raise RotationError(field, f'{a!r} is not finite')
     return a
@@ -343,11 +348,16 @@ def canonical(q):
     (0.5, -0.5, 0.5, -0.5)
     >>> canonical((0.0, 0.0, -1.0, 0.0))
     (0.0, 0.0, 1.0, 0.0)
+
+    :raises RotationError: if ``q`` is not four numbers
     """
-    w, x, y, z = q
-    if w < 0.0 or (w == 0.0 and flip_at_pi(x, y, z)):
-        return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
-    return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+    try:
+        w, x, y, z = q
+        if w < 0.0 or (w == 0.0 and flip_at_pi(x, y, z)):
+            return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
+        return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+    except (TypeError, ValueError):
+        raise _length_error('quaternion', q, 4) from None
 
 
 def flip_at_pi(x, y, z):

@@ -27,9 +27,10 @@ vector is ``axis * angle``.
 
 import math
 
-from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, canonical, finite_number,
-                    flip_at_pi, IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, RotationOverflowError,
-                    SAFE_NORM_MAX, SAFE_NORM_MIN, unit3)
+from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, canonical, finite3,
+                    finite_number, flip_at_pi, IDENTITY_AXIS, number_error,
+                    ORTHONORMAL_TOLERANCE, RotationOverflowError, SAFE_NORM_MAX, SAFE_NORM_MIN,
+                    unit3)
 from .matrix import matrix_to_quaternion
 
 __all__ = [
@@ -245,10 +246,16 @@ def axis_angle_to_rotation_vector(axis, angle):
     >>> axis_angle_to_rotation_vector((0.0, 0.0, 1.0), 0.5)
     (0.0, 0.0, 0.5)
 
+    :raises RotationError: if ``axis`` is not three numbers or ``angle`` not a number
     :raises RotationOverflowError: if a component of the product exceeds the largest float
     """
-    x, y, z = axis
-    v = (x * angle, y * angle, z * angle)
-    if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0:
+    try:
+        x, y, z = axis
+        v = (x * angle, y * angle, z * angle)
+        finite = (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0
+    except (TypeError, ValueError):
+        finite3(axis, 'axis')
+        raise number_error('angle', angle) from None
+    if finite:
         return v
     raise RotationOverflowError('axis', f'{_fmt(axis)} times angle {angle!r} is not finite')

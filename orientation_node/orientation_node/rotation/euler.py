@@ -47,7 +47,7 @@ Methods as published:
 import math
 
 from ._base import (_length_error, _norm_error, canonical, GIMBAL_LOCK_TOLERANCE,
-                    RotationError, short_repr, unit4)
+                    number_error, RotationError, short_repr, unit4)
 
 __all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'check_sequence', 'SEQUENCES']
 
@@ -145,9 +145,10 @@ def euler_to_quaternion(angles, sequence='xyz', signed=False):
         else:
             a0, a1, a2 = angles
         t = a0 + a1 + a2
+        t = t - t   # in the try: strings add up, but do not subtract
     except (TypeError, ValueError):
         raise _length_error('angles', angles, 3) from None
-    if not t - t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):
+    if not t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):
         raise _norm_error('angles', tuple(angles))
     if proper:
         h1 = 0.5 * a1
@@ -249,7 +250,11 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
     # rotation within the middle angle's distance from it (<= tol) of q, where
     # keeping the middle angle and zeroing the third could miss by twice that.
     lock = True
-    if middle <= tol:
+    try:
+        locked_low = middle <= tol
+    except TypeError:
+        raise number_error('tol', tol) from None
+    if locked_low:
         middle = 0.0
         total = 2.0 * _atan2(b, a)
         first, third = (0.0, total) if extrinsic else (total, 0.0)

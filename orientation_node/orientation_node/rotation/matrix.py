@@ -24,7 +24,7 @@ Methods as published:
 
 import math
 
-from ._base import canonical, ORTHONORMAL_TOLERANCE, rotation_parts, RotationError
+from ._base import canonical, number_error, ORTHONORMAL_TOLERANCE, rotation_parts, RotationError
 
 __all__ = ['quaternion_to_matrix', 'matrix_to_quaternion', 'check_matrix', 'IDENTITY_MATRIX']
 
@@ -122,7 +122,11 @@ def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
     """
     values = _unpack(m)
     err, det = _measure(*values)
-    if err <= tol and det > 0.0:
+    try:
+        rotation = err <= tol and det > 0.0
+    except TypeError:
+        raise number_error('tol', tol) from None
+    if rotation:
         return err, det
     raise _matrix_error(values, err, det, tol)
 
@@ -149,7 +153,11 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
     values = _unpack(m)
     a, b, c, d, e, f, g, h, i = values
     err, det = _measure(a, b, c, d, e, f, g, h, i)
-    if not (err <= tol and det > 0.0):
+    try:
+        rotation = err <= tol and det > 0.0
+    except TypeError:
+        raise number_error('tol', tol) from None
+    if not rotation:
         raise _matrix_error(values, err, det, tol)
     tr = a + e + i
     if tr >= a and tr >= e and tr >= i:

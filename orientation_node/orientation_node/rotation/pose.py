@@ -72,7 +72,11 @@ def compose_pose_list(poses, frame='fixed'):
     """
     check_frame(frame)
     p, q = IDENTITY_POSE
-    for index, pose in enumerate(poses):
+    try:
+        poses = enumerate(poses)
+    except TypeError:
+        raise RotationError('poses', f'must be a sequence of poses, got {poses!r}') from None
+    for index, pose in poses:
         p2, q2 = _unpack(pose, f'poses[{index}]')
         try:
             p, q = _compose(p, q, p2, q2, frame)

@@ -19,9 +19,9 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import (_DOWN, _length_error, _norm_error, _scaled_norm, _UP, rotation_parts,
-                    RotationError, RotationOverflowError, SAFE_SQUARED_MAX, SAFE_SQUARED_MIN,
-                    short_repr, UNIT_TOLERANCE, unit4)
+from ._base import (_DOWN, _length_error, _norm_error, _scaled_norm, _UP, number_error,
+                    rotation_parts, RotationError, RotationOverflowError, SAFE_SQUARED_MAX,
+                    SAFE_SQUARED_MIN, short_repr, UNIT_TOLERANCE, unit4)
 from .matrix import quaternion_to_matrix
 
 __all__ = [
@@ -92,7 +92,7 @@ def multiply(q1, q2):
     except (TypeError, ValueError):
         try:
             w1, x1, y1, z1 = q1
-            w1 + x1 + y1 + z1
+            0.0 + w1 + x1 + y1 + z1   # 0.0 first: strings would add up
         except (TypeError, ValueError):
             raise _length_error('q1', q1, 4) from None
         raise _length_error('q2', q2, 4) from None
@@ -118,9 +118,10 @@ def conjugate(q):
     try:
         w, x, y, z = q
         s = w + x + y + z
+        s = s - s   # in the try: strings add up, but do not subtract
     except (TypeError, ValueError):
         raise _length_error('quaternion', q, 4) from None
-    if s - s != 0 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
+    if s != 0 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
         raise _norm_error('quaternion', (w, x, y, z))
     return (w, -x, -y, -z)
 
@@ -179,6 +180,8 @@ def is_unit(q, tol=UNIT_TOLERANCE):
         return abs(norm(q) - 1.0) <= tol
     except RotationOverflowError:
         return False
+    except TypeError:
+        raise number_error('tol', tol) from None
 
 
 def inverse(q):
@@ -283,10 +286,15 @@ def rotate_many(q, points):
         out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
                for x, y, z in points]
     except (TypeError, ValueError):
-        for index, p in enumerate(points):
+        try:
+            listed = list(points)
+        except TypeError:
+            raise RotationError(
+                'points', f'must be a sequence of points, got {short_repr(points)}') from None
+        for index, p in enumerate(listed):
             try:
                 x, y, z = p
-                x + y + z
+                0.0 + x + y + z   # 0.0 first: strings would add up
             except (TypeError, ValueError):
                 raise _length_error(f'points[{index}]', p, 3) from None
         raise

@@ -26,7 +26,7 @@ turns it by about ``1e-16 / |â + b̂|``, in any double-precision method.
 
 import math
 
-from ._base import ANTIPARALLEL_TOLERANCE, canonical, unit3
+from ._base import ANTIPARALLEL_TOLERANCE, canonical, number_error, unit3
 
 __all__ = ['rotation_between']
 
@@ -53,7 +53,11 @@ def rotation_between(a, b, tol=ANTIPARALLEL_TOLERANCE):
     bx, by, bz = unit3(b, 'b')
     hx, hy, hz = ax + bx, ay + by, az + bz
     h = _hypot(hx, hy, hz)
-    if h > tol:
+    try:
+        apart = h > tol
+    except TypeError:
+        raise number_error('tol', tol) from None
+    if apart:
         dx, dy, dz = ax - bx, ay - by, az - bz
         if _hypot(dx, dy, dz) < h:
             # â × b̂ = -(â × d) = d × â

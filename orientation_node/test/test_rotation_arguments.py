@@ -1,0 +1,81 @@
+"""
+Every public function of orientation_node.rotation refuses a wrong argument with RotationError.
+
+Each parameter of each function in ``rotation.__all__`` is given, in turn, None, a
+string, a tuple of the wrong length and a tuple of strings (the other parameters
+valid); each call must raise RotationError (never TypeError, IndexError or
+AttributeError) whose field names that parameter. No ROS.
+"""
+
+import inspect
+
+import pytest
+
+import orientation_node.rotation as rot
+
+Q = (1.0, 0.0, 0.0, 0.0)
+V = (1.0, 0.0, 0.0)
+POSE = ((0.0, 0.0, 0.0), Q)
+#: A valid value of every parameter name the public functions use.
+VALID = {
+    'q': Q, 'q1': Q, 'q2': Q, 'axis': V, 'angle': 0.5, 'frame': 'fixed',
+    'm': ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)), 'tol': 1e-6,
+    'sequence': 'xyz', 'poses': [POSE], 'pose1': POSE, 'pose2': POSE, 'pose': POSE,
+    'angles': V, 'length': 1.0, 'p': V, 'points': [V], 'a': V, 'b': (0.0, 1.0, 0.0),
+    'v': V, 't': 0.5, 'signed': False,
+}
+#: Parameters whose errors name the argument in the user's words, not its Python name.
+FIELD = {'q': 'quaternion', 'm': 'matrix', 'p': 'point', 'v': 'rotation_vector'}
+#: Flags, taken by their truth value as Python flags are (nothing to refuse).
+FLAGS = {('euler_to_quaternion', 'signed')}
+BAD = {'None': None, 'a string': 'bad', 'two numbers': (1.0, 2.0),
+       'four strings': ('a', 'b', 'c', 'd')}
+
+
+def _functions():
+    for name in rot.__all__:
+        value = getattr(rot, name)
+        if inspect.isfunction(value):
+            yield name, value
+
+
+def _cases():
+    for name, function in _functions():
+        for param in inspect.signature(function).parameters:
+            if (name, param) in FLAGS:
+                continue
+            for label, bad in BAD.items():
+                yield pytest.param(function, param, bad, id=f'{name}-{param}-{label}')
+
+
+def _names(field, param):
+    """Return whether an error's ``field`` names the parameter ``param``."""
+    expected = FIELD.get(param, param)
+    return field == expected or field.startswith((expected + '[', expected + '.'))
+
+
+def test_every_parameter_has_a_valid_value_here():
+    params = {p for _, f in _functions() for p in inspect.signature(f).parameters}
+    assert params - set(VALID) == set()
+    assert sum(1 for _ in _functions()) >= 30   # the sweep sees the whole library
+
+
+def test_valid_values_are_accepted():
+    for name, function in _functions():
+        kwargs = {p: VALID[p] for p in inspect.signature(function).parameters}
+        function(**kwargs)   # raises if a value here were not valid
+
+
+@pytest.mark.parametrize('function, param, bad', _cases())
+def test_a_wrong_argument_is_a_rotation_error_naming_it(function, param, bad):
+    kwargs = {p: VALID[p] for p in inspect.signature(function).parameters}
+    kwargs[param] = bad
+    try:
+        function(**kwargs)
+    except rot.RotationError as error:
+        assert _names(error.field, param), str(error)
+        assert str(error).startswith(error.field + ' ')
+    except Exception as error:  # noqa: B902 - the defect this test looks for
+        pytest.fail(f'{function.__name__}({param}={bad!r}) raised {error!r}')
+    else:
+        pytest.fail(f'{function.__name__}({param}={bad!r}) was accepted')
