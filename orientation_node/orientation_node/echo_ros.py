@@ -13,7 +13,6 @@ import time
 
 import rclpy
 from rclpy.exceptions import InvalidTopicNameException
-from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -42,7 +41,7 @@ def resolve_topic(node, name):
     """
     try:
         return node.resolve_topic_name(name)
-    except (InvalidTopicNameException, _rclpy.RCLError) as error:
+    except (InvalidTopicNameException, RuntimeError) as error:   # rcl's RCLError is one
         reason = str(error).splitlines()[0].removeprefix('failed to resolve name: ')
         raise ValueError(f'is not a valid topic name: {reason.split(", at ")[0]}') from None
 

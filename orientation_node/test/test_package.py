@@ -62,3 +62,20 @@ def test_license_matches_the_manifest():
     assert 'Apache License' in text and 'Version 2.0, January 2004' in text
     assert (PKG.parent / 'orientation_interfaces' / 'LICENSE').read_text() == text
     assert {u.get('type') for u in MANIFEST.iter('url')} >= {'website', 'repository'}
+
+
+def test_no_runtime_import_of_a_private_module():
+    """The package uses the dependencies' public API only (no ``rclpy.impl``, ``_rclpy...``)."""
+    code = list((PKG / 'orientation_node').rglob('*.py')) + list((PKG / 'launch').glob('*.py'))
+    private = []
+    for path in code:
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.Import):
+                modules = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                modules = [node.module]
+            else:
+                continue
+            private += [f'{path.name}: {m}' for m in modules if m.split('.')[0] not in OURS
+                        and any(p.startswith('_') or p == 'impl' for p in m.split('.'))]
+    assert not private, private
