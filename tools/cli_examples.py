@@ -30,7 +30,7 @@ from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters  
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle,  # noqa: E402
                                         ConvertEulerAngles, ConvertRotationMatrix,
                                         Interpolate, RotatePoints)
-from orientation_node.startup import rcl_text  # noqa: E402
+from orientation_node.startup import environment_failure  # noqa: E402
 import rclpy  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
@@ -73,7 +73,7 @@ def main(argv=None):
     try:
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     except RuntimeError as error:   # rcl refused the environment (e.g. ROS_DOMAIN_ID=abc)
-        print(f'cli_examples: rcl cannot start: {rcl_text(error)}', file=sys.stderr)
+        print(f'cli_examples: {environment_failure(error)}', file=sys.stderr)
         return 1
     node = rclpy.create_node('cli_examples')
     try:

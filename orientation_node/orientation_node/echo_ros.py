@@ -19,6 +19,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 
 from orientation_node import echo
+from orientation_node import startup
 from orientation_node import stop
 
 #: History depth of the subscription (at least; a deeper latched publisher raises it).
@@ -114,7 +115,10 @@ def run(args, style):
     """Echo ``args.topic`` until Ctrl-C (or one message with --once); return the exit code."""
     # our stop handler (orientation_node.stop) instead of rclpy's, which raises
     # KeyboardInterrupt wherever Python runs when a signal arrives
-    rclpy.init(args=[echo.PROG], signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=[echo.PROG], signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as error:   # with no arguments given to it, rcl refused the environment
+        raise echo.EchoError(startup.environment_failure(error)) from None
     node = None
     try:
         if stop.requested:

@@ -26,7 +26,8 @@ import tempfile
 import yaml
 
 __all__ = ['StartupError', 'PREFIX', 'security_enabled', 'fail_closed', 'security_failure',
-           'init_failure', 'rcl_text', 'unknown_parameters', 'held_stderr']
+           'init_failure', 'environment_failure', 'rcl_text', 'unknown_parameters',
+           'held_stderr']
 
 #: What every start-up failure line starts with.
 PREFIX = '[orientation_node] cannot start: '
@@ -65,6 +66,16 @@ def rcl_text(error):
     text = str(error).strip().splitlines()[0] if str(error).strip() else repr(error)
     text = re.sub(r', at \S+:\d+', '', text)
     return text.replace('failed to initialize rcl: ', '').rstrip('., ')
+
+
+def environment_failure(error):
+    """
+    Return why rcl refused this process's environment (``ROS_DOMAIN_ID=abc``), in one line.
+
+    For a refusal that rcl also makes with no arguments at all; a tool that gives rcl
+    no arguments of its own (orientation-echo, tools/cli_examples.py) has only this one.
+    """
+    return f'rcl refused the environment: {rcl_text(error)}'
 
 
 def security_failure(environ, error, middleware=False):
@@ -177,7 +188,7 @@ def init_failure(args, environ, secured, error, environment=False):
     if secured:
         return security_failure(environ, error)
     if environment:
-        return f'rcl refused the environment: {rcl_text(error)}'
+        return environment_failure(error)
     return f'rcl refused the command line: {rcl_text(error)}'
 
 

@@ -43,8 +43,8 @@ def test_a_domain_rcl_refuses_is_one_line_and_exit_1():
                          text=True, timeout=180, env=env)
     assert out.returncode == 1, out.stdout + out.stderr
     assert out.stdout == ''
-    assert out.stderr == ('cli_examples: rcl cannot start: ROS_DOMAIN_ID is not an integral '
-                          'number\n')
+    assert out.stderr == ('cli_examples: rcl refused the environment: ROS_DOMAIN_ID is not an '
+                          'integral number\n')
 
 
 def test_bad_timeout_is_a_usage_error():

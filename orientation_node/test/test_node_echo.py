@@ -279,6 +279,25 @@ def test_a_topic_name_rcl_refuses_is_one_line(echo_runs):
                    "must not contain characters other than alphanumerics, '_', '~', '{', or '}'"]
 
 
+def test_an_environment_rcl_refuses_is_one_line():
+    env = dict(os.environ, ROS_DOMAIN_ID='abc')
+    out = subprocess.run([executable(), '/imu/data', '--wait', '1'], capture_output=True,
+                         text=True, timeout=TIMEOUT, env=env, stdin=subprocess.DEVNULL)
+    assert (out.returncode, out.stdout) == (1, ''), out.stderr
+    assert out.stderr == ('orientation-echo: error: rcl refused the environment: ROS_DOMAIN_ID '
+                          'is not an integral number\n')
+
+
+@pytest.mark.parametrize('args', [['--ros-args'], ['/imu/data', '--ros-args', '-p', 'a:=1'],
+                                  ['/imu/data', '--ros-args', '--foo']])
+def test_ros_arguments_are_a_usage_error(args):
+    out = subprocess.run([executable(), *args], capture_output=True, text=True,
+                         timeout=TIMEOUT, stdin=subprocess.DEVNULL)
+    assert (out.returncode, out.stdout) == (2, ''), out.stderr
+    assert 'Traceback' not in out.stderr
+    assert out.stderr.splitlines()[-1].startswith('orientation-echo: error: ')
+
+
 def test_child_on_a_type_without_transforms_is_one_line(publish, echo_runs):
     topic, _ = publish(Pose, [Pose()])
     code, out, err = echo_runs(topic, '--child', 'base_link').wait()
