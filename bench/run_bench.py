@@ -125,7 +125,7 @@ def bench_node(sections, targets, client):
             f'| call `~/convert_axis_angle` vs bare `Trigger` | {fmt_us(s["node service"])} | '
             f'{fmt_us(s["bare service"])} | '
             f'{s["node service"][0] / s["bare service"][0]:.2f} |\n'
-            f'| call `~/convert_axis_angle` vs a bare one of the same type (quaternion only) | '
+            f'| call `~/convert_axis_angle` vs a bare one of the same type and response | '
             f'{fmt_us(s["node service"])} | {fmt_us(s["bare convert"])} | '
             f'{s["node service"][0] / s["bare convert"][0]:.2f} |\n'
             f'| the same topic path, node on `executor:=events` | '
