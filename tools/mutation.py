@@ -174,7 +174,8 @@ def _results(work):
             data.load()
             for key, code in sorted(data.exit_code_by_key.items(), key=_natural):
                 status = status_by_exit_code[code]
-                diff = '' if status in KILLED else get_diff_for_mutant(key, path=path)
+                diff = '' if status in KILLED or status in UNTESTED else \
+                    get_diff_for_mutant(key, path=path)
                 rows.append((str(path), key, status, diff))
         return rows
     finally:
@@ -187,7 +188,7 @@ def _rechecked(work, rows, tests, jobs):
                       for path, *_ in rows})
     at_import = _import_time_functions(work, modules)
     again = [key for _, key, status, _ in rows
-             if status not in KILLED and status != 'skipped'
+             if status not in KILLED and status not in UNTESTED
              and key.rpartition('__mutmut_')[0] in at_import]
     verdict = _recheck(work, again, tests, jobs) if again else {}
     return [(path, key, FRESH if verdict.get(key) else status, '' if verdict.get(key) else diff)
@@ -222,8 +223,11 @@ def _reason(path, key, diff):
     return None
 
 
+UNTESTED = ('skipped', 'not checked')   # 'not checked': a run stopped before it got there
+
+
 def _score(rows):
-    counted = [r for r in rows if r[2] != 'skipped']
+    counted = [r for r in rows if r[2] not in UNTESTED]
     killed = sum(1 for r in counted if r[2] in KILLED)
     return killed, len(counted), (100.0 * killed / len(counted) if counted else 100.0)
 
@@ -263,15 +267,18 @@ def _row(name, rows, tests, stamp):
         return (f'| `{name}` | {tests_text} | mutmut failed (a selected test fails '
                 f'unmutated) | | | | {stamp} |')
     killed, total, score = _score(rows)
+    unchecked = sum(1 for r in rows if r[2] == 'not checked')
+    partial = (f' over the {total} tested; {unchecked} not tested (the run was stopped; '
+               'mutmut tests the quickest first)') if unchecked else ''
     return (f'| `{name}` | {tests_text} | {total} | {killed} | {total - killed} | '
-            f'{score:.1f} % | {stamp} |')
+            f'{score:.1f} %{partial} | {stamp} |')
 
 
 def _section(name, rows):
     """Return the module's section: every survivor with its diff and reason."""
     if rows is None:
         return f'<!-- module {name} -->\n## `{name}`: mutmut failed\n<!-- end {name} -->'
-    survivors = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped']
+    survivors = [r for r in rows if r[2] not in KILLED and r[2] not in UNTESTED]
     lines = [f'<!-- module {name} -->', f'## `{name}`: {len(survivors)} surviving', '']
     if not survivors:
         lines.append('No survivors.')
@@ -364,7 +371,7 @@ def main(argv=None):
         rows = _rechecked(work, _results(work), tests, args.jobs)
         done[name] = (_row(name, rows, tests, stamp), _section(name, rows))
         killed, total, score = _score(rows)
-        unexplained = [r for r in rows if r[2] not in KILLED and r[2] != 'skipped'
+        unexplained = [r for r in rows if r[2] not in KILLED and r[2] not in UNTESTED
                        and _reason(r[0], r[1], r[3]) is None]
         print(f'{name:20} {killed:5}/{total:<5} killed  {score:5.1f} %  '
               f'{len(unexplained)} unexplained  ({time.monotonic() - began:.0f} s)', flush=True)

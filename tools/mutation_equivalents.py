@@ -27,6 +27,7 @@ _SUM_CHECKS = (
     ('orientation_node/rotation/quaternion.py', 'x_conjugate', 's = w + x + y + z'),
     ('orientation_node/rotation/matrix.py', 'x__unpack', 'a + b + c + d + e + f + g + h + i'),
     ('orientation_node/rotation/quaternion.py', 'x_rotate_many', 'x + y + z'),
+    ('orientation_node/rotation/quaternion.py', 'x_rotate', 't = rx + ry + rz'),
 )
 
 
@@ -297,4 +298,35 @@ EQUIVALENT = [
      'after': ['if abs(n2 - 1.0) >= _UNIT_TO_ROUNDING:'],
      'why': 'at |n2 - 1| exactly 1e-15 the input is unit to rounding either way; the bound '
             'only keeps the last bit of inputs that are'},
+    {'file': 'orientation_node/rotation/pose.py', 'function': 'x__compose',
+     'before': ["return (r[0] + p2[0], r[1] + p2[1], r[2] + p2[2]), compose(q1, q2, 'fixed')"],
+     'after': ['return (r[0] + p2[0], r[1] + p2[1], r[2] + p2[2]), compose(q1, q2, )'],
+     'why': "compose's frame defaults to 'fixed', the value given"},
+    *({'file': 'orientation_node/rotation/axis_angle.py',
+       'function': 'x_axis_angle_to_rotation_vector',
+       'before': ['if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0:'], 'after': [after],
+       'why': 'each term is 0.0 or nan; a sum or difference of them is 0.0 exactly when all '
+              'are 0.0'}
+      for after in ('if (v[0] - v[0]) + (v[1] - v[1]) - (v[2] - v[2]) == 0.0:',
+                    'if (v[0] - v[0]) - (v[1] - v[1]) + (v[2] - v[2]) == 0.0:')),
+    *({'file': 'orientation_node/rotation/matrix.py', 'function': 'x_matrix_to_quaternion',
+       'before': [before], 'after': [after],
+       'why': "a tie between Shepperd's candidates: both are the largest, so either pivot is "
+              'as well conditioned and gives the same quaternion to rounding (the 50-digit '
+              'sweeps pass with either)'}
+      for before, after in (
+          ('if tr >= a and tr >= e and tr >= i:', 'if tr > a and tr >= e and tr >= i:'),
+          ('if tr >= a and tr >= e and tr >= i:', 'if tr >= a and tr > e and tr >= i:'),
+          ('if tr >= a and tr >= e and tr >= i:', 'if tr >= a and tr >= e and tr > i:'),
+          ('elif a >= e and a >= i:', 'elif a > e and a >= i:'),
+          ('elif a >= e and a >= i:', 'elif a >= e and a > i:'))),
+    {'file': 'orientation_node/rotation/quaternion.py', 'function': 'x_angular_distance',
+     'before': ['if a > b:'], 'after': ['if a >= b:'],
+     'why': 'swapping equal values changes nothing'},
+    *({'file': 'orientation_node/rotation/interpolation.py', 'function': 'x_slerp_arc',
+       'before': ['if abs(theta) > 1.0 and abs(s) < _HALF_TURNS_SIN:'], 'after': [after],
+       'why': '|sin θ| below 4.4e-16 means θ within rounding of a multiple of π: 0 (excluded '
+              'by the first test either way) or at least π, above 1 and 2 alike'}
+      for after in ('if abs(theta) >= 1.0 and abs(s) < _HALF_TURNS_SIN:',
+                    'if abs(theta) > 2.0 and abs(s) < _HALF_TURNS_SIN:')),
 ]

@@ -982,3 +982,21 @@ def test_compose_pose_list_uses_the_frame_given():
     assert rot.compose_pose_list([turn, step], 'fixed')[0] == pytest.approx((1.0, 0.0, 0.0))
     moving = rot.compose_pose_list([turn, step], 'moving')[0]
     assert moving == pytest.approx((0.0, 1.0, 0.0), abs=1e-15)
+
+
+def test_a_quaternion_of_any_norm_gives_its_rotation_matrix():
+    assert rot.quaternion_to_matrix((0.0, 0.0, 0.0, 2.0)) == (
+        (-1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0))
+
+
+@pytest.mark.parametrize('call,text', [
+    (lambda: rot.rotation_vector_to_quaternion((1.7e308, 1.7e308, 0.0)),
+     'rotation_vector (1.7e+308, 1.7e+308, 0.0) has a length (the angle) above the largest '
+     'float'),
+    (lambda: rot.axis_angle_to_rotation_vector((1.0, 0.0, 0.0), math.inf),
+     'axis (1.0, 0.0, 0.0) times angle inf is not finite'),
+])
+def test_overflows_are_their_own_type_in_full(call, text):
+    with pytest.raises(rot.RotationOverflowError) as info:
+        call()
+    assert str(info.value) == text
