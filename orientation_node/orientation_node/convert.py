@@ -30,6 +30,7 @@ import os
 import signal
 import sys
 
+from orientation_node import cli
 from orientation_node import conversions as conv
 from orientation_node import policy
 from orientation_node import rotation as rot
@@ -56,14 +57,6 @@ class Rules:
     strict_phrase: str = '--strict is given'
 
 
-class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose usage errors are one line (``PROG: error: ...``), exit 2."""
-
-    def error(self, message):
-        """Print one line naming what is wrong with the command line; exit 2."""
-        self.exit(2, f'{self.prog}: error: {message} (see --help)\n')
-
-
 def _number(text):
     """Return ``float(text)``; an argparse type whose refusal names the word."""
     try:
@@ -80,7 +73,7 @@ def _tolerance(text):
 
 
 def _parser():
-    parser = _Parser(
+    parser = cli.Parser(
         prog=PROG, description='Convert a rotation to every representation '
         '(radians unless --degrees; quaternions printed x y z w). Exit 0 converted, '
         '1 invalid value, 2 malformed command line.')

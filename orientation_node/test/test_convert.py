@@ -243,13 +243,38 @@ def test_value_errors_are_one_line_exit_1(capsys, args, text):
      "argument --tolerance: 'big' is not a number"),
     (['--quaternion', '0', '0', '0', '1', '--tolerance', '2'],
      "argument --tolerance: '2' is not in [0, 1]"),
-    (['--quaternion', '0', '0', '0', '1', '--bogus'], 'unrecognized arguments: --bogus'),
+    (['--quaternion', '0', '0', '0', '1', '--bogus'], "unrecognized option '--bogus'"),
+    # an unknown option is named before the missing input it leaves (it was the input)
+    (['--axisangle', '1', '1', '1', '2'],
+     "unrecognized option '--axisangle' (did you mean '--axis-angle'?)"),
+    (['--quaternion', '0', '0', '0', '1', '--degres'],
+     "unrecognized option '--degres' (did you mean '--degrees'?)"),
+    (['--quaternion', '0', '0', '0', '1', '--jsn=1'],
+     "unrecognized option '--jsn' (did you mean '--json'?)"),
 ])
 def test_usage_errors_are_one_line_exit_2(capsys, args, text):
     code, out, err = run(capsys, *args)
     assert (code, out) == (2, '')
     assert err.startswith('orientation-convert: error: ' + text) and err.count('\n') == 1
     assert err.endswith(' (see --help)\n')
+
+
+@pytest.mark.parametrize('args', [
+    ['--axis-angle', '1', '0', '0', '-1.5'], ['--euler', 'xyz', '-10', '-20', '-30'],
+    ['--quaternion', '0', '0', '0', '1', '--tol', '0.1'],   # an unambiguous prefix
+])
+def test_negative_numbers_and_option_prefixes_are_not_unknown_options(capsys, args):
+    code, out, err = run(capsys, *args)
+    assert (code, err) == (0, '')
+
+
+def test_a_typo_in_the_input_option_is_named_by_the_installed_tool():
+    out = subprocess.run([sys.executable, '-m', 'orientation_node.convert', '--axisangle', '1',
+                          '1', '1', '2'], capture_output=True, text=True, timeout=60,
+                         env=dict(os.environ, PYTHONPATH=str(PKG)))
+    assert (out.returncode, out.stdout) == (2, '')
+    assert out.stderr == ("orientation-convert: error: unrecognized option '--axisangle' (did "
+                          "you mean '--axis-angle'?) (see --help)\n")
 
 
 # ----------------------------------------------------------------------------- README
@@ -276,14 +301,15 @@ def test_readme_commands_run(capsys):
 def test_readme_transcript_is_what_a_user_sees(capsys):
     _, transcript = _readme_blocks()
     runs = transcript.lstrip('\n').split('$ ')[1:]
-    assert len(runs) == 6
+    assert len(runs) == 7
     for one in runs:
         command, _, expected = one.partition('\n')
         words = shlex.split(command)
         assert words[0] == 'orientation-convert'
         code, out, err = run(capsys, *words[1:])
         assert err + out == expected, command
-        assert code == (2 if 'not a number' in expected else 1 if 'error:' in expected else 0)
+        usage = '(see --help)' in expected
+        assert code == (2 if usage else 1 if 'error:' in expected else 0)
 
 
 # ------------------------------------------------- found by make mutation (docs/mutation.md)

@@ -1,0 +1,58 @@
+"""
+The command-line tools' argument parser: every usage error is one line, exit code 2.
+
+argparse prints its usage and then the error (several lines), and it checks the
+required arguments before it complains about an option it does not know, so a
+typo'd ``--axisangle`` was reported as a missing input. :class:`Parser` names an
+unknown option first, with the closest known one, and writes every usage error as
+``PROG: error: <what is wrong> (see --help)``.
+"""
+
+import argparse
+import sys
+
+from orientation_node.startup import with_closest
+
+__all__ = ['Parser']
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line (``PROG: error: ...``), exit 2."""
+
+    def error(self, message):
+        """Print one line naming what is wrong with the command line; exit 2."""
+        self.exit(2, f'{self.prog}: error: {message} (see --help)\n')
+
+    def parse_known_args(self, args=None, namespace=None):
+        """Parse as argparse does, after refusing an option this parser does not know."""
+        args = sys.argv[1:] if args is None else list(args)
+        unknown = self._unknown_option(args)
+        if unknown:
+            self.error(f'unrecognized option {with_closest(unknown, self._options())}')
+        return super().parse_known_args(args, namespace)
+
+    def _options(self):
+        return [o for action in self._actions for o in action.option_strings]
+
+    def _unknown_option(self, args):
+        """Return the first word of ``args`` that looks like an option none matches, or None."""
+        known = self._options()
+        for word in args:
+            if word == '--':
+                return None
+            if not word.startswith('-') or word == '-' or _is_number(word):
+                continue
+            name = word.split('=', 1)[0] if word.startswith('--') else word
+            # argparse accepts an unambiguous prefix of a long option, and -xVALUE
+            if not any(o.startswith(name) or (len(o) == 2 and name.startswith(o))
+                       for o in known):
+                return name
+        return None
+
+
+def _is_number(word):
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
