@@ -24,18 +24,19 @@ that name a child frame. With ``--axis-angle`` the angles are replaced by
 ``axis X Y Z  angle [deg] A``. A message whose orientation is zero or not finite
 is reported on stderr in one line and the echo goes on; a topic that is not
 published, or whose type carries no orientation, is one line on stderr and exit
-code 1. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
+code 1; a malformed command line (no topic, an unknown option) is one line and exit
+code 2, as orientation-convert's. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
 
 The reading and formatting below are plain functions on messages (no rclpy); only
 :func:`main` starts ROS.
 """
 
-import argparse
 import dataclasses
 import math
 import sys
 import time
 
+from orientation_node import cli
 from orientation_node import conversions as conv
 from orientation_node import policy
 from orientation_node import rotation as rot
@@ -193,7 +194,7 @@ def message_lines(msg, type_name, style, child=None):
 
 def parser():
     """Return the argument parser of orientation-echo."""
-    p = argparse.ArgumentParser(
+    p = cli.Parser(
         prog=PROG, description='Print the orientation of each message on a topic as Euler '
         'angles (or axis-angle), one line per message. Types: '
         + ', '.join(FIELDS) + '.')

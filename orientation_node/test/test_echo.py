@@ -1,6 +1,8 @@
 """orientation-echo's reading and printing of each message type, without DDS."""
 
 import math
+from pathlib import Path
+import shlex
 import signal
 
 from geometry_msgs.msg import Quaternion
@@ -142,6 +144,29 @@ def test_bad_options_are_one_line(argv, text, capsys, signal_handlers):
     err = capsys.readouterr().err
     assert err.startswith(f'orientation-echo: error: {text}')
     assert err.count('\n') == 1
+
+
+@pytest.mark.parametrize('argv, text', [
+    ([], 'the following arguments are required: topic'),
+    (['/imu', '--onse'], "unrecognized option '--onse' (did you mean '--once'?)"),
+    (['/imu', '--rate'], 'argument --rate: expected one argument'),
+])
+def test_usage_errors_are_one_line_exit_2(argv, text, capsys, signal_handlers):
+    with pytest.raises(SystemExit) as done:
+        echo.main(argv)
+    assert done.value.code == 2
+    assert capsys.readouterr() == ('', f'orientation-echo: error: {text} (see --help)\n')
+
+
+def test_readme_usage_error_is_what_a_user_sees(capsys, signal_handlers):
+    text = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
+    block = text[text.index('A malformed command line (no topic'):].split('```')[1]
+    command, expected = block.strip('\n').split('\n')
+    words = shlex.split(command.removeprefix('$ '))
+    assert words[0] == 'orientation-echo'
+    with pytest.raises(SystemExit) as done:
+        echo.main(words[1:])
+    assert (done.value.code, capsys.readouterr()) == (2, ('', expected + '\n'))
 
 
 def test_throttle_lets_one_message_through_per_period():

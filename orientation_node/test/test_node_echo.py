@@ -264,6 +264,14 @@ def test_a_missing_topic_is_one_line(echo_runs):
                    "(no publisher within 1 s; 'ros2 topic list' shows the topics there are)"]
 
 
+@pytest.mark.parametrize('args, text', [
+    ([], 'the following arguments are required: topic'),
+    (['/tf', '--chlid', 'orientation'], "unrecognized option '--chlid' (did you mean '--child'?)"),
+])
+def test_usage_errors_are_one_line_exit_2(echo_runs, args, text):
+    assert echo_runs(*args).wait() == (2, [], [f'orientation-echo: error: {text} (see --help)'])
+
+
 def test_a_topic_without_orientation_is_one_line(publish, echo_runs):
     topic, _ = publish(String, [String(data='hello')])
     code, out, err = echo_runs(topic).wait()
