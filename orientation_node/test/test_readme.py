@@ -310,8 +310,11 @@ def test_layout_block_lists_what_exists_where_it_is():
     assert not sorted(wanted - listed), 'missing from the README layout'
 
 
-ECHO_COMMANDS = [line.strip().removeprefix('$ ') for line in TEXT.splitlines()
-                 if line.strip().removeprefix('$ ').startswith('orientation-echo /')]
+_LINES = TEXT.splitlines()
+# every command but the usage error the README shows on purpose (test_echo.py runs that one)
+ECHO_COMMANDS = [line.strip().removeprefix('$ ') for line, after in zip(_LINES, _LINES[1:] + [''])
+                 if line.strip().removeprefix('$ ').startswith('orientation-echo /')
+                 and not after.endswith('(see --help)')]
 
 
 def test_readme_shows_orientation_echo():
