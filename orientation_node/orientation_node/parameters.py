@@ -34,7 +34,8 @@ from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError, with_closest
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
-           'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id']
+           'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id',
+           'check_type']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
@@ -190,24 +191,36 @@ _KINDS = {bool: 'true or false', int: 'an integer', str: 'a string',
           float: 'a floating-point number (with a decimal point, e.g. 1.0)'}
 
 
-def _check_type(spec, value):
-    """Raise ValueError unless ``value`` has the type of the parameter's default."""
-    kind = type(spec.default)
+def check_type(name, default, value, counted=True):
+    """
+    Raise ValueError unless ``value`` has the type of ``default``, in the user's terms.
+
+    The one wording of a value of the wrong type, for the node's parameters and the
+    streams', at start and at run time: ``tf_rate must be a floating-point number
+    (with a decimal point, e.g. 1.0), got 20``. A list of numbers names its length
+    when ``counted`` (the parameter has one length).
+    """
+    kind = type(default)
     if kind is list:
-        what = (f'a list of {len(spec.default)} floating-point numbers (each with a decimal '
-                'point, e.g. 0.0)')
+        element = type(default[0]) if default else str
+        if element is str:
+            what = 'a list of strings (e.g. [a, b])'
+        else:
+            count = f'{len(default)} ' if counted else ''
+            what = (f'a list of {count}floating-point numbers (each with a decimal point, e.g. '
+                    '0.0)')
         ok = not isinstance(value, (str, bytes)) and hasattr(value, '__iter__') and all(
-            type(v) is float for v in value)
+            type(v) is element for v in value)
     else:
         what = _KINDS[kind]
         ok = type(value) is kind
     if not ok:
-        raise ValueError(f'{spec.name} must be {what}, got {value!r}')
+        raise ValueError(f'{name} must be {what}, got {value!r}')
 
 
 def _fields(spec, value):
     """Return the :class:`Settings` fields of one parameter value, or raise ValueError."""
-    _check_type(spec, value)
+    check_type(spec.name, spec.default, value)
     if spec.choices and value not in spec.choices:
         raise ValueError(f'{spec.name} {value!r} is not one of {_one_of(spec)}')
     if spec.value_range:

@@ -33,10 +33,10 @@ import re
 from orientation_node import reframe
 from orientation_node import rotation as rot
 from orientation_node.conversions import EULER_PARAMETERS, quaternion_from_xyzw, XYZW
-from orientation_node.parameters import check_frame_id, PARAMETERS, Spec
+from orientation_node.parameters import check_frame_id, check_type, PARAMETERS, Spec
 
 __all__ = ['STREAMS', 'STREAM_TYPES', 'REPRESENTATIONS', 'STREAM_PARAMETERS', 'StreamConfig',
-           'check_names', 'parse_stream', 'parameter_names']
+           'check_names', 'check_given_types', 'parse_stream', 'parameter_names']
 
 #: The parameter that names the streams.
 STREAMS = Spec('streams', [],
@@ -145,6 +145,24 @@ def check_names(names):
             raise ValueError(f'streams entry {name!r} is given twice')
         out.append(name)
     return out
+
+
+def check_given_types(given):
+    """
+    Raise ValueError for a stream parameter given at start (name -> value) of the wrong type.
+
+    In the node's own parameters' words (:func:`~orientation_node.parameters.check_type`),
+    before rclpy declares them (it would refuse ``-p imu0.mount.rotation:=[1,0,0,0]``
+    in its own terms, naming types such as 'INTEGER_ARRAY').
+    """
+    if STREAMS.name in given:
+        check_type(STREAMS.name, STREAMS.default, given[STREAMS.name])
+    for name in check_names(given.get(STREAMS.name, [])):
+        for spec in STREAM_PARAMETERS:
+            full = f'{name}.{spec.name}'
+            if full in given:   # mount.rotation has as many numbers as its representation
+                check_type(full, spec.default, given[full],
+                           counted=spec.name != 'mount.rotation')
 
 
 def _choice(name, spec, value):

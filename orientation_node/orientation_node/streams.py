@@ -27,7 +27,7 @@ from orientation_node import conversions as conv
 from orientation_node import reframe
 from orientation_node import stream_config as config
 from orientation_node.echo_ros import resolve_topic
-from orientation_node.parameters import descriptor
+from orientation_node.parameters import descriptor, given_parameters
 from orientation_node.policy import InputError
 from orientation_node.startup import StartupError
 
@@ -251,6 +251,10 @@ class SensorStreams:
         self._declared = False
         node.add_on_set_parameters_callback(self._check)
         node.add_post_set_parameters_callback(self._commit)
+        try:
+            config.check_given_types(given_parameters(node))
+        except ValueError as error:
+            raise StartupError(str(error)) from None
         spec = config.STREAMS
         node.declare_parameter(spec.name, Parameter.Type.STRING_ARRAY, descriptor(spec))
         try:

@@ -125,6 +125,22 @@ def test_invalid_value_reads_as_the_reason_alone(rules, reason):
     assert_refused(start(*args), reason)
 
 
+FLOATS = 'floating-point numbers (each with a decimal point, e.g. 0.0)'
+
+
+@pytest.mark.parametrize('rules,reason', [
+    (['streams:=imu0'], "streams must be a list of strings (e.g. [a, b]), got 'imu0'"),
+    (['streams:=[imu0]', 'imu0.mount.rotation:=[1,0,0,0]'],
+     f'imu0.mount.rotation must be a list of {FLOATS}, got [1, 0, 0, 0]'),
+    (['streams:=[imu0]', 'imu0.mount.translation:=[0,0,1]'],
+     f'imu0.mount.translation must be a list of 3 {FLOATS}, got [0, 0, 1]'),
+    (['streams:=[imu0]', 'imu0.frame_id:=5'], 'imu0.frame_id must be a string, got 5'),
+], ids=lambda v: v if isinstance(v, str) else None)
+def test_stream_value_of_the_wrong_type_reads_as_the_node_parameters_do(rules, reason):
+    args = [a for rule in rules for a in ('-p', rule)]
+    assert_refused(start(*args), reason)
+
+
 def test_invalid_value_in_a_params_file(tmp_path):
     path = tmp_path / 'typo.yaml'
     path.write_text('/**:\n  ros__parameters:\n    frame_id: orientation\n')

@@ -111,6 +111,31 @@ def test_bad_blocks_are_refused_naming_the_parameter(changes, text):
     assert str(info.value).startswith(text), str(info.value)
 
 
+FLOATS = 'floating-point numbers (each with a decimal point, e.g. 0.0)'
+
+
+@pytest.mark.parametrize('given, text', [
+    ({'streams': 'imu0'}, "streams must be a list of strings (e.g. [a, b]), got 'imu0'"),
+    ({'streams': ['imu0'], 'imu0.mount.rotation': [1, 0, 0, 0]},
+     f'imu0.mount.rotation must be a list of {FLOATS}, got [1, 0, 0, 0]'),
+    ({'streams': ['imu0'], 'imu0.mount.translation': [0, 0, 1]},
+     f'imu0.mount.translation must be a list of 3 {FLOATS}, got [0, 0, 1]'),
+    ({'streams': ['imu0'], 'imu0.frame_id': 5}, 'imu0.frame_id must be a string, got 5'),
+    ({'streams': ['imu0'], 'imu0.reliability': True},
+     'imu0.reliability must be a string, got True'),
+])
+def test_values_of_the_wrong_type_given_at_start_are_named(given, text):
+    with pytest.raises(ValueError) as info:
+        config.check_given_types(given)
+    assert str(info.value) == text
+
+
+def test_values_of_the_right_type_and_other_names_pass_the_type_check():
+    config.check_given_types({'streams': ['imu0'], 'imu0.mount.rotation': [1.0, 0.0, 0.0],
+                              'imu0.frame_id': 'base', 'imu1.frame_id': 5, 'tf_rate': 20})
+    config.check_given_types({})
+
+
 def test_parameter_names_follow_the_table():
     names = config.parameter_names('imu0')
     assert names[:4] == ['imu0.type', 'imu0.input', 'imu0.output', 'imu0.frame_id']
