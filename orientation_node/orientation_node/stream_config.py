@@ -35,8 +35,8 @@ from orientation_node import rotation as rot
 from orientation_node.conversions import EULER_PARAMETERS, quaternion_from_xyzw, XYZW
 from orientation_node.parameters import check_frame_id, check_type, PARAMETERS, Spec
 
-__all__ = ['STREAMS', 'STREAM_TYPES', 'REPRESENTATIONS', 'STREAM_PARAMETERS', 'StreamConfig',
-           'check_names', 'check_given_types', 'parse_stream', 'parameter_names']
+__all__ = ['STREAMS', 'STREAM_TYPES', 'REQUIRED', 'REPRESENTATIONS', 'STREAM_PARAMETERS',
+           'StreamConfig', 'check_names', 'check_given_types', 'parse_stream', 'parameter_names']
 
 #: The parameter that names the streams.
 STREAMS = Spec('streams', [],
@@ -102,6 +102,8 @@ STREAM_PARAMETERS = (
          choices=('reliable', 'best_effort')),
 )
 _BY_SUFFIX = {spec.name: spec for spec in STREAM_PARAMETERS}
+#: The parameters every stream must set (their default, '', is no value).
+REQUIRED = ('type', 'input', 'output', 'frame_id')
 _NAME = re.compile(r'[A-Za-z][A-Za-z0-9_]*\Z')
 _TAKEN = {spec.name.split('.')[0] for spec in PARAMETERS} | {STREAMS.name}
 
@@ -172,10 +174,17 @@ def _choice(name, spec, value):
     return value
 
 
-def _not_empty(name, suffix, value):
-    if not value:
-        raise ValueError(f'{name}.{suffix} must not be empty')
-    return value
+def _check_required(name, values):
+    """Raise ValueError naming every required parameter of stream ``name`` left empty."""
+    missing = [f'{name}.{suffix}' for suffix in REQUIRED if not values[suffix]]
+    if not missing:
+        return
+    listed = ' and '.join([', '.join(missing[:-1]), missing[-1]] if len(missing) > 1
+                          else missing)
+    text = f'{listed} {"are" if len(missing) > 1 else "is"} required (not set, or empty)'
+    if not values['type']:
+        text += f'; {name}.type is one of ' + ', '.join(repr(t) for t in STREAM_TYPES)
+    raise ValueError(text)
 
 
 def _rotation(name, representation, values, sequence):
@@ -221,9 +230,9 @@ def parse_stream(name, values):
     :raises ValueError: naming the parameter (``imu0.mount.rotation``, ...) and the value
     """
     v = values
+    _check_required(name, v)
     kind = _choice(name, _BY_SUFFIX['type'], v['type'])
-    topic_in = _not_empty(name, 'input', v['input'])
-    topic_out = _not_empty(name, 'output', v['output'])
+    topic_in, topic_out = v['input'], v['output']
     if topic_out == topic_in:
         raise ValueError(f'{name}.output {topic_out!r} must differ from {name}.input')
     frame_id = check_frame_id(f'{name}.frame_id', v['frame_id'])

@@ -141,6 +141,18 @@ def test_stream_value_of_the_wrong_type_reads_as_the_node_parameters_do(rules, r
     assert_refused(start(*args), reason)
 
 
+@pytest.mark.parametrize('rules,reason', [
+    # a stream named and nothing else: what it needs, not that '' is no type
+    (['streams:=[imu0]'], 'imu0.type, imu0.input, imu0.output and imu0.frame_id are required '
+     "(not set, or empty); imu0.type is one of 'imu', 'magnetic_field', 'point_cloud2'"),
+    (['streams:=[imu0]', 'imu0.type:=imu', 'imu0.input:=a', 'imu0.output:=b'],
+     'imu0.frame_id is required (not set, or empty)'),
+], ids=lambda v: v if isinstance(v, str) else None)
+def test_a_stream_without_its_required_parameters_names_them(rules, reason):
+    args = [a for rule in rules for a in ('-p', rule)]
+    assert_refused(start(*args), reason)
+
+
 def test_invalid_value_in_a_params_file(tmp_path):
     path = tmp_path / 'typo.yaml'
     path.write_text('/**:\n  ros__parameters:\n    frame_id: orientation\n')

@@ -345,7 +345,8 @@ def test_mount_parameter_changes_at_run_time(harness, imu_pipe):
         assert good.successful, good.reason
         assert imu_pipe.send(imu_msg()).header.frame_id == 'imu_base'
         (bad,) = harness.set_parameters(eul0__frame_id='')
-        assert not bad.successful and bad.reason == 'eul0.frame_id must not be empty'
+        assert not bad.successful
+        assert bad.reason == 'eul0.frame_id is required (not set, or empty)'
         for name, value in (('eul0__type', 'magnetic_field'),
                             ('eul0__mount__representation', 'quaternion')):
             (bad,) = harness.set_parameters(**{name: value})

@@ -60,10 +60,17 @@ def test_presets_and_sensor_frames():
 
 @pytest.mark.parametrize('changes,text', [
     ({'type': 'Imu'}, "imu0.type 'Imu' is not one of 'imu', 'magnetic_field', 'point_cloud2'"),
-    ({'input': ''}, 'imu0.input must not be empty'),
-    ({'output': ''}, 'imu0.output must not be empty'),
+    ({'input': ''}, 'imu0.input is required (not set, or empty)'),
+    ({'output': ''}, 'imu0.output is required (not set, or empty)'),
+    ({'type': ''}, "imu0.type is required (not set, or empty); imu0.type is one of 'imu', "
+     "'magnetic_field', 'point_cloud2'"),
+    ({'type': '', 'input': '', 'output': '', 'frame_id': ''},
+     'imu0.type, imu0.input, imu0.output and imu0.frame_id are required (not set, or empty); '
+     "imu0.type is one of 'imu', 'magnetic_field', 'point_cloud2'"),
+    ({'input': '', 'frame_id': ''},
+     'imu0.input and imu0.frame_id are required (not set, or empty)'),
     ({'output': 'imu/data_raw'}, "imu0.output 'imu/data_raw' must differ from imu0.input"),
-    ({'frame_id': ''}, 'imu0.frame_id must not be empty'),
+    ({'frame_id': ''}, 'imu0.frame_id is required (not set, or empty)'),
     # tf2 strips the '/' of a frame on /tf_static: a stream's '/imu_link' would never match
     ({'frame_id': '/base_link'}, "imu0.frame_id '/base_link' must not start with '/' (tf2 "
                                  "refuses such frame ids; write 'base_link')"),
