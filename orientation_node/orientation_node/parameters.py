@@ -19,6 +19,7 @@ call); an invalid value is refused with a reason naming the parameter and the va
 and the old value stays.
 """
 
+import array
 import dataclasses
 import math
 
@@ -200,7 +201,9 @@ def check_type(name, default, value, counted=True):
     (with a decimal point, e.g. 1.0), got 20``. A list of numbers names its length
     when ``counted`` (the parameter has one length).
     """
-    kind = type(default)
+    if isinstance(value, array.array):   # as rclpy hands over an array from a request
+        value = list(value)
+    kind = list if isinstance(default, (list, array.array)) else type(default)
     if kind is list:
         element = type(default[0]) if default else str
         if element is str:
@@ -374,13 +377,39 @@ class _WholeRequestParameterService(ParameterService):
                 response.results = [whole] * len(request.parameters)
                 return response
         response = super()._set_parameters_callback(request, response)
-        # rclpy's reason for a name the node lacks names none ("...undeclared parameter(s): []")
         node = self._get_node()
         for given, result in zip(request.parameters, response.results):
-            if not result.successful and not node.has_parameter(given.name):
+            if result.successful:
+                continue
+            if not node.has_parameter(given.name):
+                # rclpy's reason names none ("...undeclared parameter(s): []")
                 known = node.list_parameters([], 0).names
                 result.reason = f'this node has no parameter {with_closest(given.name, known)}'
+            else:
+                # rclpy's "Wrong parameter type, expected 'Type.DOUBLE' got 'Type.INTEGER'"
+                # names no parameter: the start-up wording instead
+                reason = _type_reason(node, Parameter.from_parameter_msg(given))
+                result.reason = reason or result.reason
         return response
+
+
+def _type_reason(node, parameter):
+    """Return why ``parameter`` has the wrong type for ``node`` (as at start), or ''."""
+    current = node.get_parameter(parameter.name)
+    if (Parameter.Type.NOT_SET in (current.type_, parameter.type_)
+            or current.type_ == parameter.type_
+            or node.describe_parameter(parameter.name).read_only):
+        return ''   # rclpy's reason is about something else
+    spec = _BY_NAME.get(parameter.name)
+    if spec is not None:
+        default, counted = spec.default, True
+    else:   # a stream's parameter: the type of its value (its length may vary)
+        default, counted = current.value, False
+    try:
+        check_type(parameter.name, default, parameter.value, counted)
+    except ValueError as error:
+        return str(error)
+    return ''
 
 
 class NodeParameters:

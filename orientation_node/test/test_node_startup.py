@@ -291,6 +291,13 @@ def running(harness):
      'initial_pose.position [nan, 0.0, 0.0] has a non-finite element nan'),
     ('initial_pose__position', [0.0, 0.0, float('inf')],
      'initial_pose.position [0.0, 0.0, inf] has a non-finite element inf'),
+    # rclpy refused these as "Wrong parameter type, expected 'Type.DOUBLE' got
+    # 'Type.INTEGER'", naming no parameter
+    ('tf_rate', 20, 'tf_rate must be a floating-point number (with a decimal point, e.g. 1.0), '
+     'got 20'),
+    ('initial_pose__position', [0, 0, 1], 'initial_pose.position must be a list of 3 '
+     'floating-point numbers (each with a decimal point, e.g. 0.0), got [0, 0, 1]'),
+    ('strict', 'yes', "strict must be true or false, got 'yes'"),
 ])
 def test_refused_at_start_is_refused_at_run_time(running, harness, name, value, reason):
     before = harness.get_parameters(name.replace('__', '.'))
@@ -310,6 +317,14 @@ def test_one_request_swaps_frame_id_and_child_frame_id(running, harness):
         return any((t.header.frame_id, t.child_frame_id) == ('orientation', 'world')
                    for m in got for t in m.transforms)
     assert harness.spin_until(swapped, 10.0)
+
+
+def test_a_wrong_type_in_a_request_of_several_is_named(running, harness):
+    results = harness.set_parameters(frame_id='map', tf_rate=20)
+    assert [r.successful for r in results] == [True, False], [r.reason for r in results]
+    assert results[1].reason == ('tf_rate must be a floating-point number (with a decimal '
+                                 'point, e.g. 1.0), got 20')
+    assert harness.get_parameters('frame_id', 'tf_rate') == ['map', 20.0]
 
 
 def test_a_request_invalid_as_a_whole_keeps_its_valid_values(running, harness):

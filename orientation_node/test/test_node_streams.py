@@ -347,6 +347,12 @@ def test_mount_parameter_changes_at_run_time(harness, imu_pipe):
         (bad,) = harness.set_parameters(eul0__frame_id='')
         assert not bad.successful
         assert bad.reason == 'eul0.frame_id is required (not set, or empty)'
+        (bad,) = harness.set_parameters(eul0__frame_id=5)   # as at start, not rclpy's words
+        assert not bad.successful and bad.reason == 'eul0.frame_id must be a string, got 5'
+        (bad,) = harness.set_parameters(eul0__mount__rotation=[0, 0, 1])
+        assert not bad.successful
+        assert bad.reason == ('eul0.mount.rotation must be a list of floating-point numbers '
+                              '(each with a decimal point, e.g. 0.0), got [0, 0, 1]')
         for name, value in (('eul0__type', 'magnetic_field'),
                             ('eul0__mount__representation', 'quaternion')):
             (bad,) = harness.set_parameters(**{name: value})

@@ -6,6 +6,7 @@ table lists every parameter with its type and default; the descriptors and the
 validation agree on each range. No ROS graph needed.
 """
 
+import array
 import math
 from pathlib import Path
 import re
@@ -15,8 +16,8 @@ import yaml
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
-from orientation_node.parameters import (DEFAULTS, descriptor, PARAMETERS, range_text, Settings,
-                                         validate, validate_all)
+from orientation_node.parameters import (check_type, DEFAULTS, descriptor, PARAMETERS,
+                                         range_text, Settings, validate, validate_all)
 
 PKG = Path(__file__).resolve().parents[1]
 README = (PKG.parent / 'README.md').read_text()
@@ -163,6 +164,14 @@ def test_a_value_of_the_wrong_type_is_refused_in_the_users_terms(name, value, ki
     with pytest.raises(ValueError) as caught:
         validate(Settings(), name, value)
     assert str(caught.value) == f'{name} must be {kind}, got {value!r}'
+
+
+def test_the_wrong_type_wording_shows_an_array_from_a_request_as_a_list():
+    with pytest.raises(ValueError) as caught:
+        check_type('imu0.mount.rotation', array.array('d', [0.0, 1.0]), array.array('q', [0, 1]),
+                   counted=False)
+    assert str(caught.value) == ('imu0.mount.rotation must be a list of floating-point numbers '
+                                 '(each with a decimal point, e.g. 0.0), got [0, 1]')
 
 
 def test_parameters_of_others_are_left_to_them():
