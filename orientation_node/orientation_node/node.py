@@ -52,7 +52,7 @@ from orientation_node import rotation as rot
 from orientation_node import startup
 from orientation_node import stop
 from orientation_node.euler_streams import EulerStreams
-from orientation_node.parameters import given_parameters, NodeParameters
+from orientation_node.parameters import given_parameters, NodeParameters, rclpy_refusal
 from orientation_node.policy import InputError
 from orientation_node.streams import SensorStreams
 
@@ -553,8 +553,11 @@ def main(args=None):
                 executor.spin_once()
     except ExternalShutdownException:
         pass
-    except (startup.StartupError, ParameterException) as error:
+    except startup.StartupError as error:
         print(f'{startup.PREFIX}{error}', file=sys.stderr)
+        code = 1
+    except ParameterException as error:   # rclpy refused one of its own (use_sim_time:=5)
+        print(f'{startup.PREFIX}{rclpy_refusal(error)}', file=sys.stderr)
         code = 1
     finally:
         stop.ignore_further()

@@ -20,12 +20,14 @@ and the old value stays.
 """
 
 import array
+import ast
 import dataclasses
 import math
+import re
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
-from rclpy.exceptions import ParameterNotDeclaredException
+from rclpy.exceptions import InvalidParameterTypeException, ParameterNotDeclaredException
 from rclpy.parameter import Parameter
 from rclpy.parameter_service import ParameterService
 
@@ -36,7 +38,7 @@ from orientation_node.startup import StartupError, with_closest
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
            'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id',
-           'check_type']
+           'check_type', 'rclpy_refusal']
 
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
@@ -219,6 +221,39 @@ def check_type(name, default, value, counted=True):
         ok = type(value) is kind
     if not ok:
         raise ValueError(f'{name} must be {what}, got {value!r}')
+
+
+#: A value of each type rclpy refuses in InvalidParameterTypeException, for :func:`check_type`.
+_RCLPY_DEFAULTS = {'BOOL': False, 'INTEGER': 0, 'DOUBLE': 0.0, 'STRING': ''}
+#: What rclpy's InvalidParameterTypeException says (its only record of the value given).
+_RCLPY_TYPE_TEXT = re.compile(r"Trying to set parameter '(?P<name>[^']*)' to '(?P<value>.*)' "
+                              r"of type '(?P<given>\w+)', "
+                              r"expecting type '(?:Type\.)?(?P<kind>\w+)'")
+
+
+def rclpy_refusal(error):
+    """
+    Return rclpy's refusal of a parameter (a ParameterException) in the node's words.
+
+    rclpy declares some parameters itself (``use_sim_time``) and refuses a value of
+    another type given at start: that reads as :func:`check_type` words it
+    (``use_sim_time must be true or false, got 5``); any other refusal is rclpy's text.
+    """
+    match = _RCLPY_TYPE_TEXT.match(str(error))
+    if (not isinstance(error, InvalidParameterTypeException) or not match
+            or match['kind'] not in _RCLPY_DEFAULTS):
+        return str(error)
+    value = match['value']
+    if match['given'] != 'STRING':
+        try:
+            value = ast.literal_eval(value)
+        except (ValueError, SyntaxError):
+            pass
+    try:
+        check_type(match['name'], _RCLPY_DEFAULTS[match['kind']], value)
+    except ValueError as refusal:
+        return str(refusal)
+    return str(error)
 
 
 def _fields(spec, value):

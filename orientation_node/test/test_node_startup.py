@@ -119,6 +119,9 @@ def test_an_environment_rcl_refuses_is_not_blamed_on_the_command_line():
      'initial_pose.position [0.0, -inf, 0.0] has a non-finite element -inf'),
     (['tf_rate:=20'],
      'tf_rate must be a floating-point number (with a decimal point, e.g. 1.0), got 20'),
+    # declared by rclpy's Node, which refuses it in its own words
+    (['use_sim_time:=5'], 'use_sim_time must be true or false, got 5'),
+    (['use_sim_time:=yes please'], "use_sim_time must be true or false, got 'yes please'"),
 ], ids=lambda v: v if isinstance(v, str) else None)
 def test_invalid_value_reads_as_the_reason_alone(rules, reason):
     args = [a for rule in rules for a in ('-p', rule)]

@@ -12,12 +12,15 @@ from pathlib import Path
 import re
 
 import pytest
+from rclpy.exceptions import InvalidParameterTypeException, ParameterAlreadyDeclaredException
+from rclpy.parameter import Parameter
 import yaml
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
 from orientation_node.parameters import (check_type, DEFAULTS, descriptor, PARAMETERS,
-                                         range_text, Settings, validate, validate_all)
+                                         range_text, rclpy_refusal, Settings, validate,
+                                         validate_all)
 
 PKG = Path(__file__).resolve().parents[1]
 README = (PKG.parent / 'README.md').read_text()
@@ -172,6 +175,29 @@ def test_the_wrong_type_wording_shows_an_array_from_a_request_as_a_list():
                    counted=False)
     assert str(caught.value) == ('imu0.mount.rotation must be a list of floating-point numbers '
                                  '(each with a decimal point, e.g. 0.0), got [0, 1]')
+
+
+@pytest.mark.parametrize('value,expected,got', [
+    (5, Parameter.Type.BOOL, 'true or false, got 5'),
+    ('on', Parameter.Type.BOOL, "true or false, got 'on'"),
+    (1.5, Parameter.Type.INTEGER, 'an integer, got 1.5'),
+    ([1, 2], Parameter.Type.DOUBLE,
+     'a floating-point number (with a decimal point, e.g. 1.0), got [1, 2]'),
+    (True, Parameter.Type.STRING, 'a string, got True'),
+])
+def test_rclpys_type_refusal_reads_as_the_nodes_type_rule(value, expected, got):
+    error = InvalidParameterTypeException(Parameter('use_sim_time', value=value), expected)
+    assert rclpy_refusal(error) == f'use_sim_time must be {got}'
+
+
+def test_an_rclpy_type_the_node_has_no_words_for_keeps_rclpys_text():
+    error = InvalidParameterTypeException(Parameter('x', value=2), Parameter.Type.BYTE_ARRAY)
+    assert rclpy_refusal(error) == str(error)
+
+
+def test_other_rclpy_refusals_keep_rclpys_text():
+    error = ParameterAlreadyDeclaredException(['qos_depth'])
+    assert rclpy_refusal(error) == str(error)
 
 
 def test_parameters_of_others_are_left_to_them():
