@@ -16,6 +16,7 @@ unsecured; with security on the node runs secured or not at all (rcl is started 
 the keystore lacks its enclave).
 """
 
+import ast
 import contextlib
 import difflib
 import os
@@ -117,6 +118,27 @@ def _ros_arguments(args):
             yield token, next(tokens, None)
 
 
+def _unknown_arguments_problem(args, error):
+    """
+    Return the reason for ROS arguments rcl does not know, or '' if ``error`` is not that.
+
+    rcl's refusal of unknown ROS arguments is the list of them (``['--foo']``); it is
+    taken as that only when every item is an argument the user gave.
+    """
+    try:
+        unknown = ast.literal_eval(str(error).strip())
+    except (ValueError, SyntaxError):
+        return ''
+    if not (isinstance(unknown, list) and unknown
+            and all(isinstance(u, str) and u in args for u in unknown)):
+        return ''
+    names = ', '.join(repr(u) for u in unknown)
+    what = 'argument' if len(unknown) == 1 else 'arguments'
+    return (f'unknown ROS {what} {names} after --ros-args (ROS arguments are -p name:=value, '
+            "--params-file FILE, -r from:=to, --log-level LEVEL, --enclave ENCLAVE; '--' "
+            'ends them)')
+
+
 def _params_file_problem(path):
     """Return why ``--params-file path`` cannot be read as ROS parameters YAML, or ''."""
     if path is None:
@@ -173,8 +195,9 @@ def init_failure(args, environ, secured, error, environment=False):
     Return why rcl refused to start (``rclpy.init`` raised ``error``), in the user's terms.
 
     rcl reads the command line before the keystore, so the first bad ``-p`` rule or
-    params file of ``args`` is named first; then, with security on, what is wrong
-    with the keystore (:func:`security_failure`); else rcl's own words, about the
+    params file of ``args`` is named first, then ROS arguments rcl does not know; then,
+    with security on, what is wrong with the keystore (:func:`security_failure`); else
+    rcl's own words, about the
     environment when ``environment`` (rcl refuses it with no arguments too, e.g.
     ``ROS_DOMAIN_ID=abc``), else about the command line.
     """
@@ -185,6 +208,9 @@ def init_failure(args, environ, secured, error, environment=False):
             problem = _rule_problem(flag, value)
         if problem:
             return problem
+    problem = _unknown_arguments_problem(args, error)
+    if problem:
+        return problem
     if secured:
         return security_failure(environ, error)
     if environment:

@@ -94,6 +94,13 @@ def test_p_rule_with_equals_instead_of_colon_equals():
                    "':=' between the name and the value")
 
 
+def test_a_ros_argument_rcl_does_not_know():
+    assert_refused(start('--foo'),
+                   "unknown ROS argument '--foo' after --ros-args (ROS arguments are -p "
+                   "name:=value, --params-file FILE, -r from:=to, --log-level LEVEL, --enclave "
+                   "ENCLAVE; '--' ends them)")
+
+
 def test_an_environment_rcl_refuses_is_not_blamed_on_the_command_line():
     env = dict(os.environ, ROS_DOMAIN_ID='abc')
     assert_refused(start('-p', 'composition:=moving', env=env),

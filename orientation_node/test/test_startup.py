@@ -92,6 +92,23 @@ def test_a_bad_p_rule_is_named(rule, reason):
     assert startup.init_failure(args, {'ROS_SECURITY_ENABLE': 'true'}, True, error) == reason
 
 
+def test_ros_arguments_rcl_does_not_know_are_named():
+    error = RuntimeError("['--foo', 'bar']")   # rcl's UnknownROSArgsError: the list alone
+    args = ['prog', '--ros-args', '--foo', 'bar', '-p', 'qos_depth:=3']
+    reason = ("unknown ROS arguments '--foo', 'bar' after --ros-args (ROS arguments are -p "
+              "name:=value, --params-file FILE, -r from:=to, --log-level LEVEL, --enclave "
+              "ENCLAVE; '--' ends them)")
+    assert startup.init_failure(args, {}, False, error) == reason
+    # rcl reads the command line before the keystore
+    assert startup.init_failure(args, {'ROS_SECURITY_ENABLE': 'true'}, True, error) == reason
+    assert startup.init_failure(['prog', '--ros-args', '--foo'], {}, False,
+                                RuntimeError("['--foo']")).startswith(
+        "unknown ROS argument '--foo' after --ros-args (")
+    # a list of what the user did not give is not taken for it
+    assert startup.init_failure(['prog', '--ros-args'], {}, False, RuntimeError("['x']")) == (
+        "rcl refused the command line: ['x']")
+
+
 def test_p_rules_outside_ros_args_are_not_rcls():
     error = RuntimeError('failed to initialize rcl: something else')
     args = ['prog', '-p', 'a=b', '--ros-args', '--', '-p', 'c=d']
