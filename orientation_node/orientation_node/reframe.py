@@ -52,6 +52,11 @@ __all__ = ['Mount', 'PRESETS', 'preset', 'ImuData', 'reframe_imu', 'reframe_magn
 UNKNOWN = -1.0
 
 _S = math.sqrt(0.5)
+#: 2**-64 and 2**64: exact scalings that keep R Σ Rᵀ of elements near the float limit from
+#: overflowing on the way (rotation elements are at most 1 in size: a result element is
+#: at most 9 times the largest input element).
+_DOWN = 2.0 ** -64
+_UP = 2.0 ** 64
 
 
 class Mount:
@@ -162,6 +167,29 @@ def _covariance(cov, field):
     return cov
 
 
+def _rotated_covariance(m, cov, field):
+    """
+    Return ``R Σ Rᵀ`` of a finite covariance; refuse one whose result is beyond the floats.
+
+    Elements near 1e308 can overflow on the way to a finite result: then the product
+    is computed again on the covariance scaled by an exact power of two.
+
+    :raises InputError: naming ``field`` if an element of the result exceeds the floats
+    """
+    out = rotate_covariance(m, cov)
+    total = sum(out)
+    if total - total == 0.0:
+        return out
+    if all(math.isfinite(v) for v in out):
+        return out   # only the check's sum overflowed
+    out = tuple(v * _UP for v in rotate_covariance(m, tuple(v * _DOWN for v in cov)))
+    for value in out:
+        if not math.isfinite(value):
+            raise InputError(f'{field} re-framed has an element beyond the largest float '
+                             f'(its elements are too large to rotate)')
+    return out
+
+
 def _vector(m, v, cov, field):
     """Return ``(R v, R Σ Rᵀ)``, or ``v`` and ``Σ`` as they are for an unknown element."""
     if cov[0] == UNKNOWN:
@@ -173,7 +201,8 @@ def _vector(m, v, cov, field):
         v = rot.finite3(v, field)
     except rot.RotationError as error:
         raise policy.field_error('', error) from None
-    return rotate_vector(m, v), rotate_covariance(m, _covariance(cov, field + '_covariance'))
+    field += '_covariance'
+    return rotate_vector(m, v), _rotated_covariance(m, _covariance(cov, field), field)
 
 
 def reframe_imu(data, mount, settings, prefix='imu'):
@@ -194,10 +223,10 @@ def reframe_imu(data, mount, settings, prefix='imu'):
     else:
         q, note = policy.unit(data.orientation, policy._join(prefix, 'orientation'), settings)
         orientation = reframe_orientation(q, mount)
-        orientation_cov = _covariance(data.orientation_covariance,
-                                      policy._join(prefix, 'orientation_covariance'))
+        field = policy._join(prefix, 'orientation_covariance')
+        orientation_cov = _covariance(data.orientation_covariance, field)
         if mount.world != rot.IDENTITY:
-            orientation_cov = rotate_covariance(mount.world_matrix, orientation_cov)
+            orientation_cov = _rotated_covariance(mount.world_matrix, orientation_cov, field)
     angular, angular_cov = _vector(m, data.angular_velocity, data.angular_velocity_covariance,
                                    policy._join(prefix, 'angular_velocity'))
     linear, linear_cov = _vector(m, data.linear_acceleration,

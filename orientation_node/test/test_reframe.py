@@ -302,6 +302,43 @@ def test_magnetic_field_not_finite_is_refused():
         reframe.reframe_magnetic_field((math.nan, 0.0, 0.0), KNOWN, Mount(), 'mag')
 
 
+#: Covariance elements near the float limit; rotated 45° about z, ``BIG_TURNS`` below
+#: overflows on the way (R Σ) to a finite result, ``BIG_GROWS`` to 2 BIG, beyond the floats.
+BIG = 1.7e308
+BIG_TURNS = (BIG, BIG, 0.0, BIG, -BIG, 0.0, 0.0, 0.0, 0.0)
+BIG_GROWS = (BIG, BIG, 0.0, BIG, BIG, 0.0, 0.0, 0.0, 0.0)
+YAW_45 = rot.axis_angle_to_quaternion((0.0, 0.0, 1.0), math.pi / 4)
+YAW_MINUS_45 = rot.axis_angle_to_quaternion((0.0, 0.0, 1.0), -math.pi / 4)
+
+
+def test_covariances_near_the_float_limit_are_rotated_without_overflow():
+    # by hand: R Σ Rᵀ = BIG [[-1, 1], [1, 1]] in the x-y block
+    expected = (-BIG, BIG, 0.0, BIG, BIG, 0.0, 0.0, 0.0, 0.0)
+    _, cov = reframe.reframe_magnetic_field((0.0, 0.0, 1e-5), BIG_TURNS, Mount(body=YAW_45))
+    assert close(cov, expected, 1e-12 * BIG), cov
+    out, _ = reframe.reframe_imu(imu(av_cov=BIG_TURNS, la_cov=BIG_TURNS, q_cov=BIG_TURNS),
+                                 Mount(body=YAW_45, world=YAW_45), SETTINGS)
+    for name in ('orientation_covariance', 'angular_velocity_covariance',
+                 'linear_acceleration_covariance'):
+        assert close(getattr(out, name), expected, 1e-12 * BIG), (name, getattr(out, name))
+
+
+@pytest.mark.parametrize('kwargs,field', [
+    ({'av_cov': BIG_GROWS}, 'imu.angular_velocity_covariance'),
+    ({'la_cov': BIG_GROWS}, 'imu.linear_acceleration_covariance'),
+    ({'q_cov': BIG_GROWS}, 'imu.orientation_covariance'),
+])
+def test_covariances_rotated_beyond_the_floats_are_refused_naming_the_field(kwargs, field):
+    with pytest.raises(InputError) as info:
+        reframe.reframe_imu(imu(**kwargs), Mount(body=YAW_MINUS_45, world=YAW_MINUS_45),
+                            SETTINGS)
+    assert str(info.value) == (f'{field} re-framed has an element beyond the largest float '
+                               '(its elements are too large to rotate)')
+    with pytest.raises(InputError, match=r'^mag\.magnetic_field_covariance re-framed has an '):
+        reframe.reframe_magnetic_field((0.0, 0.0, 1e-5), BIG_GROWS, Mount(body=YAW_MINUS_45),
+                                       'mag')
+
+
 # ------------------------------------------------------------------ static chains
 
 def test_static_chain_composes_up_and_down_the_tree():
