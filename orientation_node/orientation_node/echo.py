@@ -212,8 +212,9 @@ def parser():
     p.add_argument('--child', metavar='FRAME',
                    help='tf2_msgs/TFMessage only: print the transform to this child frame')
     p.add_argument('--wait', type=float, default=DEFAULT_WAIT_SEC, metavar='SECONDS',
-                   help='how long to wait for a publisher of the topic (default '
-                   f'{DEFAULT_WAIT_SEC:g}; 0 = until one appears)')
+                   help='how long to wait for a publisher of the topic, and with --child for '
+                   f'a transform to that frame (default {DEFAULT_WAIT_SEC:g}; 0 = until one '
+                   'appears)')
     return p
 
 
@@ -244,6 +245,13 @@ def check_type(topic, types, child):
     if child and type_name != TF_TYPE:
         raise EchoError(f'--child applies to {TF_TYPE} topics; {topic} has type {type_name}')
     return type_name
+
+
+def no_transform(topic, child, wait, seen):
+    """Return why ``--child CHILD`` printed nothing within ``--wait`` s, naming the frames seen."""
+    frames = ', '.join(sorted(seen)) if seen else 'none'
+    return (f'no transform to child frame {child!r} on {topic} within {wait:g} s (child frames '
+            f'seen: {frames}; --wait 0 waits until one comes)')
 
 
 class Throttle:

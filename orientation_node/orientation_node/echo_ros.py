@@ -92,6 +92,9 @@ class _Printer:
         self.throttle = echo.Throttle(args.rate)
         self.done = False
         self.code = 0
+        #: whether a message (the transform --child names) has come; the child frames seen
+        self.matched = False
+        self.seen = set()
 
     def __call__(self, msg):
         if self.done:
@@ -100,6 +103,9 @@ class _Printer:
             lines, problems = echo.message_lines(msg, self.type_name, self.style, self.child)
         except Exception as error:  # noqa: B902 - a bug here must not end the echo
             lines, problems = [], [f'cannot read this message: {error!r}']
+        if self.child and not self.matched:
+            self.seen.update(t.child_frame_id for t in getattr(msg, 'transforms', ()))
+        self.matched = self.matched or bool(lines or problems)
         if not (lines or problems) or not self.throttle.ready():
             return
         for text in lines:
@@ -138,8 +144,13 @@ def run(args, style):
         node.create_subscription(message_class(type_name), topic, printer, adapted_qos(infos))
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        # --child: the transform it names must come within --wait too (0 = no limit)
+        deadline = time.monotonic() + args.wait if args.child and args.wait > 0 else None
         while not stop.requested and not printer.done and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
+            if deadline is not None and not printer.matched and time.monotonic() >= deadline:
+                raise echo.EchoError(echo.no_transform(topic, args.child, args.wait,
+                                                       printer.seen))
         return printer.code
     except ExternalShutdownException:
         return 0

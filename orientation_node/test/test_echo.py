@@ -169,6 +169,14 @@ def test_readme_usage_error_is_what_a_user_sees(capsys, signal_handlers):
     assert (done.value.code, capsys.readouterr()) == (2, ('', expected + '\n'))
 
 
+def test_a_child_that_did_not_come_names_the_frames_seen():
+    assert echo.no_transform('/tf', 'nosuch', 1.0, {'world', 'orientation'}) == (
+        "no transform to child frame 'nosuch' on /tf within 1 s (child frames seen: "
+        'orientation, world; --wait 0 waits until one comes)')
+    assert echo.no_transform('/tf', 'x', 2.5, set()).startswith(
+        "no transform to child frame 'x' on /tf within 2.5 s (child frames seen: none;")
+
+
 def test_throttle_lets_one_message_through_per_period():
     now = [100.0]
     throttle = echo.Throttle(2.0, clock=lambda: now[0])

@@ -217,6 +217,21 @@ def test_tf_child_picks_the_transform(publish, echo_runs):
     assert e.interrupt() == (0, [], [])
 
 
+def test_a_child_frame_that_does_not_come_is_one_line_exit_1(publish, echo_runs):
+    # --wait covered only finding a publisher: with no such child the echo waited forever
+    a = stamped(TransformStamped(), sec=1, frame='odom')
+    a.child_frame_id = 'base_link'
+    b = stamped(TransformStamped(), sec=1, frame='base_link')
+    b.child_frame_id = 'camera'
+    for t in (a, b):
+        t.transform.rotation = SAMPLES[1][0]
+    topic, _ = publish(TFMessage, [TFMessage(transforms=[a, b])])
+    for extra in (['--once'], []):
+        assert echo_runs(topic, '--child', 'nosuch', '--wait', '5', *extra).wait() == (1, [], [
+            f"orientation-echo: error: no transform to child frame 'nosuch' on {topic} within "
+            '5 s (child frames seen: base_link, camera; --wait 0 waits until one comes)']), extra
+
+
 def test_a_best_effort_publisher_is_heard(harness, publish, echo_runs):
     msg = every_type(SAMPLES[1][0])['sensor_msgs/msg/Imu']
     topic, pub = publish(Imu, [], SENSOR)
