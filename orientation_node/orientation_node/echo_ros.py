@@ -74,9 +74,10 @@ def _wait_for_publishers(node, topic, wait):
         if deadline is not None and time.monotonic() >= deadline:
             subscribed = node.count_subscribers(topic) > 0
             raise echo.EchoError(
-                f'topic {topic} is not published (no publisher within {wait:g} s'
-                + ('; it has subscribers only' if subscribed else '') + '; '
-                "'ros2 topic list' shows the topics there are)")
+                f'no publisher of topic {topic} found within {wait:g} s'
+                + (' (it has subscribers only)' if subscribed else '')
+                + ": discovery can take longer, try a longer --wait (0 = until one appears); "
+                "'ros2 topic list' shows the topics there are")
         time.sleep(GRAPH_POLL_SEC)
     return []
 

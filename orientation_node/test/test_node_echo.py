@@ -275,8 +275,10 @@ def test_once_with_a_bad_message_exits_1(publish, echo_runs):
 def test_a_missing_topic_is_one_line(echo_runs):
     code, out, err = echo_runs(f'/echo_nobody_{os.getpid()}', '--wait', '1').wait()
     assert (code, out) == (1, [])
-    assert err == [f'orientation-echo: error: topic /echo_nobody_{os.getpid()} is not published '
-                   "(no publisher within 1 s; 'ros2 topic list' shows the topics there are)"]
+    # not 'is not published': the topic may have publishers that discovery has not found yet
+    assert err == [f'orientation-echo: error: no publisher of topic /echo_nobody_{os.getpid()} '
+                   'found within 1 s: discovery can take longer, try a longer --wait (0 = until '
+                   "one appears); 'ros2 topic list' shows the topics there are"]
 
 
 @pytest.mark.parametrize('args, text', [
