@@ -390,6 +390,60 @@ def test_flood_leaves_the_stream_working(streams_node, imu_pipe):
     assert out is not None and close(vec(out.linear_acceleration), (0.0, 0.0, G))
 
 
+#: Covariances of the MagneticField flood: known, unknown (-1 first, the rest anything),
+#: not finite, and elements near the float limit (which the ned_to_enu swap keeps finite).
+covariances = st.sampled_from([
+    (1e-12, 0.0, 0.0, 0.0, 2e-12, 0.0, 0.0, 0.0, 3e-12), (0.0,) * 9,
+    (-1.0,) + (0.0,) * 8, (-1.0, math.nan, math.inf) + (0.0,) * 6,
+    (math.nan,) + (0.0,) * 8, (0.0,) * 4 + (-math.inf,) + (0.0,) * 4,
+    (1e308,) * 9, (-1e308, 1e308, 0.0, 1e308, -1e308, 0.0, 0.0, 0.0, 1.7e308),
+    (1e-320, -0.0) + (0.0,) * 7])
+
+
+def _same(a, b):
+    """Equal element by element, nan equal to nan (a copied unknown value)."""
+    return len(a) == len(b) and all(x == y or (math.isnan(x) and math.isnan(y))
+                                    for x, y in zip(a, b))
+
+
+@settings(derandomize=True, max_examples=40, deadline=None,
+          suppress_health_check=list(HealthCheck))
+@given(b=st.tuples(nasty, nasty, nasty), cov=covariances)
+def test_flood_magnetic_field_input(streams_node, harness, b, cov):
+    """Generated fields and covariances: each output is what the rules give, or none."""
+    from orientation_node import reframe as rules
+    try:
+        expected = rules.reframe_magnetic_field(b, cov, rules.preset('ned_to_enu'))
+    except InputError:
+        expected = None
+    msg = MagneticField()
+    msg.magnetic_field.x, msg.magnetic_field.y, msg.magnetic_field.z = b
+    msg.magnetic_field_covariance = list(cov)
+    out = _mag_pipe(harness).send(msg, timeout=0.3 if expected is None else 10.0)
+    if expected is None:
+        assert out is None, (b, cov)
+    else:
+        assert out is not None, (b, cov)
+        assert _same(vec(out.magnetic_field), expected[0]), (b, cov, out)
+        assert _same(tuple(out.magnetic_field_covariance), expected[1]), (b, cov, out)
+    assert streams_node.alive()
+
+
+def _mag_pipe(harness):
+    """Return one pipe on the README's mag0 stream for the whole flood (made on first use)."""
+    if 'mag' not in _PIPES:
+        _PIPES['mag'] = Pipe(harness, MagneticField, '/mag_ned', '/mag')
+    return _PIPES['mag']
+
+
+def test_after_the_magnetic_field_flood_a_good_field_passes(streams_node, harness):
+    msg = MagneticField()
+    msg.magnetic_field.x, msg.magnetic_field.y, msg.magnetic_field.z = 2e-5, 3e-6, 4e-5
+    out = _mag_pipe(harness).send(msg)
+    assert out is not None and close(vec(out.magnetic_field), (2e-5, -3e-6, -4e-5), 1e-18)
+    assert 'failed' not in streams_node.output()
+
+
 @pytest.mark.parametrize('block,reason', [
     ('imu0: {type: imux, input: a, output: b, frame_id: f}',
      "imu0.type 'imux' is not one of 'imu', 'magnetic_field', 'point_cloud2'"),
