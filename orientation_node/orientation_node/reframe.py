@@ -31,7 +31,8 @@ rotates it, by ``R_vw``.
 An element whose covariance starts with -1 is unknown (sensor_msgs/Imu): an
 unknown orientation (often the zero quaternion) is passed on unchanged and still
 marked unknown; an unknown rate or acceleration keeps its -1 covariance and its
-value is re-framed when finite, copied when not. Lever-arm terms (the
+value is re-framed when finite, copied when not (or when its re-framed value would be
+beyond the floats; a known one is then refused). Lever-arm terms (the
 acceleration a sensor off the rotation axis feels, ``ω × (ω × r)`` and
 ``ω̇ × r``) are out of scope: for Imu and MagneticField only the mount's
 rotation is used.
@@ -52,9 +53,9 @@ __all__ = ['Mount', 'PRESETS', 'preset', 'ImuData', 'reframe_imu', 'reframe_magn
 UNKNOWN = -1.0
 
 _S = math.sqrt(0.5)
-#: 2**-64 and 2**64: exact scalings that keep R Σ Rᵀ of elements near the float limit from
-#: overflowing on the way (rotation elements are at most 1 in size: a result element is
-#: at most 9 times the largest input element).
+#: 2**-64 and 2**64: exact scalings that keep R v and R Σ Rᵀ of elements near the float
+#: limit from overflowing on the way (rotation elements are at most 1 in size: a result
+#: element is at most 9 times the largest input element).
 _DOWN = 2.0 ** -64
 _UP = 2.0 ** 64
 
@@ -190,19 +191,42 @@ def _rotated_covariance(m, cov, field):
     return out
 
 
+def _rotated_vector(m, v, field):
+    """
+    Return ``R v`` of a finite vector; refuse one whose result is beyond the floats.
+
+    Components near 1e308 can overflow on the way to a finite result: then the product
+    is computed again on the vector scaled by an exact power of two.
+
+    :raises InputError: naming ``field`` if a component of the result exceeds the floats
+    """
+    out = rotate_vector(m, v)
+    x, y, z = out
+    if (x - x) + (y - y) + (z - z) == 0.0:
+        return out
+    x, y, z = rotate_vector(m, (v[0] * _DOWN, v[1] * _DOWN, v[2] * _DOWN))
+    out = (x * _UP, y * _UP, z * _UP)
+    x, y, z = out
+    if (x - x) + (y - y) + (z - z) == 0.0:
+        return out
+    raise InputError(f'{field} re-framed has a component beyond the largest float (its '
+                     'components are too large to rotate)')
+
+
 def _vector(m, v, cov, field):
     """Return ``(R v, R Σ Rᵀ)``, or ``v`` and ``Σ`` as they are for an unknown element."""
     if cov[0] == UNKNOWN:
         try:
-            return rotate_vector(m, rot.finite3(v, field)), cov
-        except rot.RotationError:
+            return _rotated_vector(m, rot.finite3(v, field), field), cov
+        except (rot.RotationError, InputError):
             return v, cov   # not provided, and not a number either: nothing to re-frame
     try:
         v = rot.finite3(v, field)
     except rot.RotationError as error:
         raise policy.field_error('', error) from None
-    field += '_covariance'
-    return rotate_vector(m, v), _rotated_covariance(m, _covariance(cov, field), field)
+    cov_field = field + '_covariance'
+    return (_rotated_vector(m, v, field),
+            _rotated_covariance(m, _covariance(cov, cov_field), cov_field))
 
 
 def reframe_imu(data, mount, settings, prefix='imu'):

@@ -339,6 +339,33 @@ def test_covariances_rotated_beyond_the_floats_are_refused_naming_the_field(kwar
                                        'mag')
 
 
+def test_vectors_near_the_float_limit_are_rotated_without_overflow():
+    # the first row of this mount's matrix is about (0.6, 0.6, 0.53): with v = (V, V, -V)
+    # its first two products add up beyond the floats, the third brings the sum back
+    q = (0.8609030784060203, 0.24263087692115184, 0.3756413245637167, -0.24263087692115184)
+    v = (1.5e308, 1.5e308, -1.5e308)
+    mount = Mount(body=q)
+    assert not all(math.isfinite(c) for c in reframe.rotate_vector(mount.matrix, v))
+    b, _ = reframe.reframe_magnetic_field(v, KNOWN, mount)
+    expected = rot.rotate(mount.body, v)   # the library's own overflow-safe rotation
+    assert all(math.isfinite(c) for c in expected)
+    assert close(b, expected, 1e-12 * 1.5e308), (b, expected)
+
+
+def test_vectors_rotated_beyond_the_floats_are_refused_or_kept_when_unknown():
+    big = (BIG, BIG, 0.0)   # turned -45° about z: (√2 BIG, 0, 0), beyond the floats
+    with pytest.raises(InputError) as info:
+        reframe.reframe_imu(imu(av=big), Mount(body=YAW_MINUS_45), SETTINGS)
+    assert str(info.value) == ('imu.angular_velocity re-framed has a component beyond the '
+                               'largest float (its components are too large to rotate)')
+    with pytest.raises(InputError, match=r'^mag\.magnetic_field re-framed has a component '):
+        reframe.reframe_magnetic_field(big, KNOWN, Mount(body=YAW_MINUS_45), 'mag')
+    unknown = (-1.0,) + (0.0,) * 8
+    out, _ = reframe.reframe_imu(imu(la=big, la_cov=unknown), Mount(body=YAW_MINUS_45),
+                                 SETTINGS)
+    assert (out.linear_acceleration, out.linear_acceleration_covariance) == (big, unknown)
+
+
 # ------------------------------------------------------------------ static chains
 
 def test_static_chain_composes_up_and_down_the_tree():
