@@ -247,7 +247,7 @@ def test_initial_pose_and_fixed_rotation_moves_position(topics, params):
     ('initial_pose__position', [0.0, 1.0], 'must have 3 elements'),
     ('frame_id', '', 'frame_id must not be empty'),
     ('qos_depth', 20, 'read-only'),
-    ('composition', 5, 'Wrong parameter type'),
+    ('composition', 5, 'composition must be a string, got 5'),   # not 'Wrong parameter type'
 ])
 def test_invalid_parameter_refused_old_value_stays(node, harness, name, value, reason):
     full = name.replace('__', '.')
