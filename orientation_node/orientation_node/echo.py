@@ -22,10 +22,11 @@ A line (stdout)::
 ``stamp -  frame -`` for types without a header; ``-> child`` only for types
 that name a child frame. With ``--axis-angle`` the angles are replaced by
 ``axis X Y Z  angle [deg] A``. A message whose orientation is zero or not finite
-is reported on stderr in one line and the echo goes on; a topic that is not
-published, or whose type carries no orientation, is one line on stderr and exit
-code 1; a malformed command line (no topic, an unknown option) is one line and exit
-code 2, as orientation-convert's. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
+is reported on stderr in one line and the echo goes on; a topic with no publisher
+found within ``--wait`` (or, with ``--child``, no transform to that frame), or whose
+type carries no orientation, is one line on stderr and exit code 1; a malformed
+command line (no topic, an unknown option) is one line and exit code 2, as
+orientation-convert's. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
 
 The reading and formatting below are plain functions on messages (no rclpy); only
 :func:`main` starts ROS.
