@@ -66,7 +66,7 @@ def test_valid_values_are_accepted():
         function(**kwargs)   # raises if a value here were not valid
 
 
-@pytest.mark.parametrize('function, param, bad', _cases())
+@pytest.mark.parametrize('function, param, bad', list(_cases()))
 def test_a_wrong_argument_is_a_rotation_error_naming_it(function, param, bad):
     kwargs = {p: VALID[p] for p in inspect.signature(function).parameters}
     kwargs[param] = bad
