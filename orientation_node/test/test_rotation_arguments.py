@@ -79,3 +79,10 @@ def test_a_wrong_argument_is_a_rotation_error_naming_it(function, param, bad):
         pytest.fail(f'{function.__name__}({param}={bad!r}) raised {error!r}')
     else:
         pytest.fail(f'{function.__name__}({param}={bad!r}) was accepted')
+
+
+@pytest.mark.parametrize('points', [[V, (1.0, 'a', 3.0)], [V, (1.0, 2.0)]])
+def test_rotate_many_refuses_a_bad_point_of_an_iterator(points):
+    with pytest.raises(rot.RotationError) as caught:
+        rot.rotate_many(Q, iter(points))
+    assert caught.value.field.startswith('points')

@@ -297,7 +297,9 @@ def rotate_many(q, points):
                 0.0 + x + y + z   # 0.0 first: strings would add up
             except (TypeError, ValueError):
                 raise _length_error(f'points[{index}]', p, 3) from None
-        raise
+        # a one-shot iterator: what is left to read again holds no bad point
+        raise RotationError('points', 'hold a point that is not three numbers (points given '
+                            'as an iterator cannot be read again to say which)') from None
     total = sum(map(sum, out))
     if total - total != 0.0:
         # a non-finite input, a point whose rotation overflowed on the way, or only the
