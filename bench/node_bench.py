@@ -55,6 +55,7 @@ class Client:
         self.node = Node('bench_client')
         self.executor = SingleThreadedExecutor()
         self.executor.add_node(self.node)
+        self.clients = {}
 
     def spin_until(self, predicate, timeout):
         deadline = time.monotonic() + timeout
@@ -65,7 +66,14 @@ class Client:
         return True
 
     def wait_service(self, srv_type, name, timeout=30.0):
-        client = self.node.create_client(srv_type, name)
+        """
+        Return this node's one client of ``name``, once the service is there.
+
+        Made once per name: each extra client of a service receives its responses too.
+        """
+        client = self.clients.get(name)
+        if client is None:
+            client = self.clients[name] = self.node.create_client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout), name
         return client
 

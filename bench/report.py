@@ -19,7 +19,7 @@ README = os.path.join(REPO, 'README.md')
 #: The hand-written analysis every report ends with.
 NOTES = os.path.join(HERE, 'where_the_time_goes.md')
 # the targets the README headline quotes, in this order
-HEADLINE = ('math_floor', 'math_transforms3d', 'topic', 'service')
+HEADLINE = ('math_floor', 'math_transforms3d', 'topic', 'service', 'batch_10k', 'batch_100k')
 
 
 def headline_line(stamp, targets):

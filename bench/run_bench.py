@@ -30,6 +30,8 @@ import report  # noqa: E402
 from targets import Targets  # noqa: E402
 
 QUICK = os.environ.get('BENCH_QUICK') == '1'
+#: Interleaved rounds of the round-trip measurements (each path gets n / ROUNDS per round).
+ROUNDS = 4
 
 
 def machine():
@@ -93,27 +95,27 @@ def bench_node(sections, targets, client):
         client.wait_service(node_bench.Trigger, '/bench_bare/bare_relay/trigger')
         n = 300 if QUICK else 2000
         lat = {}
-        for _ in range(2):    # interleave to share the machine's mood
+        for _ in range(ROUNDS):    # interleave to share the machine's mood
             for key, fn in (
-                    ('node topic', lambda: client.topic_round_trips('/bench_node', n // 2)),
+                    ('node topic', lambda: client.topic_round_trips('/bench_node', n // ROUNDS)),
                     ('events topic', lambda: client.topic_round_trips(
-                        '/bench_events', n // 2)),
-                    ('bare topic', lambda: client.topic_round_trips('/bench_bare', n // 2)),
+                        '/bench_events', n // ROUNDS)),
+                    ('bare topic', lambda: client.topic_round_trips('/bench_bare', n // ROUNDS)),
                     ('node service', lambda: client.service_round_trips(
                         node_bench.ConvertAxisAngle,
                         '/bench_node/orientation_node/convert_axis_angle',
-                        node_bench.convert_request(), n // 2)[0]),
+                        node_bench.convert_request(), n // ROUNDS)[0]),
                     ('events service', lambda: client.service_round_trips(
                         node_bench.ConvertAxisAngle,
                         '/bench_events/orientation_node/convert_axis_angle',
-                        node_bench.convert_request(), n // 2)[0]),
+                        node_bench.convert_request(), n // ROUNDS)[0]),
                     ('bare service', lambda: client.service_round_trips(
                         node_bench.Trigger, '/bench_bare/bare_relay/trigger',
-                        node_bench.trigger_request(), n // 2)[0]),
+                        node_bench.trigger_request(), n // ROUNDS)[0]),
                     ('bare convert', lambda: client.service_round_trips(
                         node_bench.ConvertAxisAngle,
                         '/bench_bare/bare_relay/convert_axis_angle',
-                        node_bench.convert_request(), n // 2)[0])):
+                        node_bench.convert_request(), n // ROUNDS)[0])):
                 lat.setdefault(key, []).extend(fn())
         s = {k: node_bench.summary(v) for k, v in lat.items()}
         sections.append(

@@ -30,13 +30,18 @@ def sample_targets():
     targets.check('service', 'a service call against a bare server\'s', 1.05, '<=', 1.05,
                   unit='x')
     targets.check('throughput', 'zero-loss rate', 2000, '>=', 3000, unit='msg/s')
+    targets.check('batch_10k', 'rotate_points, 10 000 points, against a bare echo', 0.95, '<=',
+                  1.10, unit='x')
+    targets.check('batch_100k', 'rotate_points, 100 000 points, against a bare echo', 1.02,
+                  '<=', 1.10, unit='x')
     return targets
 
 
 def test_each_target_is_met_or_missed_as_its_relation_says():
     targets = sample_targets()
-    assert [t.verdict for t in targets.items] == ['MISSED', 'met', 'met', 'met', 'MISSED']
-    assert targets.summary() == '3 of 5 targets met; missed: topic, throughput'
+    assert [t.verdict for t in targets.items] == ['MISSED', 'met', 'met', 'met', 'MISSED',
+                                                  'met', 'met']
+    assert targets.summary() == '5 of 7 targets met; missed: topic, throughput'
     assert Target('x', 'x', 1.0, '<', 1.0).met is False          # the boundary of <
     assert Target('x', 'x', 1.0, '<=', 1.0).met is True
     assert Target('x', 'x', math.nan, '<=', 1.0).met is False     # a failed measurement
@@ -48,7 +53,7 @@ def test_the_printed_lines_say_met_or_missed_with_value_and_target():
                         '(target <= 1.10x)')
     assert lines[1] == 'met    every library op within: 1.29x (target <= 1.50x)'
     assert lines[4] == 'MISSED zero-loss rate: 2000 msg/s (target >= 3000 msg/s)'
-    assert lines[-1] == '3 of 5 targets met; missed: topic, throughput'
+    assert lines[-1] == '5 of 7 targets met; missed: topic, throughput'
 
 
 def test_targets_are_checked_once_with_a_known_relation_and_unit():
@@ -64,7 +69,7 @@ def test_targets_are_checked_once_with_a_known_relation_and_unit():
 def test_headline_says_what_was_measured_against_which_target():
     line = report.headline_line('2026-12-15 21:00', sample_targets())
     assert line.startswith('Headline of the last full `make bench-docs` run (2026-12-15 21:00): '
-                           '3 of 5 targets met; missed: topic, throughput: ')
+                           '5 of 7 targets met; missed: topic, throughput: ')
     assert ("a topic round trip against a bare relay's 1.24x (target <= 1.10x: MISSED)"
             in line)
     assert "a service call against a bare server's 1.05x (target <= 1.05x: met)" in line
