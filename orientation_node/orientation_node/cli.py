@@ -19,6 +19,13 @@ __all__ = ['Parser']
 class Parser(argparse.ArgumentParser):
     """An ArgumentParser whose usage errors are one line (``PROG: error: ...``), exit 2."""
 
+    def __init__(self, *args, **kwargs):
+        """Make an ArgumentParser that takes every negative number as a value."""
+        super().__init__(*args, **kwargs)
+        # argparse takes only -1 and -1.5 as negative numbers; -3e-9, -1E5 and -inf would
+        # read as unknown options. It asks this matcher which words are numbers.
+        self._negative_number_matcher = _NegativeNumber()
+
     def error(self, message):
         """Print one line naming what is wrong with the command line; exit 2."""
         self.exit(2, f'{self.prog}: error: {message} (see --help)\n')
@@ -48,6 +55,14 @@ class Parser(argparse.ArgumentParser):
                        for o in known):
                 return name
         return None
+
+
+class _NegativeNumber:
+    """The ``match`` argparse asks of a word: is it a negative number (as float reads it)."""
+
+    @staticmethod
+    def match(word):
+        return word.startswith('-') and _is_number(word)
 
 
 def _is_number(word):

@@ -268,6 +268,24 @@ def test_negative_numbers_and_option_prefixes_are_not_unknown_options(capsys, ar
     assert (code, err) == (0, '')
 
 
+@pytest.mark.parametrize('args, rotation_vector', [
+    (['--rotation-vector', '1e-9', '2e-9', '-3e-9'], (1e-9, 2e-9, -3e-9)),
+    (['--rotation-vector', '-1E-1', '-.5', '-0'], (-0.1, -0.5, 0.0)),
+])
+def test_negative_numbers_in_exponent_form_are_values(capsys, args, rotation_vector):
+    # argparse alone reads -3e-9 and -1E-1 as unknown options ('expected 3 arguments')
+    code, out, err = run(capsys, *args, '--json')
+    assert (code, err) == (0, '')
+    assert json.loads(out)['rotation_vector'] == pytest.approx(list(rotation_vector), abs=1e-15)
+
+
+def test_negative_infinity_is_a_value_refused_by_name(capsys):
+    code, out, err = run(capsys, '--quaternion', '-inf', '0', '0', '1')
+    assert (code, out) == (1, '')
+    assert err == ('orientation-convert: error: quaternion (x=-inf, y=0.0, z=0.0, w=1.0) '
+                   'is not finite\n')
+
+
 def test_a_typo_in_the_input_option_is_named_by_the_installed_tool():
     out = subprocess.run([sys.executable, '-m', 'orientation_node.convert', '--axisangle', '1',
                           '1', '1', '2'], capture_output=True, text=True, timeout=60,
