@@ -1,6 +1,7 @@
 """A re-framed Imu stream over DDS: its Euler angles (source stamp, robot angles), its health."""
 
 import math
+import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Vector3Stamped
@@ -36,6 +37,25 @@ def sensor_reading(robot):
     return rot.multiply(robot, rot.axis_angle_to_quaternion((1, 0, 0), math.pi))
 
 
+def publish_until_out(h, pub, msg, collected, every=1.0):
+    """
+    Publish ``msg`` every ``every`` s until ``collected`` holds an output of its stamp.
+
+    Return that output, or None after TIMEOUT. The graph shows the node's output publisher
+    before it has matched the test's collector, and what it writes before that is lost.
+    """
+    stamp = (msg.header.stamp.sec, msg.header.stamp.nanosec)
+
+    def mine():
+        return [m for m in collected if (m.header.stamp.sec, m.header.stamp.nanosec) == stamp]
+    deadline = time.monotonic() + TIMEOUT
+    while time.monotonic() < deadline:
+        pub.publish(msg)
+        if h.spin_until(mine, min(every, max(deadline - time.monotonic(), 0.0))):
+            return mine()[0]
+    return None
+
+
 def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
     h = harness
     euler = h.collector(Vector3Stamped, '/euler_test/imu/euler')
@@ -55,9 +75,8 @@ def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
             w, x, y, z = sensor_reading(robot)
             msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = (
                 x, y, z, w)
-            pub.publish(msg)
-            assert h.spin_until(lambda: len(euler) > i, TIMEOUT), 'no euler angles'
-            out = euler[i]
+            out = publish_until_out(h, pub, msg, euler)
+            assert out is not None, 'no euler angles'
             assert (out.header.stamp.sec, out.header.stamp.nanosec) == (1000 + i, 123)
             assert out.header.frame_id == 'base_link'
             got = (out.vector.x, out.vector.y, out.vector.z)
@@ -65,9 +84,8 @@ def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
         # an Imu without an orientation estimate gives no angles
         msg.orientation_covariance[0] = -1.0
         msg.header.stamp.sec = 2000
-        pub.publish(msg)
         # the re-framed Imu goes out after its angles would have
-        assert h.spin_until(lambda: any(m.header.stamp.sec == 2000 for m in reframed), TIMEOUT)
+        assert publish_until_out(h, pub, msg, reframed) is not None
         h.spin_for(0.2)
         assert all(m.header.stamp.sec != 2000 for m in euler)
     finally:

@@ -14,6 +14,7 @@ from pathlib import Path
 import re
 import shlex
 import tempfile
+import time
 
 from geometry_msgs.msg import TransformStamped
 from hypothesis import given, HealthCheck, settings, strategies as st
@@ -83,6 +84,8 @@ class Pipe:
 
     #: messages sent by every pipe so far (their stamps' nanosec)
     sent = 0
+    #: seconds between publications of one message while its output has not come
+    RESEND = 1.0
 
     def __init__(self, harness, msg_type, topic_in, topic_out, qos=RELIABLE):
         self.h = harness
@@ -98,18 +101,25 @@ class Pipe:
 
         Each message gets its own header.stamp.nanosec, and the output is the one with
         that stamp (the node copies the stamp), so a late one is never taken for another.
+        The message is published again every ``RESEND`` seconds until its output comes:
+        the graph shows the node's output publisher before that publisher has matched the
+        collector, and a volatile publisher drops what it writes before the match.
         """
         Pipe.sent += 1
-        msg.header.stamp.nanosec = Pipe.sent
+        stamp = msg.header.stamp.nanosec = Pipe.sent
         mine = []
 
         def arrived():
-            mine.extend(m for m in self.got if m.header.stamp.nanosec == Pipe.sent)
+            mine.extend(m for m in self.got if m.header.stamp.nanosec == stamp)
             return bool(mine)
-        self.pub.publish(msg)
-        if not self.h.spin_until(arrived, timeout):
-            return None
-        return mine[0]
+        deadline = time.monotonic() + timeout
+        while True:
+            self.pub.publish(msg)
+            left = deadline - time.monotonic()
+            if self.h.spin_until(arrived, min(self.RESEND, max(left, 0.0))):
+                return mine[0]
+            if time.monotonic() >= deadline:
+                return None
 
     def close(self):
         self.h.node.destroy_publisher(self.pub)
