@@ -1,12 +1,13 @@
 """/diagnostics over DDS: the node's status after a known mix of good and bad inputs."""
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import Quaternion
+from geometry_msgs.msg import PoseStamped, Quaternion
 from orientation_interfaces.msg import AxisAngle
 from orientation_interfaces.srv import ConvertQuaternion
 import pytest
 
 from helpers import axis_angle_msg as axis_angle
+from ros_harness import LATCHED  # noqa: I100
 
 TIMEOUT = 20.0
 
@@ -30,8 +31,13 @@ def values(status):
 def test_status_after_good_and_bad_inputs_and_calls(node, harness, statuses):
     h = harness
     quaternions = h.collector(Quaternion, '/quaternion')
+    # the latched pose, subscribed after the quaternions, comes only once the node has
+    # seen both subscriptions (discovery announces them in order): its quaternion
+    # publisher has matched the collector, so nothing published below is lost to a late match
+    poses = h.collector(PoseStamped, '/pose', LATCHED)
     pub = h.node.create_publisher(AxisAngle, '/axis_angle', 10)
-    assert h.spin_until(lambda: pub.get_subscription_count() > 0 and statuses, TIMEOUT)
+    assert h.spin_until(lambda: pub.get_subscription_count() > 0 and statuses and poses,
+                        TIMEOUT)
     first = values(statuses[-1])
     assert list(first)[:4] == ['in axis_angle [Hz]', 'in euler_parameters [Hz]',
                                'in euler_angles [Hz]', 'out quaternion [Hz]']

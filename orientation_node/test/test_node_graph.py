@@ -98,7 +98,7 @@ def test_bad_start_up_parameter_exits_non_zero(override, text):
 ])
 def test_alternative_executor_and_history_work(harness, overrides):
     from orientation_interfaces.srv import ConvertAxisAngle
-    from geometry_msgs.msg import Quaternion
+    from geometry_msgs.msg import PoseStamped, Quaternion
     from orientation_interfaces.msg import AxisAngle
     proc = NodeProcess(*overrides)
     try:
@@ -109,9 +109,11 @@ def test_alternative_executor_and_history_work(harness, overrides):
         res = harness.call(ConvertAxisAngle, 'convert_axis_angle', req)
         assert res.success and abs(res.orientation.axis_angle.angle - 1.0) < 1e-12
         got = harness.collector(Quaternion, '/quaternion')
+        # the latched pose, subscribed after the quaternions, comes only once the node has
+        # seen both subscriptions (discovery announces them in order)
+        poses = harness.collector(PoseStamped, '/pose', LATCHED)
         pub = harness.node.create_publisher(AxisAngle, '/axis_angle', 10)
-        assert harness.spin_until(lambda: pub.get_subscription_count() > 0)
-        harness.spin_for(0.3)
+        assert harness.spin_until(lambda: pub.get_subscription_count() > 0 and poses, 10.0)
         pub.publish(req.axis_angle)
         assert harness.spin_until(lambda: got, 10.0)
         harness.node.destroy_publisher(pub)
