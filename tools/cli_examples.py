@@ -30,7 +30,8 @@ from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters  
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle,  # noqa: E402
                                         ConvertEulerAngles, ConvertRotationMatrix,
                                         Interpolate, RotatePoints)
-from orientation_node.startup import environment_failure  # noqa: E402
+from orientation_node.startup import (check_domain, environment_failure,  # noqa: E402
+                                      StartupError)
 import rclpy  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
@@ -70,6 +71,11 @@ def main(argv=None):
         parser.error(f'--timeout {args.timeout:g} must be more than 0 seconds')
     if stop.requested:
         return 130
+    try:
+        check_domain(os.environ)
+    except StartupError as error:
+        print(f'cli_examples: {error}', file=sys.stderr)
+        return 1
     try:
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     except RuntimeError as error:   # rcl refused the environment (e.g. ROS_DOMAIN_ID=abc)

@@ -123,6 +123,10 @@ def run(args, style):
     # our stop handler (orientation_node.stop) instead of rclpy's, which raises
     # KeyboardInterrupt wherever Python runs when a signal arrives
     try:
+        startup.check_domain(os.environ)
+    except startup.StartupError as error:
+        raise echo.EchoError(str(error)) from None
+    try:
         rclpy.init(args=[echo.PROG], signal_handler_options=SignalHandlerOptions.NO)
     except RuntimeError as error:   # with no arguments given to it, rcl refused the environment
         raise echo.EchoError(startup.environment_failure(error)) from None

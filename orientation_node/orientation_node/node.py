@@ -505,6 +505,7 @@ def main(args=None):
         # line below replaces them (they are written out when the node does start)
         with startup.held_stderr():
             secured = startup.security_enabled(os.environ)
+            startup.check_domain(os.environ)
             if secured:
                 startup.fail_closed(os.environ)
             try:

@@ -28,7 +28,7 @@ import yaml
 
 __all__ = ['StartupError', 'PREFIX', 'security_enabled', 'fail_closed', 'security_failure',
            'init_failure', 'environment_failure', 'rcl_text', 'unknown_parameters',
-           'held_stderr']
+           'held_stderr', 'check_domain', 'MAX_DDS_DOMAIN_ID']
 
 #: What every start-up failure line starts with.
 PREFIX = '[orientation_node] cannot start: '
@@ -36,8 +36,36 @@ PREFIX = '[orientation_node] cannot start: '
 _MEANT_ON = ('true', '1', 'yes', 'on', 'y', 'enable', 'enabled')
 
 
+#: The highest ROS_DOMAIN_ID a DDS middleware can use: DDS maps domain d to the UDP ports
+#: 7400 + 250 d + ..., which must stay below 65 536 (the ROS 2 documentation's "Domain ID"
+#: page). Fast DDS ends the process with its own error above it, before rclpy can report.
+MAX_DDS_DOMAIN_ID = 232
+#: What rcl reads as "no domain given" (SIZE_MAX, e.g. ROS_DOMAIN_ID=-1): the default domain.
+_RCL_DEFAULT_DOMAIN_ID = 2 ** 64 - 1
+
+
 class StartupError(Exception):
     """The node cannot start; ``str(error)`` is the reason, in the user's terms."""
+
+
+def check_domain(environ):
+    """
+    Refuse a ROS_DOMAIN_ID that rcl takes but a DDS middleware cannot map to ports.
+
+    rcl reads the value as an unsigned number (refusing text and values past 2^64 itself);
+    ``rmw_zenoh_cpp`` has no port mapping, so any domain it is given is left to it.
+
+    :raises StartupError: naming the value and the range
+    """
+    value = environ.get('ROS_DOMAIN_ID', '').strip()
+    if 'zenoh' in environ.get('RMW_IMPLEMENTATION', '') or not re.fullmatch('[0-9]+', value):
+        return
+    domain = int(value)
+    if MAX_DDS_DOMAIN_ID < domain < _RCL_DEFAULT_DOMAIN_ID:
+        raise StartupError(
+            f'ROS_DOMAIN_ID is {value}, but DDS maps a domain to UDP ports only up to '
+            f'{MAX_DDS_DOMAIN_ID}: choose a domain from 0 to {MAX_DDS_DOMAIN_ID} (0 to 101 '
+            'keeps clear of the ephemeral ports on Linux)')
 
 
 def security_enabled(environ):

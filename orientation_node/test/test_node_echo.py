@@ -313,6 +313,16 @@ def test_an_environment_rcl_refuses_is_one_line():
                           'is not an integral number\n')
 
 
+def test_a_domain_dds_cannot_use_is_one_line():
+    env = dict(os.environ, ROS_DOMAIN_ID='233')
+    out = subprocess.run([executable(), '/imu/data', '--wait', '1'], capture_output=True,
+                         text=True, timeout=TIMEOUT, env=env, stdin=subprocess.DEVNULL)
+    assert (out.returncode, out.stdout) == (1, ''), out.stderr
+    assert out.stderr == ('orientation-echo: error: ROS_DOMAIN_ID is 233, but DDS maps a '
+                          'domain to UDP ports only up to 232: choose a domain from 0 to 232 '
+                          '(0 to 101 keeps clear of the ephemeral ports on Linux)\n')
+
+
 @pytest.mark.parametrize('args', [['--ros-args'], ['/imu/data', '--ros-args', '-p', 'a:=1'],
                                   ['/imu/data', '--ros-args', '--foo']])
 def test_ros_arguments_are_a_usage_error(args):

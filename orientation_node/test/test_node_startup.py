@@ -107,6 +107,15 @@ def test_an_environment_rcl_refuses_is_not_blamed_on_the_command_line():
                    'rcl refused the environment: ROS_DOMAIN_ID is not an integral number')
 
 
+def test_a_domain_dds_cannot_map_to_ports_is_one_line():
+    # Fast DDS ends the process with its own lines when it creates the participant
+    env = dict(os.environ, ROS_DOMAIN_ID='300')
+    assert_refused(start(env=env),
+                   'ROS_DOMAIN_ID is 300, but DDS maps a domain to UDP ports only up to 232: '
+                   'choose a domain from 0 to 232 (0 to 101 keeps clear of the ephemeral ports '
+                   'on Linux)')
+
+
 # ---------------------------------------------------------------- the values
 
 @pytest.mark.parametrize('rules,reason', [

@@ -203,3 +203,25 @@ def test_held_stderr_writes_out_before_any_other_error(capfd):
             os.write(2, b'context\n')
             raise KeyError('bug')
     assert capfd.readouterr().err == 'context\n'
+
+
+@pytest.mark.parametrize('value', ['233', ' 300', '65535', '18446744073709551614'])
+def test_a_domain_dds_cannot_map_to_ports_is_refused(value):
+    with pytest.raises(startup.StartupError) as caught:
+        startup.check_domain({'ROS_DOMAIN_ID': value})
+    assert str(caught.value) == (
+        f'ROS_DOMAIN_ID is {value.strip()}, but DDS maps a domain to UDP ports only up to 232: '
+        'choose a domain from 0 to 232 (0 to 101 keeps clear of the ephemeral ports on Linux)')
+
+
+@pytest.mark.parametrize('environ', [
+    {}, {'ROS_DOMAIN_ID': ''}, {'ROS_DOMAIN_ID': '0'}, {'ROS_DOMAIN_ID': '232'},
+    {'ROS_DOMAIN_ID': ' 7 '},
+    # what rcl itself refuses or reads as the default domain is left to rcl
+    {'ROS_DOMAIN_ID': 'abc'}, {'ROS_DOMAIN_ID': '-1'}, {'ROS_DOMAIN_ID': '²'},
+    {'ROS_DOMAIN_ID': '18446744073709551615'}, {'ROS_DOMAIN_ID': '18446744073709551616'},
+    # a middleware without DDS ports
+    {'ROS_DOMAIN_ID': '300', 'RMW_IMPLEMENTATION': 'rmw_zenoh_cpp'},
+])
+def test_a_domain_rcl_or_the_middleware_decides_is_left_to_them(environ):
+    assert startup.check_domain(environ) is None
