@@ -133,6 +133,13 @@ def security_failure(environ, error, middleware=False):
             '--ros-args --enclave <enclave>)')
 
 
+#: The ROS arguments that take the next word as their value.
+_FLAGS_WITH_VALUE = ('-p', '--param', '--params-file', '-r', '--remap', '--log-level', '-e',
+                     '--enclave')
+#: The log levels rcutils reads (in any case), as a --log-level value or after name:=.
+_LOG_LEVELS = ('debug', 'info', 'warn', 'error', 'fatal', 'unset')
+
+
 def _ros_arguments(args):
     """Yield ``(flag, value)`` of the ``--ros-args`` sections of ``args``."""
     inside = False
@@ -142,7 +149,7 @@ def _ros_arguments(args):
             inside = True
         elif token == '--':
             inside = False
-        elif inside and token in ('-p', '--param', '--params-file'):
+        elif inside and token in _FLAGS_WITH_VALUE:
             yield token, next(tokens, None)
 
 
@@ -165,6 +172,15 @@ def _unknown_arguments_problem(args, error):
     return (f'unknown ROS {what} {names} after --ros-args (ROS arguments are -p name:=value, '
             "--params-file FILE, -r from:=to, --log-level LEVEL, --enclave ENCLAVE; '--' "
             'ends them)')
+
+
+def _unreadable_remap_problem(error):
+    """Return the reason for a remap rule of the right shape that rcl cannot read, or ''."""
+    found = re.search(r"Couldn't parse remap rule: '(-r|--remap) (.*?)'", str(error))
+    if not found:
+        return ''
+    return (f'{found[1]} {found[2]} is not a remap rule rcl can read: a name is made of '
+            f"letters, digits, '_', '/', '~' and '{{}}' {_REMAP_EXAMPLE}")
 
 
 def _params_file_problem(path):
@@ -198,8 +214,46 @@ def _parameters_tree(tree):
         for v in tree.values())
 
 
+_REMAP_EXAMPLE = '(e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'
+
+
+def _remap_problem(flag, rule):
+    """Return why ``-r rule`` is not a remap rule rcl accepts, or ''."""
+    example = _REMAP_EXAMPLE
+    if rule is None:
+        return f'{flag} is not followed by a from:=to rule {example}'
+    match, sep, replacement = rule.partition(':=')
+    if not sep:
+        return (f"{flag} {rule} is not a remap rule: it is from:=to, with ':=' between the "
+                f'name and its new name {example}')
+    if not match.rpartition(':')[2]:
+        return f'{flag} {rule} names nothing to remap {example}'
+    if not replacement:
+        return f'{flag} {rule} gives {match} no new name {example}'
+    return ''
+
+
+def _log_level_problem(flag, level):
+    """Return why ``--log-level level`` is not a level rcl accepts, or ''."""
+    levels = ', '.join(_LOG_LEVELS)
+    if level is None:
+        return f'{flag} is not followed by a level (one of {levels}, or logger:=level)'
+    logger, sep, severity = level.rpartition(':=')
+    if severity.lower() not in _LOG_LEVELS:
+        what = f'{flag} {level}: {severity!r} is' if sep else f'{flag} {level} is'
+        return f'{what} not a log level: one of {levels}, or logger:=level'
+    return ''
+
+
 def _rule_problem(flag, rule):
-    """Return why ``-p rule`` is not a parameter rule rcl accepts, or ''."""
+    """Return why ``-p rule`` (or -r, --log-level, --enclave) is not what rcl accepts, or ''."""
+    if flag in ('-r', '--remap'):
+        return _remap_problem(flag, rule)
+    if flag == '--log-level':
+        return _log_level_problem(flag, rule)
+    if flag in ('-e', '--enclave'):
+        return '' if rule else (f'{flag} is not followed by an enclave path '
+                                '(e.g. /orientation_node)')
     if rule is None:
         return f'{flag} is not followed by a name:=value rule'
     name, sep, value = rule.partition(':=')
@@ -236,7 +290,7 @@ def init_failure(args, environ, secured, error, environment=False):
             problem = _rule_problem(flag, value)
         if problem:
             return problem
-    problem = _unknown_arguments_problem(args, error)
+    problem = _unknown_arguments_problem(args, error) or _unreadable_remap_problem(error)
     if problem:
         return problem
     if secured:

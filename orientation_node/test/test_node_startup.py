@@ -101,6 +101,20 @@ def test_a_ros_argument_rcl_does_not_know():
                    "ENCLAVE; '--' ends them)")
 
 
+@pytest.mark.parametrize('ros_args,reason', [
+    (['-r', 'imu'], "-r imu is not a remap rule: it is from:=to, with ':=' between the name and "
+                    'its new name (e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'),
+    (['-r', 'imu:=im#u'], "-r imu:=im#u is not a remap rule rcl can read: a name is made of "
+                          "letters, digits, '_', '/', '~' and '{}' (e.g. -r imu:=imu/data, or "
+                          '-r __ns:=/robot for the namespace)'),
+    (['--log-level', 'loud'], '--log-level loud is not a log level: one of debug, info, warn, '
+                              'error, fatal, unset, or logger:=level'),
+    (['--enclave'], '--enclave is not followed by an enclave path (e.g. /orientation_node)'),
+])
+def test_remap_log_level_and_enclave_arguments_rcl_refuses(ros_args, reason):
+    assert_refused(start(*ros_args), reason)
+
+
 def test_an_environment_rcl_refuses_is_not_blamed_on_the_command_line():
     env = dict(os.environ, ROS_DOMAIN_ID='abc')
     assert_refused(start('-p', 'composition:=moving', env=env),

@@ -225,3 +225,47 @@ def test_a_domain_dds_cannot_map_to_ports_is_refused(value):
 ])
 def test_a_domain_rcl_or_the_middleware_decides_is_left_to_them(environ):
     assert startup.check_domain(environ) is None
+
+
+_REMAP = '(e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'
+_LEVELS = 'one of debug, info, warn, error, fatal, unset, or logger:=level'
+
+
+@pytest.mark.parametrize('ros_args,reason', [
+    (['-r'], f'-r is not followed by a from:=to rule {_REMAP}'),
+    (['--remap', 'imu'], "--remap imu is not a remap rule: it is from:=to, with ':=' between "
+                         f'the name and its new name {_REMAP}'),
+    (['-r', 'imu:='], f'-r imu:= gives imu no new name {_REMAP}'),
+    (['-r', ':=imu'], f'-r :=imu names nothing to remap {_REMAP}'),
+    (['-r', 'orientation_node::=imu'], f'-r orientation_node::=imu names nothing to remap '
+                                       f'{_REMAP}'),
+    (['--log-level'], f'--log-level is not followed by a level ({_LEVELS})'),
+    (['--log-level', 'loud'], f'--log-level loud is not a log level: {_LEVELS}'),
+    (['--log-level', 'rcl:=loud'], f"--log-level rcl:=loud: 'loud' is not a log level: "
+                                   f'{_LEVELS}'),
+    (['-e'], '-e is not followed by an enclave path (e.g. /orientation_node)'),
+    (['--log-level', 'WARN', '--enclave'],
+     '--enclave is not followed by an enclave path (e.g. /orientation_node)'),
+])
+def test_remap_log_level_and_enclave_arguments_are_named(ros_args, reason):
+    error = RuntimeError("failed to initialize rcl: Couldn't parse it")
+    assert startup.init_failure(['prog', '--ros-args', *ros_args], {}, False, error) == reason
+
+
+@pytest.mark.parametrize('ros_args', [
+    ['-r', 'imu:=imu/data'], ['-r', 'orientation_node:imu:=data'], ['-r', '__ns:=/robot'],
+    ['--log-level', 'debug'], ['--log-level', 'WARN'], ['--log-level', 'rcl:=Unset'],
+    ['--enclave', '/orientation_node'],
+])
+def test_arguments_rcl_accepts_leave_rcls_reason(ros_args):
+    error = RuntimeError('failed to initialize rcl: something else')
+    assert startup.init_failure(['prog', '--ros-args', *ros_args], {}, False, error) == (
+        'rcl refused the command line: something else')
+
+
+def test_a_remap_rule_rcl_cannot_read_is_named():
+    error = RuntimeError("failed to initialize rcl: Couldn't parse remap rule: '-r foo:=ba#r'. "
+                         'Error: Expected lexeme type (19) not found, search ended at index 7')
+    assert startup.init_failure(['prog', '--ros-args', '-r', 'foo:=ba#r'], {}, False, error) == (
+        "-r foo:=ba#r is not a remap rule rcl can read: a name is made of letters, digits, "
+        f"'_', '/', '~' and '{{}}' {_REMAP}")
