@@ -149,6 +149,11 @@ def test_systemd_unit_is_valid_and_installed():
     assert unit['Unit']['After'] == 'network-online.target'
     assert unit['Unit']['Wants'] == 'network-online.target'
     assert unit['Service']['Restart'] == 'on-failure'
+    # a refused configuration stops being restarted: 5 failed starts, 2 s apart, fit in
+    # the interval (with systemd's default interval of 10 s they never would)
+    burst = int(unit['Unit']['StartLimitBurst'])
+    assert burst * float(unit['Service']['RestartSec']) < float(
+        unit['Unit']['StartLimitIntervalSec']) and burst > 1
     assert unit['Service']['KillSignal'] == 'SIGINT'
     # ros2 run does not forward SIGINT: the node must get it from systemd itself
     assert unit['Service']['KillMode'] == 'control-group'
