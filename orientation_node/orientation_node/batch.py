@@ -33,8 +33,12 @@ import threading
 
 import numpy
 from rclpy.callback_groups import CallbackGroup
+from rclpy.exceptions import InvalidHandle
 from rclpy.executors import (ConditionReachedException, ExternalShutdownException,
-                             ShutdownException, SingleThreadedExecutor, TimeoutException)
+                             ShutdownException, SingleThreadedExecutor, TimeoutException,
+                             await_or_execute)
+
+from orientation_node import unlocked
 
 from orientation_node import conversions as conv
 from orientation_node import rotation as rot
@@ -60,14 +64,45 @@ class WorkerGroup(CallbackGroup):
 
 
 class _GroupExecutor(SingleThreadedExecutor):
-    """An executor that waits on the entities of one callback group only."""
+    """
+    An executor that waits on the entities of one callback group only.
+
+    Its services take and send through :mod:`orientation_node.unlocked` (rcl called
+    with the interpreter lock released, the request and response freed a slice at a
+    time), or through rclpy when that cannot be set up.
+    """
 
     def __init__(self, group, context):
         super().__init__(context=context)
         self._group = group
+        self._io = {}
 
     def can_execute(self, entity):
         return entity.callback_group is self._group and not entity._executor_event
+
+    def _take_service(self, srv):
+        if srv.srv_type not in self._io:
+            self._io[srv.srv_type] = unlocked.service_io(srv.srv_type)
+        io = self._io[srv.srv_type]
+        if io is None:
+            return super()._take_service(srv)
+        try:
+            with srv.handle:
+                taken = io.take(srv.handle)
+        except InvalidHandle:   # destroyed meanwhile: nothing to do, as in rclpy
+            return None
+        if taken is None:
+            return None
+        request, request_id = taken
+
+        async def _execute():
+            response = await await_or_execute(srv.callback, request, srv.srv_type.Response())
+            if not isinstance(response, srv.srv_type.Response):
+                raise TypeError(f'{srv.srv_name}: the callback returned {type(response)!r}')
+            with srv.handle:
+                io.send(srv.handle, response, request_id)
+            unlocked.release(request, response)
+        return _execute
 
 
 class _GroupView:
