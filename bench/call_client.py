@@ -7,6 +7,7 @@ scipy); it builds one request of POINTS points, then calls the services in turn,
 WARMUP unmeasured rounds and CALLS measured ones, each timed from ``call_async`` to
 the response in hand (so the client's own serializing and deserializing count, as
 they do for any caller), and prints one JSON object: service name -> list of seconds.
+Just before the first call it writes the line ``calling`` to stderr.
 """
 
 import json
@@ -46,6 +47,9 @@ def main(argv):
             raise SystemExit(f'call_client: {name} is not available')
     req = request(count)
     times = {name: [] for name in names}
+    # for a caller that watches the services meanwhile (node_bench.big_call_stall): the
+    # calls start now, this process's discovery and its request are behind it
+    print('calling', file=sys.stderr, flush=True)
     for round_ in range(warmup + calls):
         for name, client in clients.items():
             seconds, res = call(executor, client, req)

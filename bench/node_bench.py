@@ -9,6 +9,7 @@ the same client in the same run.
 import json
 import math
 import os
+import select
 import statistics
 import subprocess
 import sys
@@ -76,6 +77,17 @@ class Client:
             client = self.clients[name] = self.node.create_client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout), name
         return client
+
+    def wait_on_graph(self, name, timeout=30.0):
+        """
+        Wait until the service ``name`` is on the graph, without a client of it.
+
+        A client would receive every response of the service, whoever called it (a
+        response goes to each client's reader, which drops the ones for others): a
+        1 000 000-point response is 24 MB this process would read for nothing.
+        """
+        assert self.spin_until(lambda: any(
+            n == name for n, _ in self.node.get_service_names_and_types()), timeout), name
 
     def topic_pair(self, namespace, depth=10):
         got = []
@@ -262,6 +274,18 @@ def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0)
     caller = subprocess.Popen([sys.executable, CALLER, str(points), '1', '0',
                                f'{namespace}/orientation_node/rotate_points'],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # The window opens when the caller calls (its line on stderr), not when it starts:
+    # while a new process's participant is being discovered, this process's own
+    # publish can block for about 330 ms here, which says nothing about the node.
+    before = []
+    while True:
+        client.spin_until(lambda: select.select([caller.stderr], [], [], 0)[0], 120.0)
+        line = caller.stderr.readline()
+        if line.strip() == 'calling':
+            break
+        if not line:
+            raise RuntimeError('call_client failed: ' + '\n'.join(before)[-500:])
+        before.append(line.strip())
     t0 = time.perf_counter()
     del tf_times[:]
     next_send = t0

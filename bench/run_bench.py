@@ -239,8 +239,7 @@ def bench_stall(sections, targets, client):
     child = 'bench_stall'
     proc = node_bench.start('node', '/bench_stall', ('-p', f'child_frame_id:={child}'))
     try:
-        client.wait_service(node_bench.RotatePoints,
-                            '/bench_stall/orientation_node/rotate_points')
+        client.wait_on_graph('/bench_stall/orientation_node/rotate_points')
         r = node_bench.big_call_stall(client, '/bench_stall', proc.pid, points, child)
     finally:
         node_bench.stop(proc)
@@ -248,9 +247,10 @@ def bench_stall(sections, targets, client):
     per_point = (r['rss_peak'] - r['rss_before']) * 1024 / points
     sections.append(
         f'### A large request\n\nOne `~/rotate_points` call of {spaced(points)} points (a lean '
-        'client process of its own), while this process receives the node\'s /tf '
-        f'(`tf_rate` {tf_rate:g} Hz) and sends `axis_angle` at 50 Hz, each timed until its '
-        'quaternion returns; the node\'s resident memory is sampled all along.\n\n'
+        'client process of its own; the window opens when it calls), while this process '
+        f'receives the node\'s /tf (`tf_rate` {tf_rate:g} Hz) and sends `axis_angle` at 50 '
+        'Hz, each timed until its quaternion returns; the node\'s resident memory is sampled '
+        'all along.\n\n'
         '| what | measured |\n|---|---:|\n'
         f'| the call, client to result | {r["call"]:.2f} s |\n'
         f'| largest gap between two /tf messages meanwhile ({r["tf_count"]} received in '
@@ -350,11 +350,12 @@ def main(argv=None):
     targets = Targets()
     if 'math' in args.only:
         bench_math(sections, targets)
-    if {'node', 'startup', 'sensors'} & set(args.only):
+    if {'node', 'stall', 'startup', 'sensors'} & set(args.only):
         client = node_bench.Client()
         try:
             if 'node' in args.only:
                 bench_node(sections, targets, client)
+            if 'stall' in args.only:
                 bench_stall(sections, targets, client)
             if 'sensors' in args.only:
                 bench_sensors(sections, targets, client)
