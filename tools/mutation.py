@@ -49,11 +49,15 @@ MODULES = {
     'conversions.py': (['orientation_node/conversions.py'], ['test/test_conversions.py']),
     'parameters.py': (['orientation_node/parameters.py'], ['test/test_parameters.py']),
     'convert.py': (['orientation_node/convert.py'], ['test/test_convert.py']),
+    'reframe.py': (['orientation_node/reframe.py'], ['test/test_reframe.py']),
+    'cloud.py': (['orientation_node/cloud.py'], ['test/test_cloud.py']),
+    'stream_config.py': (['orientation_node/stream_config.py'], ['test/test_stream_config.py']),
     'transformations.py': (['orientation_node/transformations.py'],
                            ['test/test_transformations.py', 'test/test_doctests.py']),
     'rotation/': (['orientation_node/rotation/*.py'],
                   ['test/test_rotation.py', 'test/test_rotation_edges.py',
-                   'test/test_rotation_properties.py', 'test/test_doctests.py']),
+                   'test/test_rotation_properties.py', 'test/test_rotation_arguments.py',
+                   'test/test_rotation_overflow.py', 'test/test_doctests.py']),
 }
 # Modules whose tests start rclpy in the test process: a process forked from one that
 # already ran rclpy hangs in rclpy.init, so their mutants are forked from a server that
@@ -71,6 +75,8 @@ FRESH = 'killed in a fresh process'
 KILLED = {'killed', 'timeout', 'caught by type check', 'segfault', FRESH}
 # Read by the tests at the package's parent (README.md, docs/): copied next to it.
 REPO_FILES = ['README.md', 'docs']
+# tools/mutation_select.py (the pytest plugin that collects the named tests at once) goes here
+PLUGINS = 'pytest_plugins'
 
 
 def _deselect_args():
@@ -94,11 +100,15 @@ def _prepare(root, name, only, tests):
         else:
             shutil.copy2(source, work / entry)
     also = sorted(p.name for p in work.iterdir() if p.name not in ('orientation_node', 'test'))
+    plugins = work / PLUGINS
+    plugins.mkdir()
+    shutil.copy2(REPO / 'tools' / 'mutation_select.py', plugins)
 
     def toml_list(values):
         return '[' + ', '.join(f'"{v}"' for v in values) + ']'
     # one order, the tests of where the code runs left out
-    pytest_args = ['-p', 'no:randomly', '-p', 'no:cacheprovider', '-q', *_deselect_args()]
+    pytest_args = ['-p', 'no:randomly', '-p', 'no:cacheprovider', '-p', 'mutation_select', '-q',
+                   *_deselect_args()]
     (work / 'pyproject.toml').write_text(
         '[tool.mutmut]\n'
         'source_paths = ["orientation_node"]\n'
@@ -110,11 +120,17 @@ def _prepare(root, name, only, tests):
     return work
 
 
+def _env(work, **more):
+    """Return the environment of mutmut and its tests in ``work``."""
+    path = os.pathsep.join(p for p in (str(work / PLUGINS), os.environ.get('PYTHONPATH')) if p)
+    return dict(os.environ, PYTHONDONTWRITEBYTECODE='1', PYTHONPATH=path, **more)
+
+
 def _run(work, jobs):
     """Run mutmut in ``work``; return its exit code and its output."""
     out = subprocess.run([sys.executable, '-m', 'mutmut', 'run', '--max-children', str(jobs)],
                          cwd=work, capture_output=True, text=True,
-                         env=dict(os.environ, PYTHONDONTWRITEBYTECODE='1'))
+                         env=_env(work))
     return out.returncode, out.stdout + out.stderr
 
 
@@ -149,7 +165,7 @@ def _recheck(work, names, tests, jobs):
             '-p', 'no:cacheprovider', *_deselect_args(), *tests]
 
     def one(name):
-        env = dict(os.environ, MUTANT_UNDER_TEST=name, PYTHONDONTWRITEBYTECODE='1')
+        env = _env(work, MUTANT_UNDER_TEST=name)
         out = subprocess.run(args, cwd=work / 'mutants', env=env, capture_output=True)
         return name, out.returncode != 0
 
@@ -302,18 +318,24 @@ def _old_parts(text):
     return rows, sections
 
 
-def _report(done, old_text=''):
+_TOTAL = re.compile(r'^The last full run .*$', re.M)
+
+
+def _report(done, old_text='', total=None):
     """
     Return docs/mutation.md's text: ``done`` maps module -> (row, section).
 
-    Modules not in ``done`` keep their row and section from ``old_text``.
+    Modules not in ``done`` keep their row and section from ``old_text``; so does the line
+    with the time of the last full run unless ``total`` gives a new one.
     """
     old_rows, old_sections = _old_parts(old_text)
     names = [n for n in MODULES if n in done or n in old_rows]
     head = _HEAD.format(version=_mutmut_version(), threshold=THRESHOLD)
     table = '\n'.join(done[n][0] if n in done else old_rows[n] for n in names)
+    found = _TOTAL.search(old_text)
+    total = total or (found.group(0) if found else '')
     sections = '\n\n'.join(done[n][1] if n in done else old_sections.get(n, '') for n in names)
-    return head + table + '\n\n' + sections + '\n'
+    return head + table + '\n\n' + (total + '\n\n' if total else '') + sections + '\n'
 
 
 def _mutmut_version():
@@ -342,6 +364,8 @@ def main(argv=None):
         parser.error(f'unknown module {unknown[0]!r}; choose from {", ".join(MODULES)}')
     chosen = args.modules or list(MODULES)
     commit = _commit()     # of the sources the copies are made from (taken before the first)
+    started, load = datetime.now(), os.getloadavg()[0]
+    began_all = time.monotonic()
     done = {}
     failed = []
     old_rows, _ = _old_parts(REPORT.read_text() if REPORT.exists() else '')
@@ -381,7 +405,14 @@ def main(argv=None):
         print(_report(done))
     else:
         old = REPORT.read_text() if (args.merge or args.rerender) and REPORT.exists() else ''
-        REPORT.write_text(_report(done, old))
+        full = None
+        if not args.modules and not args.rerender:
+            full = (f'The last full run (every module, {args.jobs} workers) took '
+                    f'{(time.monotonic() - began_all) / 60:.1f} min: started '
+                    f'{started:%Y-%m-%d %H:%M} on {commit}, load average {load:.2f} at the '
+                    f'start and {os.getloadavg()[0]:.2f} at the end '
+                    f'({os.cpu_count()} cores).')
+        REPORT.write_text(_report(done, old, full))
         print(f'mutation: wrote {REPORT.relative_to(REPO)}')
     if failed:
         print(f'mutation: below {THRESHOLD:g} % or with unexplained survivors: '
