@@ -1000,3 +1000,225 @@ def test_overflows_are_their_own_type_in_full(call, text):
     with pytest.raises(rot.RotationOverflowError) as info:
         call()
     assert str(info.value) == text
+
+
+# ------------------------------------------------- behaviour make mutation found untested
+
+@pytest.mark.parametrize('call, text', [
+    (lambda: rot.canonical((1.0, 0.0, 0.0)), 'quaternion must have 4 elements, got 3'),
+    (lambda: rot.quaternion_to_axis_angle((1.0, 0.0, 0.0)),
+     'quaternion must have 4 elements, got 3'),
+    (lambda: rot.quaternion_to_euler((1.0, 0.0, 0.0)), 'quaternion must have 4 elements, got 3'),
+    (lambda: rot.norm((1.0, 0.0, 0.0)), 'quaternion must have 4 elements, got 3'),
+    (lambda: rot.multiply((1.0, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0)),
+     'q2 must have 4 elements, got 3'),
+    (lambda: rot.multiply((math.nan, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)),
+     'q1 (w=nan, x=0.0, y=0.0, z=0.0) is not finite'),
+    (lambda: rot.multiply((1.0, 0.0, 0.0, 0.0), (0.0, math.inf, 0.0, 0.0)),
+     'q2 (w=0.0, x=inf, y=0.0, z=0.0) is not finite'),
+    (lambda: rot.norm((1.7e308, 1.7e308, 0.0, 0.0)),
+     'quaternion (w=1.7e+308, x=1.7e+308, y=0.0, z=0.0) has a norm above the largest float '
+     '(about 1.8e308)'),
+    (lambda: rot.rotate_many(Q45, 5), 'points must be a sequence of points, got 5'),
+    (lambda: rot.rotate_many(Q45, iter([(1.0, 2.0, 3.0), (1.0, 2.0)])),
+     'points hold a point that is not three numbers (points given as an iterator cannot be '
+     'read again to say which)'),
+    (lambda: rot.quaternion_to_euler((1.0, 0.0, 0.0, 0.0), 'xyz', 'abc'),
+     "tol must be a number, got 'abc'"),
+    (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, 1)), 'abc'),
+     "tol must be a number, got 'abc'"),
+    (lambda: rot.matrix_to_quaternion(((1, 0, 0), (0, 1, 0), (0, 0, 1)), 'abc'),
+     "tol must be a number, got 'abc'"),
+    (lambda: rot.is_unit((1.0, 0.0, 0.0, 0.0), 'abc'), "tol must be a number, got 'abc'"),
+    (lambda: rot.rotation_between((1, 0, 0), (0, 1, 0), 'abc'),
+     "tol must be a number, got 'abc'"),
+    (lambda: rot.axis_angle_to_rotation_vector((1.0, 0.0, 0.0), 'x'),
+     "angle must be a number, got 'x'"),
+    (lambda: rot.unit3((0.0, 0.0, 0.0)), 'vector (0.0, 0.0, 0.0) is zero'),
+    # the product is zero, so the factors are checked one by one: q2 is the zero one
+    (lambda: rot.compose((1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)),
+     'q2 (w=0.0, x=0.0, y=0.0, z=0.0) is zero'),
+    (lambda: rot.compose((1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), 'moving'),
+     'q2 (w=0.0, x=0.0, y=0.0, z=0.0) is zero'),
+    (lambda: rot.compose_pose_list(5), 'poses must be a sequence of poses, got 5'),
+    (lambda: rot.compose_pose_list([((1.7e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))] * 2),
+     'poses compose to a position that overflows: (inf, 0.0, 0.0)'),
+    # the sum of the positions overflows: the position is quoted
+    (lambda: rot.compose_poses(((1.7e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)),
+                               ((1.7e308, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))),
+     'pose2 compose to a position that overflows: (inf, 0.0, 0.0)'),
+    # rotating a position overflows on the way
+    (lambda: rot.compose_poses(((0.0, 0.0, 0.0), Q45),
+                               ((1.7e308, 1.7e308, 0.0), (1.0, 0.0, 0.0, 0.0)), 'moving'),
+     'pose2 compose to a position that overflows (beyond the largest float)'),
+    (lambda: rot.compose_pose_list([((0.0, 0.0, 0.0), Q45),
+                                    ((1.7e308, 1.7e308, 0.0), (1.0, 0.0, 0.0, 0.0))], 'moving'),
+     'poses compose to a position that overflows (beyond the largest float)'),
+])
+def test_still_more_error_messages_in_full(call, text):
+    with pytest.raises(RotationError) as info:
+        call()
+    assert str(info.value) == text
+
+
+def test_quaternion_to_axis_angle_of_a_tiny_vector_part():
+    # |v| far below SAFE_NORM_MIN next to w = ±1: the axis is v's direction (of -q for w < 0)
+    # and the angle 2|v| to rounding
+    assert rot.quaternion_to_axis_angle((1.0, 3e-200, -4e-200, 0.0)) == (
+        (0.6, -0.8, 0.0), 1e-199)
+    assert rot.quaternion_to_axis_angle((-1.0, 3e-200, -4e-200, 0.0)) == (
+        (-0.6, 0.8, 0.0), 1e-199)
+    assert rot.quaternion_to_axis_angle((0.5, 1e-200, 0.0, 0.0)) == (
+        (1.0, 0.0, 0.0), 4e-200)
+    # negating -q's zero components gives no -0.0
+    for q in ((-1.0, 1e-200, 0.0, 0.0), (-1.0, 0.0, 1e-200, 0.0), (-1.0, 0.0, 0.0, 1e-200)):
+        axis, angle = rot.quaternion_to_axis_angle(q)
+        assert angle == 2e-200
+        assert axis == tuple(-1.0 if c else 0.0 for c in q[1:])
+        assert all(math.copysign(1.0, c) == 1.0 for c in axis if c == 0.0)
+
+
+@pytest.mark.parametrize('q, axis', [
+    # the first component is so small that it is 0.0 in the returned axis: the sign rule
+    # goes by what is returned, the next component
+    ((0.0, 5e-324, -10.0, 0.0), (0.0, 1.0, 0.0)),
+    ((0.0, 0.0, 5e-324, -10.0), (0.0, 0.0, 1.0)),
+    ((0.0, -5e-324, 10.0, 0.0), (0.0, 1.0, 0.0)),
+])
+def test_half_turn_axis_sign_goes_by_the_returned_components(q, axis):
+    got, angle = rot.quaternion_to_axis_angle(q)
+    assert angle == PI
+    assert got == axis
+    assert all(math.copysign(1.0, c) == 1.0 for c in got if c == 0.0)
+
+
+def test_normalize_at_exactly_two_to_the_minus_600():
+    # scaled by 2**600 this has norm exactly 1.0: it is not zero
+    assert rot.normalize((2.0 ** -600, 0.0, 0.0, 0.0)) == (1.0, 0.0, 0.0, 0.0)
+    assert rot.normalize((0.0, 0.0, -(2.0 ** 600), 0.0)) == (0.0, 0.0, -1.0, 0.0)
+
+
+def test_compose_of_slightly_non_unit_inputs_is_unit():
+    # |q1 q2|² within 1e-6 of 1 (the series branch): each component as normalizing gives
+    u1 = (0.6, 0.8, 0.0, 0.0)
+    u2 = (0.5, 0.5, -0.5, 0.5)
+    for scale in (1.0 + 4e-7, 1.0 - 4e-7, 1.0 + 1e-8):
+        q1 = tuple(c * scale for c in u1)
+        for frame in ('fixed', 'moving'):
+            got = rot.compose(q1, u2, frame)
+            want = rot.compose(u1, u2, frame)
+            assert all(abs(a - b) <= 3e-16 for a, b in zip(got, want)), (scale, frame)
+            assert abs(math.fsum(c * c for c in got) - 1.0) <= 4.5e-16
+
+
+def test_compose_of_a_product_with_norm_two_is_unit():
+    assert rot.compose((1.0, 1.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)) == pytest.approx(
+        (S, S, 0.0, 0.0), abs=2e-16)
+    assert rot.compose((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 1.0), 'moving') == pytest.approx(
+        (0.0, S, 0.0, S), abs=2e-16)
+
+
+def test_slerp_arc_of_equal_inputs_and_with_spin():
+    from orientation_node.rotation.interpolation import slerp_arc
+    u = (0.5, 0.5, -0.5, 0.5)
+    for t in (0.0, 0.3, 1.0, 2.5):
+        assert slerp_arc(u, u, t) == pytest.approx(u, abs=1e-16)
+    # 90° about z to 90° about -z: a 4-D angle of π/2; one half turn of spin makes it 3π/2
+    a, b = (S, 0.0, 0.0, S), (S, 0.0, 0.0, -S)
+    theta = 1.5 * PI
+    wa, wb = math.sin(0.25 * theta) / math.sin(theta), math.sin(0.75 * theta) / math.sin(theta)
+    want = tuple(wa * p + wb * q for p, q in zip(a, b))
+    assert slerp_arc(a, b, 0.75, spin=1) == pytest.approx(want, abs=1e-15)
+    theta = -0.5 * PI
+    wa, wb = math.sin(0.25 * theta) / math.sin(theta), math.sin(0.75 * theta) / math.sin(theta)
+    want = tuple(wa * p + wb * q for p, q in zip(a, b))
+    assert slerp_arc(a, b, 0.75, spin=-1) == pytest.approx(want, abs=1e-15)
+
+
+def test_tolerance_zero_accepts_the_exact_inputs():
+    identity = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+    assert rot.matrix_to_quaternion(identity, 0.0) == (1.0, 0.0, 0.0, 0.0)
+    # exactly opposite vectors at tolerance 0 still take the half-turn branch
+    assert rot.rotation_between((1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), 0.0) == (
+        0.0, 0.0, 0.0, 1.0)
+
+
+@pytest.mark.parametrize('m', [
+    ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+    ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 0.0)),
+])
+def test_a_singular_matrix_is_refused_at_any_tolerance(m):
+    err = math.sqrt(sum(1.0 for row, i in zip(m, range(3)) if row[i] == 0.0))
+    for call in (rot.matrix_to_quaternion, rot.check_matrix):
+        with pytest.raises(RotationError) as info:
+            call(m, 10.0)
+        assert str(info.value) == (
+            f'matrix is singular, not a rotation: det = 0 (|R Rᵀ - I| = {err:.3g})')
+        with pytest.raises(RotationError) as info:
+            call(m, 0.5)
+        assert str(info.value) == (
+            f'matrix is not orthonormal: |R Rᵀ - I| = {err:.3g} > tolerance 0.5 (det = 0)')
+
+
+def test_representations_keep_a_unit_input_normalizing_would_move():
+    # normalizing this unit quaternion again changes its last bits
+    q = (0.3929530304763634, 0.43381340299080573, -0.8093429840930971, 0.04855699047778311)
+    assert rot.normalize(q) != q
+    r = rot.representations(q)
+    assert r.quaternion == q
+    assert (r.axis, r.angle) == rot.quaternion_to_axis_angle(q)
+    assert r.matrix == rot.quaternion_to_matrix(q)
+
+
+def test_euler_defaults_are_xyz():
+    q = rot.normalize((0.9, 0.1, -0.2, 0.3))
+    assert rot.quaternion_to_euler(q) == rot.quaternion_to_euler(q, 'xyz')
+    assert rot.quaternion_to_euler(q)[0] != rot.quaternion_to_euler(q, 'XYZ')[0]
+    angles = (0.1, -0.2, 0.3)
+    assert rot.euler_to_quaternion(angles) == rot.euler_to_quaternion(angles, 'xyz')
+    assert rot.euler_to_quaternion(angles) != rot.euler_to_quaternion(angles, 'XYZ')
+
+
+SIGNED_ZERO_ANGLES = [a for a in itertools.product((0.0, -0.0, PI, -PI), repeat=3)]
+
+
+@pytest.mark.parametrize('sequence', rot.SEQUENCES)
+def test_no_negative_zero_from_euler_conversions(sequence):
+    """README: no output has a -0.0 component; signed zeros and half turns in, both ways."""
+    def positive_zeros(values):
+        return all(math.copysign(1.0, c) == 1.0 for c in values if c == 0.0)
+    for angles in SIGNED_ZERO_ANGLES:
+        for signed in (False, True):
+            q = rot.euler_to_quaternion(angles, sequence, signed=signed)
+            assert positive_zeros(q), (angles, signed, q)
+    for q in itertools.product((0.0, -0.0, 1.0, -1.0), repeat=4):
+        if any(q):
+            back, _ = rot.quaternion_to_euler(q, sequence)
+            assert positive_zeros(back), (q, back)
+
+
+@pytest.mark.parametrize('q, sequence, angles', [
+    ((1.0, 0.0, 0.0, 0.0), 'xyx', (0.0, 0.0, 0.0)),
+    ((0.0, 0.0, 1.0, 0.0), 'xyx', (0.0, PI, 0.0)),
+    ((S, 0.0, -S, 0.0), 'xyz', (0.0, -PI / 2, 0.0)),
+    ((S, 0.0, S, 0.0), 'XYZ', (0.0, PI / 2, 0.0)),
+])
+def test_gimbal_lock_tolerance_zero_still_locks_the_exact_singularity(q, sequence, angles):
+    assert rot.quaternion_to_euler(q, sequence, 0.0) == (angles, True)
+
+
+def test_off_diagonal_deviations_count_twice_in_the_orthonormality_error():
+    # |R Rᵀ - I|_F of ((1, 1e-3, 0), I...): 1e-3 at (0, 1) and (1, 0), 1e-6 at (0, 0)
+    with pytest.raises(RotationError) as info:
+        rot.matrix_to_quaternion(((1.0, 1e-3, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)))
+    assert str(info.value) == (
+        'matrix is not orthonormal: |R Rᵀ - I| = 0.00141 > tolerance 1e-06 (det = 1)')
+
+
+def test_tiny_rotation_vectors_are_halved_per_component_without_negative_zero():
+    for v, q in (((1e-170, -0.0, 0.0), (1.0, 5e-171, 0.0, 0.0)),
+                 ((0.0, -0.0, 2e-170), (1.0, 0.0, 0.0, 1e-170)),
+                 ((-0.0, 0.0, -2e-170), (1.0, 0.0, 0.0, -1e-170))):
+        got = rot.rotation_vector_to_quaternion(v)
+        assert got == q
+        assert all(math.copysign(1.0, c) == 1.0 for c in got if c == 0.0), (v, got)

@@ -27,7 +27,7 @@ vector is ``axis * angle``.
 
 import math
 
-from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, canonical, finite3,
+from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, finite3,
                     finite_number, flip_at_pi, IDENTITY_AXIS, number_error,
                     ORTHONORMAL_TOLERANCE, RotationOverflowError, SAFE_NORM_MAX, SAFE_NORM_MIN,
                     unit3)
@@ -107,8 +107,7 @@ def axis_angle_to_quaternion(axis, angle):
     if w < 0.0:
         w = -w
         s = -s
-    elif w == 0.0:  # pragma: no cover - cos never returns exactly 0 for a float
-        return canonical((w, x * s, y * s, z * s))
+    # w is never 0.0 (cos of a float never is), so no tie-break at w = 0 is needed
     return (w, x * s + 0.0, y * s + 0.0, z * s + 0.0)
 
 
@@ -146,8 +145,10 @@ def quaternion_to_axis_angle(q):
             n = -n
         angle = 2.0 * _atan2(abs(n), w)
         # The tie-break is decided on the returned angle, not on w == 0: every |w|
-        # below ~1e-16 |v| already rounds the angle to math.pi.
-        if angle == _PI and flip_at_pi(x * n, y * n, z * n):
+        # below ~1e-16 |v| already rounds the angle to math.pi. It goes by the returned
+        # components: one that underflows to 0.0 there (5e-324 / 10) leaves the sign
+        # to the next.
+        if angle == _PI and flip_at_pi(x / n, y / n, z / n):
             n = -n
         return (x / n + 0.0, y / n + 0.0, z / n + 0.0), angle
     if n == 0.0:
@@ -157,7 +158,7 @@ def quaternion_to_axis_angle(q):
     if n < 1.0 and abs(w) > SAFE_NORM_MIN:
         # Tiny vector part of a near-identity rotation: atan2 keeps the tiny
         # angle, and the axis is the direction of the vector part.
-        x, y, z = unit3((x, y, z), 'quaternion')
+        x, y, z = unit3((x, y, z))   # finite and non-zero: cannot fail
         if w < 0.0:
             x, y, z = -x, -y, -z
         return (x + 0.0, y + 0.0, z + 0.0), 2.0 * _atan2(n, abs(w))

@@ -98,9 +98,11 @@ def _matrix_error(values, err, det, tol):
     for v in values:
         if not _isfinite(v):
             return RotationError('matrix', f'has a non-finite entry {v!r}')
-    if err <= tol and det < 0.0:
+    if err <= tol and det <= 0.0:
+        # within a tolerance of 1 or more even a singular matrix is near enough to I
+        kind = 'a reflection' if det < 0.0 else 'singular'
         return RotationError(
-            'matrix', f'is a reflection, not a rotation: det = {det:.6g} '
+            'matrix', f'is {kind}, not a rotation: det = {det:.6g} '
             f'(|R Rᵀ - I| = {err:.3g})')
     return RotationError(
         'matrix', f'is not orthonormal: |R Rᵀ - I| = {err:.3g} > tolerance {tol:g} '
@@ -181,4 +183,4 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
     z /= n
     if w == 0.0:
         return canonical((w, x, y, z))
-    return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+    return (w, x + 0.0, y + 0.0, z + 0.0)   # w > 0 here

@@ -50,9 +50,10 @@ def compose_poses(pose1, pose2, frame='fixed'):
     p1, q1 = _unpack(pose1, 'pose1')
     p2, q2 = _unpack(pose2, 'pose2')
     try:
-        return _finite_result(_compose(p1, q1, p2, q2, frame), 'pose2')
+        pose = _compose(p1, q1, p2, q2, frame)
     except RotationOverflowError:
         raise _overflow('pose2') from None
+    return _finite_result(pose, 'pose2')
 
 
 def compose_pose_list(poses, frame='fixed'):

@@ -344,7 +344,8 @@ def compose(q1, q2, frame='fixed'):
     try:
         w, x, y, z = multiply(a, b)
     except RotationOverflowError:
-        return compose(unit4(q1, 'q1'), unit4(q2, 'q2'), frame)
+        # only finite non-zero factors have a product that overflows
+        return compose(unit4(q1), unit4(q2), frame)
     except RotationError:
         # multiply checked the factors in product order (q2 first for 'fixed'): name
         # the first bad one in the caller's order, by position

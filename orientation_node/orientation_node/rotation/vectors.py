@@ -79,5 +79,4 @@ def rotation_between(a, b, tol=ANTIPARALLEL_TOLERANCE):
     else:
         x, y, z = ay, -ax, 0.0       # a × (0, 0, 1)
     n = _hypot(x, y, z)
-    x, y, z = x / n + 0.0, y / n + 0.0, z / n + 0.0
-    return canonical((0.0, x, y, z))
+    return canonical((0.0, x / n, y / n, z / n))   # canonical also makes -0.0 components 0.0
