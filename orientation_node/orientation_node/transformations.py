@@ -115,20 +115,13 @@ _PI = math.pi
 
 def _sequence(axes):
     """Return this library's Euler sequence for a tf ``axes`` string or tuple."""
-    sequence = _SEQUENCE.get(axes)
-    if sequence is not None:
-        return sequence
-    name = axes
-    if isinstance(axes, tuple):
-        name = _TUPLE2AXES.get(axes)
-    elif isinstance(axes, str):
-        name = axes.lower()
-    if name not in _AXES2TUPLE:
+    try:
+        name = _TUPLE2AXES[axes] if isinstance(axes, tuple) else axes
+        return _SEQUENCE[name.lower()]
+    except (KeyError, TypeError, AttributeError):   # unknown, unhashable or not a string
         raise RotationError('axes', f'{axes!r} is not one of the 24 axes strings '
                             "('sxyz' ... 'rzyx': s = static, r = rotating, then three "
-                            'axis letters) or their tuple encoding')
-    letters = name[1:]
-    return letters if name[0] == 's' else letters.upper()
+                            'axis letters) or their tuple encoding') from None
 
 
 def _tf_angles(q, sequence):
@@ -151,7 +144,7 @@ def _xyzw(q):
     return numpy.array(_conv.quaternion_to_xyzw(q), dtype=numpy.float64)
 
 
-def _wxyz(quaternion, field='quaternion'):
+def _wxyz(quaternion, field):
     """Return a library (w, x, y, z) from an (x, y, z, w) sequence or array."""
     values = quaternion.tolist() if isinstance(quaternion, numpy.ndarray) else quaternion
     try:

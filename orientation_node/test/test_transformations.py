@@ -720,3 +720,55 @@ def test_is_same_transform_of_a_zero_scale_is_false_and_quiet():
         warnings.simplefilter('error')
         assert tft.is_same_transform(zero, zero) is False
         assert tft.is_same_transform(zero, numpy.identity(4)) is False
+
+
+# ------------------------------------------------- behaviour make mutation found untested
+
+@pytest.mark.parametrize('axes', [['s', 'x', 'y', 'z'], ([0], 0, 0, 0), {'sxyz'}, None])
+def test_unhashable_or_odd_axes_are_refused_by_name(axes):
+    for call in (lambda: tft.euler_matrix(0.1, 0.2, 0.3, axes),
+                 lambda: tft.euler_from_quaternion([0.0, 0.0, 0.0, 1.0], axes)):
+        with pytest.raises(RotationError) as info:
+            call()
+        assert str(info.value).startswith(f'axes {axes!r} is not one of the 24 axes strings')
+
+
+@pytest.mark.parametrize('axes', ['sxzx', 'syxy', 'szyz', 'rxzx', 'ryxy', 'rzyz'])
+def test_odd_parity_half_turns_come_back_as_plus_pi(axes):
+    # the library's first and third angles are exactly 0 here; tf's are a half turn, +π
+    for back in (tft.euler_from_matrix(tft.euler_matrix(PI, -1.0, PI, axes), axes),
+                 tft.euler_from_quaternion(tft.quaternion_from_euler(PI, -1.0, PI, axes),
+                                           axes)):
+        assert back == (PI, -1.0, PI) or numpy.allclose(back, (PI, -1.0, PI), atol=1e-15)
+        assert back[0] > 0.0 and back[2] > 0.0
+
+
+def test_screw_tolerance_is_inclusive():
+    """|u · t / s| against 1e-8 (1/s + |t / s|), s = max|t|: exactly at the bound is no screw."""
+    m = tft.rotation_matrix(0.5, [0, 0, 1])
+    m[:3, 3] = [1.0, 0.0, 2e-8]          # u · t = 2e-8 = 1e-8 (1 + 1.0) exactly
+    assert tft.rotation_from_matrix(m)[0] == pytest.approx(0.5)
+    m[:3, 3] = [1.0, 0.0, 2.0000001e-8]
+    with pytest.raises(ValueError, match='translates along its rotation axis'):
+        tft.rotation_from_matrix(m)
+
+
+def test_float32_and_fraction_inputs_are_read_as_float64():
+    """As tf_transformations: inputs become float64 arrays, whatever numbers they hold."""
+    from fractions import Fraction
+    v32 = numpy.array([0.1, 0.2, 0.3], dtype=numpy.float32)
+    exact = [float(c) for c in v32]
+    # float32 arithmetic would be off by ~1e-8
+    assert tft.vector_norm(v32) == pytest.approx(math.hypot(*exact), rel=4e-16, abs=0)
+    u = tft.unit_vector(v32)
+    assert u.dtype == numpy.float64
+    assert numpy.allclose(u, numpy.array(exact) / math.sqrt(math.fsum(c * c for c in exact)),
+                          rtol=0, atol=2e-16)
+    point = [Fraction(1), Fraction(1, 2), Fraction(-3, 4)]
+    m = tft.rotation_matrix(0.7, [0.0, 0.6, 0.8], point)
+    assert m.dtype == numpy.float64
+    assert numpy.array_equal(m, tft.rotation_matrix(0.7, [0.0, 0.6, 0.8], [1.0, 0.5, -0.75]))
+    r = tft.euler_matrix(0.1, 0.2, 0.3)
+    r[:3, 3] = [1.0, 0.5, -0.75]
+    as_fractions = [[Fraction(c) for c in row] for row in r.tolist()]
+    assert tft.is_same_transform(as_fractions, r) is True
