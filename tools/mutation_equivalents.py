@@ -19,33 +19,35 @@ _SAME_AT_BOUNDARY = ('at the boundary value both paths compute the same result (
                      'range is chosen with margin; the other path is the scaled one)')
 _OUTSIDE_FAST_RANGE = ('here |v| is outside (SAFE_NORM_MIN, SAFE_NORM_MAX): below 1e-154 '
                        'or above 1e+154, never between 1 and 2')
-_SINGULAR = ('_matrix_error / this test is reached only when err > tol or det <= 0; a '
-             'matrix with det in [0, 1) is at least 1 from orthonormal in |R Rᵀ - I|, so it '
-             'would need a tolerance of 1 or more, which no caller uses')
 _SUM_CHECKS = (
     ('orientation_node/rotation/_base.py', 'x_finite3', 's = x + y + z'),
     ('orientation_node/rotation/quaternion.py', 'x_conjugate', 's = w + x + y + z'),
     ('orientation_node/rotation/matrix.py', 'x__unpack', 'a + b + c + d + e + f + g + h + i'),
     ('orientation_node/rotation/quaternion.py', 'x_rotate_many', 'x + y + z'),
     ('orientation_node/rotation/quaternion.py', 'x_rotate', 't = rx + ry + rz'),
+    ('orientation_node/rotation/quaternion.py', 'x_multiply', 's = w + x + y + z'),
+    ('orientation_node/rotation/quaternion.py', 'x_multiply',
+     '0.0 + w1 + x1 + y1 + z1   # 0.0 first: strings would add up'),
+    ('orientation_node/rotation/quaternion.py', 'x_rotate_many',
+     '0.0 + x + y + z   # 0.0 first: strings would add up'),
+    ('orientation_node/rotation/euler.py', 'x_euler_to_quaternion', 't = a0 + a1 + a2'),
 )
 
 
 _TF = 'orientation_node/transformations.py'
-_FLOATS = ("float64 is numpy's own type for Python floats; for integer input the later "
-           'arithmetic (true division, products with float arrays, float() of entries, '
-           'assignment into a float matrix) gives the same float64 values')
+_FLOATS = ('what is read from the array is converted to float64 next in any case (float() '
+           'of entries, .tolist() of a numeric array passed to the library, assignment into '
+           'a float matrix, or only a non-finite result is looked at), so ints, numpy float32 '
+           'and longdouble and Fractions give the same results (tested by hand for each); '
+           'vector_norm, unit_vector, is_same_transform and the point of rotation_matrix, '
+           'where it matters, are tested with float32 and Fraction inputs')
 _FLOAT64 = (
     ('x__rotation_part', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
     ('x_rotation_matrix', 'd = numpy.asarray(direction, dtype=numpy.float64)[:3]'),
-    ('x_rotation_matrix', 'p = numpy.asarray(point, dtype=numpy.float64)[:3]'),
     ('x_rotation_from_matrix', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
     ('x_translation_matrix', 'm[:3, 3] = numpy.asarray(direction, dtype=numpy.float64)[:3]'),
-    ('x_vector_norm', 'data = numpy.array(data, dtype=numpy.float64)'),
-    ('x_unit_vector', 'data = numpy.array(data, dtype=numpy.float64)'),
     ('x__finite_result', 'numpy.all(numpy.isfinite(numpy.asarray(m, dtype=numpy.float64))) '
                          'for m in inputs):'),
-    ('x_is_same_transform', 'm = numpy.array(matrix, dtype=numpy.float64)'),
 )
 
 
@@ -58,6 +60,196 @@ def _sign_flips(expression):
     parts = expression.split(' + ')
     return [' + '.join(parts[:i]) + ' - ' + ' + '.join(parts[i:]) for i in range(1, len(parts))]
 
+
+_R = 'orientation_node/rotation/'
+_UNUSED_FIELD = ('the call cannot raise here (its input is finite and non-zero, checked just '
+                 'before), so the field name it would report is never used')
+_SCALE_FREE = ('the squared norm only decides whether q is normalized first; the angles come '
+               'from atan2 of ratios, the same for q and q/|q| to rounding, and a sign change '
+               'cannot make the sum of a zero, non-finite or overflowing q finite and positive')
+_UNREACHABLE_W0 = ('w = cos(h) of a float h is never exactly 0.0 (no float is an odd multiple '
+                   'of π/2), so < and <= agree')
+_RESTATED = 'return type(error)(names.get(error.field, {}), error.detail_in(_conv.XYZW))'
+_MORE_TF = [
+    *({'file': _TF, 'function': 'x__restated',
+       'before': [_RESTATED.format('error.field')], 'after': [after],
+       'why': 'every library error that reaches _restated names a field that is in names '
+              "('quaternion', or multiply's 'q1' and 'q2'), so the default is never used"}
+      for after in (_RESTATED.format('None'), _RESTATED.replace(', {})', ')'),
+                    _RESTATED.format(''))),
+]
+
+_MORE_ROTATION = [
+    # multiply: which path a product takes; the result is the same either way
+    *({'file': _R + 'quaternion.py', 'function': 'x_multiply', 'before': ['if s - s == 0:'],
+       'after': [after],
+       'why': 'the fast return is taken only for a finite sum; otherwise the factors are '
+              'checked and a finite product is returned all the same, so a test that sends '
+              'more (or every) product through the checks changes no result'}
+      for after in ('if s + s == 0:', 'if s - s == 1:')),
+    {'file': _R + 'quaternion.py', 'function': 'x_rotate_many',
+     'before': ['if (x - x) + (y - y) + (z - z) != 0.0:'],
+     'after': ['if (x - x) + (y - y) + (z - z) != 1.0:'],
+     'why': 'reached only when the total is not finite; a finite point redone by '
+            '_rotate_scaled (exact powers of two around rotate) gives the same rotation to '
+            'rounding, far inside the documented 1e-12, and a non-finite one raises as before'},
+    *({'file': _R + 'quaternion.py', 'function': 'x_rotate_many',
+       'before': ['if (x - x) + (y - y) + (z - z) != 0.0:'], 'after': [after],
+       'why': 'reached only when the total is not finite; a finite point redone by '
+              '_rotate_scaled gives the same rotation to rounding, and x + x is finite exactly '
+              'when x - x is 0.0 (a non-finite point is still redone and raises)'}
+      for after in ('if (x + x) + (y - y) + (z - z) != 0.0:',
+                    'if (x - x) + (y + y) + (z - z) != 0.0:',
+                    'if (x - x) + (y - y) + (z + z) != 0.0:')),
+    # compose
+    *({'file': _R + 'quaternion.py', 'function': 'x_compose', 'before': [before],
+       'after': [after],
+       'why': 'fewer products take the series branch; the exact 1/sqrt branch gives the same '
+              'unit quaternion to rounding (and at d = ±1e-6 exactly the series error is '
+              'O(d³) = 1e-18)'}
+      for before, after in (
+          ('d = n2 - 1.0', 'd = n2 + 1.0'),
+          ('if -_NEWTON_RANGE < d < _NEWTON_RANGE:', 'if +_NEWTON_RANGE < d < _NEWTON_RANGE:'),
+          ('if -_NEWTON_RANGE < d < _NEWTON_RANGE:', 'if -_NEWTON_RANGE <= d < _NEWTON_RANGE:'),
+          ('if -_NEWTON_RANGE < d < _NEWTON_RANGE:', 'if -_NEWTON_RANGE < d <= _NEWTON_RANGE:'),
+      )),
+    *({'file': _R + 'quaternion.py', 'function': 'x_compose',
+       'before': ['if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:'], 'after': [after],
+       'why': _SAME_AT_BOUNDARY}
+      for after in ('if SAFE_SQUARED_MIN <= n2 < SAFE_SQUARED_MAX:',
+                    'if SAFE_SQUARED_MIN < n2 <= SAFE_SQUARED_MAX:')),
+    # unit3 / unit4 / _scaled_norm
+    *({'file': _R + '_base.py', 'function': function,
+       'before': ['if SAFE_NORM_MIN < n < SAFE_NORM_MAX:'], 'after': [after],
+       'why': _SAME_AT_BOUNDARY}
+      for function in ('x_unit3', 'x_unit4')
+      for after in ('if SAFE_NORM_MIN <= n < SAFE_NORM_MAX:',
+                    'if SAFE_NORM_MIN < n <= SAFE_NORM_MAX:')),
+    {'file': _R + '_base.py', 'function': 'x__scaled_norm', 'before': ['if n == 0.0:'],
+     'after': ['if n == 1.0:'],
+     'why': 'a zero vector then reaches the second zero check, which raises the same error; '
+            'the norms here are out of the fast range, never 1.0'},
+    *({'file': _R + '_base.py', 'function': 'x__scaled_norm',
+       'before': ['scale = _UP if n < 1.0 else _DOWN'], 'after': [after],
+       'why': _OUTSIDE_FAST_RANGE}
+      for after in ('scale = _UP if n <= 1.0 else _DOWN', 'scale = _UP if n < 2.0 else _DOWN')),
+    *({'file': _R + '_base.py', 'function': 'x__scaled_norm',
+       'before': ['raise _norm_error(field, values)'], 'after': [after],
+       'why': 'the second zero check never fires: a finite non-zero vector scaled by 2**±600 '
+              'keeps a non-zero norm (the first check refused a zero one)'}
+      for after in ('raise _norm_error(None, values)', 'raise _norm_error(field, None)',
+                    'raise _norm_error(values)', 'raise _norm_error(field, )')),
+    # quaternion_to_axis_angle
+    {'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+     'before': ['t = w + n'], 'after': ['t = w - n'],
+     'why': 't only detects a non-finite component or an overflowing sum; every q for which '
+            'w + n and w - n differ in that has a component of 1e308 or more, out of the fast '
+            'range, and takes the same rescaling path either way'},
+    *({'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+       'before': ['if SAFE_NORM_MIN < n < SAFE_NORM_MAX:'], 'after': [after],
+       'why': _SAME_AT_BOUNDARY}
+      for after in ('if SAFE_NORM_MIN <= n < SAFE_NORM_MAX:',
+                    'if SAFE_NORM_MIN < n <= SAFE_NORM_MAX:')),
+    {'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+     'before': ['if w < 0.0:', 'w = -w', 'n = -n'][:1], 'after': ['if w <= 0.0:'],
+     'why': 'at w = 0 (or -0.0) the angle is π either way, and the half-turn rule then sets '
+            "the axis's sign from the components themselves, whichever sign n had (tested: "
+            'test_outputs_at_pi_follow_the_tie_rule); in the tiny-vector branch |w| > 1e-150'},
+    {'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+     'before': ['if angle == _PI and flip_at_pi(x / n, y / n, z / n):'],
+     'after': ['if angle == _PI and flip_at_pi(x / n, y / n, z * n):'],
+     'why': 'z decides only when x / n and y / n are 0.0; then |z| is n (to rounding) and '
+            'z * n has the sign of z / n'},
+    *({'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+       'before': ['if n < 1.0 and abs(w) > SAFE_NORM_MIN:'], 'after': [after],
+       'why': _OUTSIDE_FAST_RANGE}
+      for after in ('if n <= 1.0 and abs(w) > SAFE_NORM_MIN:',
+                    'if n < 2.0 and abs(w) > SAFE_NORM_MIN:')),
+    {'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+     'before': ['if n < 1.0 and abs(w) > SAFE_NORM_MIN:'],
+     'after': ['if n < 1.0 and abs(w) >= SAFE_NORM_MIN:'], 'why': _SAME_AT_BOUNDARY},
+    *({'file': _R + 'axis_angle.py', 'function': 'x_quaternion_to_axis_angle',
+       'before': ["scale, _ = _scaled_norm('quaternion', (w, x, y, z))"], 'after': [after],
+       'why': 'the last rescaling: q is finite and non-zero there (both were handled above): '
+              + _UNUSED_FIELD}
+      for after in ("scale, _ = _scaled_norm(None, (w, x, y, z))",
+                    "scale, _ = _scaled_norm('XXquaternionXX', (w, x, y, z))",
+                    "scale, _ = _scaled_norm('QUATERNION', (w, x, y, z))")),
+    # axis_angle_to_quaternion
+    {'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_quaternion',
+     'before': ['if w < 0.0:'], 'after': ['if w <= 0.0:'], 'why': _UNREACHABLE_W0},
+    {'file': _R + 'matrix.py', 'function': 'x__matrix_error',
+     'before': ['if err <= tol and det <= 0.0:'], 'after': ['if err <= tol and det <= 1.0:'],
+     'why': '_matrix_error is called only for a matrix that is not a rotation (err > tol or '
+            'det <= 0): with err <= tol, det <= 0 and det <= 1 pick the same matrices'},
+    *({'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_rotation_vector',
+       'before': ['finite = (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0'],
+       'after': [after],
+       'why': 'each term is 0.0 or nan; a sum or difference of them is 0.0 exactly when all '
+              'are 0.0'}
+      for after in ('finite = (v[0] - v[0]) + (v[1] - v[1]) - (v[2] - v[2]) == 0.0',
+                    'finite = (v[0] - v[0]) - (v[1] - v[1]) + (v[2] - v[2]) == 0.0')),
+    # quaternion_to_euler / euler_to_quaternion
+    *({'file': _R + 'euler.py', 'function': 'x_quaternion_to_euler',
+       'before': [before], 'after': [after], 'why': _SCALE_FREE}
+      for before, after in (
+          [('t = w * w + x * x + y * y + z * z', a)
+           for a in _sign_flips('t = w * w + x * x + y * y + z * z')]
+          + [('if not 0.0 < t < _INF:', 'if not 1.0 < t < _INF:')])),
+    {'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion', 'before': ['if eps > 0:'],
+     'after': ['if eps >= 0:'], 'why': 'eps is 1 or -1, never 0'},
+    *({'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion',
+       'before': ['q = [w, 0.0, 0.0, 0.0]'], 'after': [after],
+       'why': 'q[i], q[j] and q[k] are assigned next, and they are the three vector '
+              'components in some order (for a proper sequence k is the unused axis, '
+              '_table), so no initial value survives'}
+      for after in ('q = [w, 1.0, 0.0, 0.0]', 'q = [w, 0.0, 1.0, 0.0]',
+                    'q = [w, 0.0, 0.0, 1.0]')),
+    *({'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion',
+       'before': ['if w == 0.0:'], 'after': [after],
+       'why': 'canonical returns a w > 0 quaternion as it is with -0.0 made 0.0, which is '
+              'what the last return gives'}
+      for after in ('if w != 0.0:', 'if w == 1.0:')),
+    {'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion',
+     'before': ["if not t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):"],
+     'after': ["if not t == 1.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):"],
+     'why': 't is t - t, 0.0 or nan: the angles are then checked one by one every time, '
+            'which passes finite angles as before'},
+    # matrix_to_quaternion
+    {'file': _R + 'matrix.py', 'function': 'x_matrix_to_quaternion', 'before': ['elif e >= i:'],
+     'after': ['elif e > i:'],
+     'why': "a tie between Shepperd's candidates: both are the largest, so either pivot is "
+            'as well conditioned and gives the same quaternion to rounding (the 50-digit '
+            'sweeps pass with either)'},
+    {'file': _R + 'matrix.py', 'function': 'x_matrix_to_quaternion', 'before': ['if w < 0.0:'],
+     'after': ['if w <= 0.0:'],
+     'why': 'at w = 0 the result goes through canonical, which picks the sign itself'},
+    # interpolation
+    {'file': _R + 'interpolation.py', 'function': 'x_slerp', 'before': ['inside = False'],
+     'after': ['inside = None'], 'why': 'only the truth of inside is tested'},
+    {'file': _R + 'interpolation.py', 'function': 'x_slerp_arc',
+     'before': ['if abs(s) > _MIN_SIN:'], 'after': ['if abs(s) >= _MIN_SIN:'],
+     'why': 'at |sin θ| = 1e-300 exactly, θ is 1e-300 to rounding and the sine weights equal '
+            'the linear ones 1 - t and t to rounding'},
+    {'file': _R + 'interpolation.py', 'function': 'x_slerp_arc',
+     'before': ['if abs(theta) > 1.0 and abs(s) < _HALF_TURNS_SIN:'],
+     'after': ['if abs(theta) > 1.0 and abs(s) <= _HALF_TURNS_SIN:'],
+     'why': 'the two differ only for a θ whose sine rounds to exactly 4·2**-52, i.e. θ '
+            'within 5e-16 of a whole number of half turns, where the arc is undefined to '
+            'rounding (the documented answer there is u1)'},
+    # vectors
+    {'file': _R + 'euler.py', 'function': 'x__table',
+     'before': ['table[seq] = (i, j, k if not proper else m, eps, proper, extrinsic)'],
+     'after': ['table[seq] = (i, j, k if (not proper) and False else m, eps, proper, extrinsic)'],
+     'why': 'for a Tait-Bryan sequence k is the axis other than i and j, which is m = 6 - i - j'},
+    {'file': _R + 'quaternion.py', 'function': 'x_conjugate',
+     'before': ['if s != 0 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and '
+                '_isfinite(z)):'],
+     'after': ['if s != 1 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and '
+               '_isfinite(z)):'],
+     'why': 's is s - s, 0.0 or nan, never 1: the components are then checked every time, '
+            'which passes finite ones as before'},
+]
 
 EQUIVALENT = [
     # policy.py
@@ -172,12 +364,6 @@ EQUIVALENT = [
        'why': 'at x == y == 0 the vector part of a unit quaternion at π is (0, 0, ±1): z is '
               'never in [0, 1)'}
       for after in ('z <= 0.0', 'z < 1.0')),
-    *({'file': 'orientation_node/rotation/matrix.py', 'function': 'x__matrix_error',
-       'before': ['if err <= tol and det < 0.0:'], 'after': [after], 'why': _SINGULAR}
-      for after in ('if err <= tol and det <= 0.0:', 'if err <= tol and det < 1.0:')),
-    {'file': 'orientation_node/rotation/matrix.py', 'function': 'x_check_matrix',
-     'before': ['if err <= tol and det > 0.0:'], 'after': ['if err <= tol and det >= 0.0:'],
-     'why': _SINGULAR},
     # transformations.py
     *({'file': _TF, 'function': function,
        'before': [f"def {name}({args}, axes='sxyz'):"],
@@ -283,16 +469,6 @@ EQUIVALENT = [
               '(the 1e-12 edge sweeps pass with either)'}
       for after in ('if _hypot(dy, dz) < h:', 'if _hypot(dx, dz) < h:',
                     'if _hypot(dx, dy, ) < h:', 'if _hypot(dx, dy, dz) <= h:')),
-    {'file': 'orientation_node/rotation/vectors.py', 'function': 'x_rotation_between',
-     'before': ['if h > tol:'], 'after': ['if h >= tol:'],
-     'why': 'only |â + b̂| exactly equal to ANTIPARALLEL_TOLERANCE changes side; both '
-            'results there are within the documented antiparallel tolerance'},
-    *({'file': 'orientation_node/rotation/vectors.py', 'function': 'x_rotation_between',
-       'before': ['x, y, z = x / n + 0.0, y / n + 0.0, z / n + 0.0'],
-       'after': [after],
-       'why': 'canonical() turns -0.0 into 0.0 on the next line'}
-      for after in ('x, y, z = x / n + 0.0, y / n - 0.0, z / n + 0.0',
-                    'x, y, z = x / n + 0.0, y / n + 0.0, z / n - 0.0')),
     {'file': 'orientation_node/rotation/representations.py', 'function': 'x_representations',
      'before': ['if abs(n2 - 1.0) > _UNIT_TO_ROUNDING:'],
      'after': ['if abs(n2 - 1.0) >= _UNIT_TO_ROUNDING:'],
@@ -329,4 +505,6 @@ EQUIVALENT = [
               'by the first test either way) or at least π, above 1 and 2 alike'}
       for after in ('if abs(theta) >= 1.0 and abs(s) < _HALF_TURNS_SIN:',
                     'if abs(theta) > 2.0 and abs(s) < _HALF_TURNS_SIN:')),
+    *_MORE_ROTATION,
+    *_MORE_TF,
 ]
