@@ -202,11 +202,19 @@ class Harness:
         """
         Call a service of the node and return the response.
 
-        A client that has just discovered the service can lose the first response:
-        ``wait_for_service`` is true once the client has matched the server, but the
-        server may not have matched the client's response reader yet (a DDS discovery
-        race, rare, seen once in a flood of new requests). The request is then sent once
-        more after half the timeout; every service of the node is idempotent.
+        If no answer came in half the timeout, the request is sent once more, by a new
+        client (every service of the node is idempotent). Two ways an answer the node
+        sent can miss a client, neither the node's:
+
+        - a client that has just discovered the service can lose its first response:
+          ``wait_for_service`` is true once the client has matched the server, but the
+          server may not have matched the client's response reader yet (a DDS discovery
+          race, rare, seen once in a flood of new requests);
+        - a long-lived client can miss answers for tens of seconds after the service
+          has sent very large answers (seen with Fast DDS under load, after a client was
+          killed while sending a 200 000-point request: the node took each request and
+          rcl sent each answer, and a new client of the same service was answered at
+          once). The cached client is then replaced.
         """
         client = self.client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout), f'{name} not available'
@@ -214,6 +222,9 @@ class Harness:
         future = client.call_async(request)
         if not self.spin_until(future.done, timeout / 2):
             client.remove_pending_request(future)
+            self.node.destroy_client(self._clients.pop((srv_type, name)))
+            client = self.client(srv_type, name)
+            assert client.wait_for_service(timeout_sec=timeout / 2), f'{name} not available'
             future = client.call_async(request)
             assert self.spin_until(future.done, timeout / 2), f'{name} did not answer (twice)'
         return future.result()
