@@ -434,3 +434,63 @@ def test_a_static_chain_beyond_the_floats_is_a_chain_error():
     with pytest.raises(reframe.ChainError, match="^the /tf_static chain from 'base_link' to "
                                                  "'imu_link' cannot be composed: "):
         reframe.static_chain(tf, 'base_link', 'imu_link')
+
+
+# ------------------------------------------------- behaviour make mutation found untested
+
+UNIT_COV = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+
+
+def exact_rotation(m, v):
+    """R v in exact arithmetic, rounded once."""
+    from fractions import Fraction
+    return tuple(float(sum(Fraction(a) * Fraction(b) for a, b in zip(row, v))) for row in m)
+
+
+def test_no_negative_zero_in_a_reframed_covariance():
+    import itertools
+    half_turn_x = Mount(body=(0.0, 1.0, 0.0, 0.0)).matrix
+    for cov in itertools.product((0.0, -0.0), repeat=9):
+        out = reframe.rotate_covariance(half_turn_x, cov)
+        assert out == (0.0,) * 9 and all(math.copysign(1.0, c) == 1.0 for c in out), cov
+
+
+def test_a_field_whose_rotation_overflows_on_the_way_is_reframed_exactly():
+    mount = Mount(body=rot.normalize((0.5, 2.0, 2.0, 2.0)))
+    v = (-1.7e308, -1.2e308, -1.2e308)
+    assert not all(map(math.isfinite, reframe.rotate_vector(mount.matrix, v)))
+    out, _ = reframe.reframe_magnetic_field(v, UNIT_COV, mount)
+    assert out == pytest.approx(exact_rotation(mount.matrix, v), rel=1e-15, abs=0)
+
+
+def test_a_tiny_field_is_reframed_without_losing_digits():
+    # 1e-300 scaled down on the way would be subnormal: the direct product is used
+    mount = Mount(body=rot.axis_angle_to_quaternion((0.0, 0.0, 1.0), 0.7))
+    v = (1e-300, 2e-300, 3e-300)
+    out, _ = reframe.reframe_magnetic_field(v, UNIT_COV, mount)
+    assert out == pytest.approx(exact_rotation(mount.matrix, v), rel=1e-15, abs=0)
+    assert all(c != 0.0 for c in out)
+
+
+def test_refusals_in_full():
+    with pytest.raises(InputError) as info:
+        reframe.reframe_magnetic_field((math.nan, 0.0, 0.0), UNIT_COV, Mount())
+    assert str(info.value) == 'magnetic_field.magnetic_field (nan, 0.0, 0.0) is not finite'
+    with pytest.raises(rot.RotationError) as info:
+        Mount(translation=(math.nan, 0.0, 0.0))
+    assert str(info.value) == 'translation (nan, 0.0, 0.0) is not finite'
+    assert Mount(translation=(0.0, -2.0, 1.5)).translation == (0.0, -2.0, 1.5)
+
+
+def test_chains_name_the_roots_of_both_trees_and_loops_anywhere():
+    pose = rot.IDENTITY_POSE
+    trees = {'a': ('b', pose), 'b': ('c', pose), 'x': ('y', pose), 'y': ('z', pose)}
+    with pytest.raises(reframe.ChainError) as info:
+        reframe.static_chain(trees, 'x', 'a')
+    assert str(info.value) == (
+        "no /tf_static chain links 'x' and 'a' yet (their trees end at 'z' and 'c')")
+    # a loop that does not pass through the frame asked for
+    loop = {'a': ('b', pose), 'b': ('c', pose), 'c': ('b', pose)}
+    with pytest.raises(reframe.ChainError) as info:
+        reframe.static_chain(loop, 'x', 'a')
+    assert str(info.value) == "the static transforms loop at 'b'"

@@ -165,3 +165,57 @@ def test_readme_table_lists_every_stream_parameter_with_its_default():
             row = next(line for line in text.splitlines()
                        if line.startswith(f'| `N.{name}` |'))
             assert 'read-only' in row, name
+
+
+@pytest.mark.parametrize('changes', [
+    {},                                           # an explicit mount
+    {'preset': 'ned_to_enu'},
+    {'mount__sensor_frame': 'imu_link'},
+])
+def test_a_parsed_stream_carries_every_setting_it_was_given(changes):
+    stream = config.parse_stream('mag1', values(type='magnetic_field', input='mag/raw',
+                                                output='mag/enu', frame_id='odom',
+                                                reliability='best_effort', **changes))
+    assert (stream.name, stream.type, stream.input, stream.output, stream.frame_id,
+            stream.reliability) == ('mag1', 'magnetic_field', 'mag/raw', 'mag/enu', 'odom',
+                                    'best_effort')
+
+
+@pytest.mark.parametrize('changes, text', [
+    ({'mount__sensor_frame': 'imu_link', 'preset': 'frd_to_flu',
+      'mount__rotation': [1.0, 0.0, 0.0, 0.0]},
+     "imu0.mount.sensor_frame 'imu_link' reads the mount from /tf_static: leave imu0.preset, "
+     'imu0.mount.rotation unset'),
+    ({'preset': 'ned_to_enu', 'mount__rotation': [1.0, 0.0, 0.0, 0.0],
+      'mount__representation': 'euler_parameters'},
+     "imu0.preset 'ned_to_enu' is the mount: leave imu0.mount.representation, "
+     'imu0.mount.rotation unset'),
+    ({'frame_id': '', 'output': ''},
+     'imu0.output and imu0.frame_id are required (not set, or empty)'),
+])
+def test_refusals_listing_several_parameters_in_full(changes, text):
+    with pytest.raises(ValueError) as info:
+        config.parse_stream('imu0', values(**changes))
+    assert str(info.value) == text
+
+
+def test_a_bad_stream_name_is_refused_in_full():
+    with pytest.raises(ValueError) as info:
+        config.check_names(['0imu'])
+    assert str(info.value) == (
+        "streams entry '0imu' is not a name (a letter, then letters, digits or _)")
+
+
+def test_a_default_mount_given_as_a_tuple_is_not_an_explicit_mount():
+    # parameter arrays need not come as lists: equal to the default is unset
+    stream = config.parse_stream('imu0', values(preset='ned_to_enu',
+                                                mount__rotation=(0.0, 0.0, 0.0, 1.0)))
+    assert stream.mount.body == (0.0, 1.0, 0.0, 0.0)
+
+
+def test_a_rotation_vector_mount_is_read_as_a_rotation_vector():
+    # (1, 0.5, 0) read as Euler angles would be another rotation
+    stream = config.parse_stream('imu0', values(mount__representation='rotation_vector',
+                                                mount__rotation=[1.0, 0.5, 0.0]))
+    assert stream.mount.body == rot.rotation_vector_to_quaternion((1.0, 0.5, 0.0))
+    assert not same_rotation(stream.mount.body, rot.euler_to_quaternion((1.0, 0.5, 0.0)))
