@@ -251,6 +251,44 @@ _MORE_ROTATION = [
             'which passes finite ones as before'},
 ]
 
+_RF = 'orientation_node/reframe.py'
+_SC = 'orientation_node/stream_config.py'
+_TERMS = 'each term is 0.0 or nan; a sum or difference of them is 0.0 exactly when all are 0.0'
+_LISTED = "listed = ' and '.join([', '.join(missing[:-1]), missing[-1]] if len(missing) > {}"
+_MORE_NODE_MODULES = [
+    *({'file': _RF, 'function': 'x__rotated_covariance', 'before': ['if total - total == 0.0:'],
+       'after': [after],
+       'why': 'only decides whether to look at the elements one by one: a finite result is '
+              'returned by the next check all the same, a non-finite one handled as before'}
+      for after in ('if total + total == 0.0:', 'if total - total == 1.0:')),
+    *({'file': _RF, 'function': 'x__rotated_vector',
+       'before': ['if (x - x) + (y - y) + (z - z) == 0.0:'], 'after': [after], 'why': _TERMS}
+      for after in ('if (x - x) + (y - y) - (z - z) == 0.0:',
+                    'if (x - x) - (y - y) + (z - z) == 0.0:')),
+    *({'file': _RF, 'function': 'x__vector',
+       'before': ['return _rotated_vector(m, rot.finite3(v, field), field), cov'],
+       'after': [after],
+       'why': 'an element whose covariance is unknown is returned as it is when it is not '
+              'finite or does not rotate: the error, and the field it names, are dropped'}
+      for after in ('return _rotated_vector(m, rot.finite3(v, field), None), cov',
+                    'return _rotated_vector(m, rot.finite3(v, None), field), cov',
+                    'return _rotated_vector(m, rot.finite3(v, ), field), cov')),
+    {'file': _RF, 'function': 'x__vector',
+     'before': ["raise policy.field_error('', error) from None"],
+     'after': ['raise policy.field_error(None, error) from None'], 'why': _FALSY_PREFIX},
+    {'file': _SC, 'function': 'x__check_required',
+     'before': [_LISTED.format(1)], 'after': [_LISTED.format(2)],
+     'why': "for two names both forms are 'a and b'; for one and three or more they agree"},
+    {'file': _SC, 'function': 'x__rotation',
+     'before': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:9]))'],
+     'after': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:10]))'],
+     'why': 'the length is checked to be 9 above, so the slice [6:10] is [6:9]'},
+    {'file': 'orientation_node/cloud.py', 'function': 'x_transform_into',
+     'before': ['x, y, z = (v.astype(numpy.float64) for v in views)'],
+     'after': ['x, y, z = (v.astype(None) for v in views)'],
+     'why': "astype(None) is numpy's default float type, float64"},
+]
+
 EQUIVALENT = [
     # policy.py
     {'file': 'orientation_node/policy.py', 'function': 'x_compose',
@@ -507,4 +545,5 @@ EQUIVALENT = [
                     'if abs(theta) > 2.0 and abs(s) < _HALF_TURNS_SIN:')),
     *_MORE_ROTATION,
     *_MORE_TF,
+    *_MORE_NODE_MODULES,
 ]
