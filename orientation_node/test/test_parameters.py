@@ -180,6 +180,7 @@ def test_the_wrong_type_wording_shows_an_array_from_a_request_as_a_list():
 @pytest.mark.parametrize('value,expected,got', [
     (5, Parameter.Type.BOOL, 'true or false, got 5'),
     ('on', Parameter.Type.BOOL, "true or false, got 'on'"),
+    ('5', Parameter.Type.BOOL, "true or false, got '5'"),    # a string stays a string
     (1.5, Parameter.Type.INTEGER, 'an integer, got 1.5'),
     ([1, 2], Parameter.Type.DOUBLE,
      'a floating-point number (with a decimal point, e.g. 1.0), got [1, 2]'),
@@ -393,3 +394,23 @@ def test_descriptors_state_ranges_and_constraints():
     assert position.description == by_name['initial_pose.position'].description
     assert position.additional_constraints == '3 finite numbers [m]'
     assert range_text(by_name['frame_id']) == ''
+
+
+@pytest.mark.parametrize('name, value, text', [
+    ('tf_rate', 'fast',
+     "tf_rate must be a floating-point number (with a decimal point, e.g. 1.0), got 'fast'"),
+    ('publish_tf', 1, 'publish_tf must be true or false, got 1'),
+    ('initial_pose.position', ['a', 'b', 'c'],
+     'initial_pose.position must be a list of 3 floating-point numbers (each with a decimal '
+     "point, e.g. 0.0), got ['a', 'b', 'c']"),
+])
+def test_a_set_request_of_the_wrong_type_reads_as_at_start(watched, name, value, text):
+    node, params, changes = watched
+    assert _call(params.service, **{name: value}) == [(False, text)]
+    assert changes == [] and node.get_parameter(name).type_ != Parameter(name, value=value).type_
+
+
+def test_an_empty_list_default_means_a_list_of_strings():
+    with pytest.raises(ValueError) as info:
+        check_type('streams', [], 5)
+    assert str(info.value) == 'streams must be a list of strings (e.g. [a, b]), got 5'
