@@ -80,6 +80,13 @@ _MORE_TF = [
 ]
 
 _MORE_ROTATION = [
+    *({'file': _R + 'quaternion.py', 'function': function, 'before': [before],
+       'after': [before.replace('0.0 + ', '1.0 + ', 1)],
+       'why': 'the sum only raises TypeError for what cannot be added (a string: 1.0 + str '
+              'fails as 0.0 + str does); its value is never used'}
+      for function, before in (
+          ('x_multiply', '0.0 + w1 + x1 + y1 + z1   # 0.0 first: strings would add up'),
+          ('x_rotate_many', '0.0 + x + y + z   # 0.0 first: strings would add up'))),
     # multiply: which path a product takes; the result is the same either way
     *({'file': _R + 'quaternion.py', 'function': 'x_multiply', 'before': ['if s - s == 0:'],
        'after': [after],
