@@ -203,6 +203,15 @@ _MORE_ROTATION = [
           [('t = w * w + x * x + y * y + z * z', a)
            for a in _sign_flips('t = w * w + x * x + y * y + z * z')]
           + [('if not 0.0 < t < _INF:', 'if not 1.0 < t < _INF:')])),
+    {'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion',
+     'before': ['return (w + 0.0, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)'],
+     'after': ['return (w - 0.0, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)'],
+     'why': 'w + 0.0 and w - 0.0 differ only for w = -0.0, and w is never -0.0: for a '
+            'proper sequence it is c1 cos(hp), for the others a sum or difference of two '
+            'products whose first, c0 c1 c2, is never zero (the cosine of a double is at '
+            "least about 4e-19 in magnitude, K. C. Ng's argument-reduction bound, so three "
+            'of them cannot underflow), and a sum or difference is -0.0 only when both '
+            'terms are zeros'},
     {'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion', 'before': ['if eps > 0:'],
      'after': ['if eps >= 0:'], 'why': 'eps is 1 or -1, never 0'},
     *({'file': _R + 'euler.py', 'function': 'x_euler_to_quaternion',
@@ -367,6 +376,12 @@ EQUIVALENT = [
      'before': ['self._pending = self.settings'], 'after': ['self._pending = None'],
      'why': 'the first _pending is never read: rclpy calls _commit only after _check '
             'accepted the change, and _check sets _pending first'},
+    {'file': 'orientation_node/parameters.py', 'function': 'x__type_reason',
+     'before': ["return ''"], 'after': ["return 'XXXX'"],
+     'why': "unreachable: the types differ here (equal ones returned '' above) and "
+            'check_type refuses every value whose rclpy type differs from the current '
+            "value's (test_check_type_refuses_every_value_of_another_rclpy_type), so the "
+            'except returns first'},
     {'file': 'orientation_node/parameters.py', 'function': 'xǁNodeParametersǁ_check',
      'before': ['return SetParametersResult(successful=False, reason=str(error))'],
      'after': ['return SetParametersResult(reason=str(error))'],

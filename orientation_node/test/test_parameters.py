@@ -414,3 +414,91 @@ def test_an_empty_list_default_means_a_list_of_strings():
     with pytest.raises(ValueError) as info:
         check_type('streams', [], 5)
     assert str(info.value) == 'streams must be a list of strings (e.g. [a, b]), got 5'
+
+
+# A stream's parameters are declared by the streams, not by NodeParameters; the same
+# set_parameters service words their wrong types, from the type of their current value.
+
+@pytest.mark.parametrize('name, current, value, text', [
+    ('imu0.mount.rotation', [1.0, 0.0, 0.0, 0.0], ['a', 'b'],
+     'imu0.mount.rotation must be a list of floating-point numbers (each with a decimal '
+     "point, e.g. 0.0), got ['a', 'b']"),        # no length: a stream's lists vary
+    ('imu0.names', ['imu'], [1, 2], 'imu0.names must be a list of strings (e.g. [a, b]), got '
+                                    '[1, 2]'),
+    ('imu0.frame_id', 'base_link', 3, 'imu0.frame_id must be a string, got 3'),
+])
+def test_a_streams_parameter_of_the_wrong_type_is_named(watched, name, current, value, text):
+    node, params, _ = watched
+    node.declare_parameter(name, current)
+    assert _call_named(params.service, name, value) == [(False, text)]
+    assert node.get_parameter(name).value == current
+
+
+def _call_named(service, name, value):
+    from rcl_interfaces.srv import SetParameters
+    request = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
+    response = service._set_parameters_callback(request, SetParameters.Response())
+    return [(r.successful, r.reason) for r in response.results]
+
+
+def test_refusals_that_are_not_about_the_type_keep_rclpys_reason(watched):
+    from rcl_interfaces.msg import Parameter as ParameterMsg, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    node, params, _ = watched
+    # read-only, and of the wrong type too: read-only is the reason
+    assert _call_named(params.service, 'executor', 5) == [
+        (False, 'Trying to set a read-only parameter: executor.')]
+    # no value at all (PARAMETER_NOT_SET) asks rclpy to undeclare it
+    request = SetParameters.Request(parameters=[ParameterMsg(name='tf_rate',
+                                                             value=ParameterValue())])
+    response = params.service._set_parameters_callback(request, SetParameters.Response())
+    assert [(r.successful, r.reason) for r in response.results] == [
+        (False, 'Static parameter cannot be undeclared')]
+    assert node.get_parameter('tf_rate').value == 20.0
+
+
+def test_an_unknown_dotted_name_gets_the_closest_dotted_parameter(watched):
+    _, params, _ = watched
+    assert _call_named(params.service, 'initial_pose.positon', [1.0, 2.0, 3.0]) == [
+        (False, "this node has no parameter 'initial_pose.positon' (did you mean "
+                "'initial_pose.position'?)")]
+
+
+_EVERY_TYPE = [True, 5, 2.5, 'a', [b'\x01'], [True], [1, 2], [1.0], ['a'], ['a', 'b'],
+               array.array('q', [1]), array.array('d', [1.0, 2.0])]
+
+
+def _rclpy_type(value):
+    return Parameter('x', value=list(value) if isinstance(value, array.array) else value).type_
+
+
+@pytest.mark.parametrize('default', [v for v in _EVERY_TYPE if not isinstance(v, array.array)])
+@pytest.mark.parametrize('counted', [True, False])
+def test_check_type_refuses_every_value_of_another_rclpy_type(default, counted):
+    """What parameters._type_reason relies on: a type rclpy refuses is one the node words."""
+    for value in _EVERY_TYPE:
+        if _rclpy_type(value) != _rclpy_type(default):
+            with pytest.raises(ValueError):
+                check_type('x', default, value, counted)
+        else:
+            check_type('x', default, value, False)
+
+
+def test_a_one_element_list_default_names_its_element_type():
+    with pytest.raises(ValueError) as info:
+        check_type('streams', ['imu0'], 5)
+    assert str(info.value) == 'streams must be a list of strings (e.g. [a, b]), got 5'
+
+
+def test_an_rclpy_type_refusal_the_node_agrees_with_keeps_rclpys_text():
+    # the value fits the type rclpy expects (only rclpy's own reason can explain it)
+    error = InvalidParameterTypeException(Parameter('use_sim_time', value=True),
+                                          Parameter.Type.BOOL)
+    assert rclpy_refusal(error) == str(error)
+
+
+def test_rclpys_type_wording_from_another_exception_keeps_its_text():
+    from rclpy.exceptions import ParameterException
+    error = ParameterException("Trying to set parameter 'use_sim_time' to '5' of type "
+                               "'INTEGER', expecting type 'BOOL'", 'use_sim_time')
+    assert rclpy_refusal(error) == str(error)

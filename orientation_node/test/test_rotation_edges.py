@@ -304,3 +304,27 @@ def test_slerp_at_the_edges(q1, q2, t):
     out = rot.slerp(q1, q2, t)
     assert abs(math.hypot(*out) - 1.0) <= 4e-16
     assert X.q_error(out, X.slerp(q1, q2, t)) <= LIMIT
+
+
+# An exact zero w from Euler angles: a1 = a2 = π makes w = c0 c1 c2 - s0 s1 s2 with
+# c1 c2 = cos(π/2)² a double, and a0 = 2 cos(π/2)² (sin of its half is itself) cancels it.
+_C2 = math.cos(math.pi / 2) ** 2
+
+
+@pytest.mark.parametrize('angles, sequence, expected', [
+    ((2 * _C2, math.pi, math.pi), 'zyx', (0.0, math.cos(math.pi / 2), math.cos(math.pi / 2),
+                                          1.0)),
+    ((-2 * _C2, math.pi, math.pi), 'xyz', (0.0, 1.0, -math.cos(math.pi / 2),
+                                           -math.cos(math.pi / 2))),
+])
+def test_euler_angles_with_an_exact_zero_w_give_the_canonical_sign(angles, sequence, expected):
+    q = rot.euler_to_quaternion(angles, sequence)
+    assert q == expected and math.copysign(1.0, q[0]) == 1.0      # +0.0, never -0.0
+    assert q == rot.canonical(rot.euler_to_quaternion(angles, sequence, signed=True))
+
+
+def test_values_that_are_not_numbers_are_quoted_as_given_in_messages():
+    from orientation_node.rotation._base import _fmt
+    assert _fmt((1, 2.5, -3)) == '(1.0, 2.5, -3.0)'
+    assert _fmt(('a', 1)) == "('a', 1)"
+    assert _fmt((1j, 0.0)) == '(1j, 0.0)'
