@@ -304,23 +304,18 @@ def test_a_topic_name_rcl_refuses_is_one_line(echo_runs):
                    "must not contain characters other than alphanumerics, '_', '~', '{', or '}'"]
 
 
-def test_an_environment_rcl_refuses_is_one_line():
-    env = dict(os.environ, ROS_DOMAIN_ID='abc')
+@pytest.mark.parametrize('domain, reason', [
+    ('abc', 'rcl refused the environment: ROS_DOMAIN_ID is not an integral number'),
+    # Fast DDS would end the process with its own lines creating the participant
+    ('233', 'ROS_DOMAIN_ID is 233, but DDS maps a domain to UDP ports only up to 232: choose a '
+            'domain from 0 to 232 (0 to 101 keeps clear of the ephemeral ports on Linux)'),
+])
+def test_an_environment_rcl_or_dds_refuses_is_one_line(domain, reason):
+    env = dict(os.environ, ROS_DOMAIN_ID=domain)
     out = subprocess.run([executable(), '/imu/data', '--wait', '1'], capture_output=True,
                          text=True, timeout=TIMEOUT, env=env, stdin=subprocess.DEVNULL)
     assert (out.returncode, out.stdout) == (1, ''), out.stderr
-    assert out.stderr == ('orientation-echo: error: rcl refused the environment: ROS_DOMAIN_ID '
-                          'is not an integral number\n')
-
-
-def test_a_domain_dds_cannot_use_is_one_line():
-    env = dict(os.environ, ROS_DOMAIN_ID='233')
-    out = subprocess.run([executable(), '/imu/data', '--wait', '1'], capture_output=True,
-                         text=True, timeout=TIMEOUT, env=env, stdin=subprocess.DEVNULL)
-    assert (out.returncode, out.stdout) == (1, ''), out.stderr
-    assert out.stderr == ('orientation-echo: error: ROS_DOMAIN_ID is 233, but DDS maps a '
-                          'domain to UDP ports only up to 232: choose a domain from 0 to 232 '
-                          '(0 to 101 keeps clear of the ephemeral ports on Linux)\n')
+    assert out.stderr == f'orientation-echo: error: {reason}\n'
 
 
 @pytest.mark.parametrize('args', [['--ros-args'], ['/imu/data', '--ros-args', '-p', 'a:=1'],
