@@ -376,12 +376,6 @@ EQUIVALENT = [
      'before': ['self._pending = self.settings'], 'after': ['self._pending = None'],
      'why': 'the first _pending is never read: rclpy calls _commit only after _check '
             'accepted the change, and _check sets _pending first'},
-    {'file': 'orientation_node/parameters.py', 'function': 'x__type_reason',
-     'before': ["return ''"], 'after': ["return 'XXXX'"],
-     'why': "unreachable: the types differ here (equal ones returned '' above) and "
-            'check_type refuses every value whose rclpy type differs from the current '
-            "value's (test_check_type_refuses_every_value_of_another_rclpy_type), so the "
-            'except returns first'},
     {'file': 'orientation_node/parameters.py', 'function': 'xǁNodeParametersǁ_check',
      'before': ['return SetParametersResult(successful=False, reason=str(error))'],
      'after': ['return SetParametersResult(reason=str(error))'],

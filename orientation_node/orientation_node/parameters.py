@@ -205,22 +205,25 @@ def check_type(name, default, value, counted=True):
     """
     if isinstance(value, array.array):   # as rclpy hands over an array from a request
         value = list(value)
-    kind = list if isinstance(default, (list, array.array)) else type(default)
-    if kind is list:
+    what = type_words(default, counted)
+    if isinstance(default, (list, array.array)):
         element = type(default[0]) if default else str
-        if element is str:
-            what = 'a list of strings (e.g. [a, b])'
-        else:
-            count = f'{len(default)} ' if counted else ''
-            what = (f'a list of {count}floating-point numbers (each with a decimal point, e.g. '
-                    '0.0)')
         ok = not isinstance(value, (str, bytes)) and hasattr(value, '__iter__') and all(
             type(v) is element for v in value)
     else:
-        what = _KINDS[kind]
-        ok = type(value) is kind
+        ok = type(value) is type(default)
     if not ok:
         raise ValueError(f'{name} must be {what}, got {value!r}')
+
+
+def type_words(default, counted=True):
+    """Return what a value of ``default``'s type is, in the user's terms (see check_type)."""
+    if not isinstance(default, (list, array.array)):
+        return _KINDS[type(default)]
+    if not default or type(default[0]) is str:
+        return 'a list of strings (e.g. [a, b])'
+    count = f'{len(default)} ' if counted else ''
+    return f'a list of {count}floating-point numbers (each with a decimal point, e.g. 0.0)'
 
 
 #: A value of each type rclpy refuses in InvalidParameterTypeException, for :func:`check_type`.
@@ -444,7 +447,9 @@ def _type_reason(node, parameter):
         check_type(parameter.name, default, parameter.value, counted)
     except ValueError as error:
         return str(error)
-    return ''
+    # an empty list passes check_type, but ROS gave it a type of its own
+    kind = parameter.type_.name.lower().replace('_', ' ')
+    return f'{parameter.name} must be {type_words(default, counted)}, got an empty {kind} []'
 
 
 class NodeParameters:

@@ -677,7 +677,8 @@ def test_orientation_listeners_get_each_known_reframed_orientation(harness):
         finally:
             pipe.close()
         (name, header, q) = heard[0]
-        assert len(heard) == 1                          # the unknown one is not passed on
+        # the unknown one is not passed on (the first may have been sent more than once)
+        assert {h.stamp.nanosec for _, h, _ in heard} == {out.header.stamp.nanosec}
         assert name == 'hook0' and header.frame_id == 'base_link'
         assert same_rotation(q, (1.0, 0.0, 0.0, 0.0))   # (w, x, y, z): the robot is level
     finally:

@@ -474,14 +474,39 @@ def _rclpy_type(value):
 
 @pytest.mark.parametrize('default', [v for v in _EVERY_TYPE if not isinstance(v, array.array)])
 @pytest.mark.parametrize('counted', [True, False])
-def test_check_type_refuses_every_value_of_another_rclpy_type(default, counted):
-    """What parameters._type_reason relies on: a type rclpy refuses is one the node words."""
-    for value in _EVERY_TYPE:
-        if _rclpy_type(value) != _rclpy_type(default):
+def test_check_type_refuses_every_non_empty_value_of_another_rclpy_type(default, counted):
+    """A type rclpy refuses is one the node words (an empty list: see the next test)."""
+    for value in _EVERY_TYPE + [[], array.array('d'), array.array('q')]:
+        if isinstance(value, (list, array.array)) and len(value) == 0:
+            if isinstance(default, list):
+                check_type('x', default, value, counted)     # any empty list is a list
+            else:
+                with pytest.raises(ValueError):
+                    check_type('x', default, value, counted)
+        elif _rclpy_type(value) != _rclpy_type(default):
             with pytest.raises(ValueError):
                 check_type('x', default, value, counted)
         else:
             check_type('x', default, value, False)
+
+
+@pytest.mark.parametrize('field', ['string_array_value', 'bool_array_value',
+                                   'integer_array_value'])
+def test_an_empty_list_of_another_type_is_named_in_the_users_terms(watched, field):
+    """check_type takes any empty list for a list; rclpy refuses its type: named anyway."""
+    from rcl_interfaces.msg import Parameter as ParameterMsg, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    node, params, changes = watched
+    kind = {'string_array_value': 9, 'bool_array_value': 6, 'integer_array_value': 7}[field]
+    value = ParameterValue(type=kind)
+    request = SetParameters.Request(parameters=[ParameterMsg(name='initial_pose.position',
+                                                             value=value)])
+    response = params.service._set_parameters_callback(request, SetParameters.Response())
+    words = field.replace('_value', '').replace('_', ' ')
+    assert [(r.successful, r.reason) for r in response.results] == [
+        (False, 'initial_pose.position must be a list of 3 floating-point numbers (each with a '
+                f'decimal point, e.g. 0.0), got an empty {words} []')]
+    assert changes == [] and node.get_parameter('initial_pose.position').value == [0.0] * 3
 
 
 def test_a_one_element_list_default_names_its_element_type():
