@@ -42,7 +42,6 @@ _FLOATS = ('what is read from the array is converted to float64 next in any case
            'vector_norm, unit_vector, is_same_transform and the point of rotation_matrix, '
            'where it matters, are tested with float32 and Fraction inputs')
 _FLOAT64 = (
-    ('x__rotation_part', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
     ('x_rotation_matrix', 'd = numpy.asarray(direction, dtype=numpy.float64)[:3]'),
     ('x_rotation_from_matrix', 'm = numpy.asarray(matrix, dtype=numpy.float64)'),
     ('x_translation_matrix', 'm[:3, 3] = numpy.asarray(direction, dtype=numpy.float64)[:3]'),

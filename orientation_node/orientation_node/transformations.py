@@ -187,9 +187,17 @@ def _matrix4(r):
 
 def _rotation_part(matrix):
     """Return the upper-left 3×3 of a 3×3 or 4×4 matrix as rows of floats."""
-    m = numpy.asarray(matrix, dtype=numpy.float64)
+    try:
+        m = numpy.asarray(matrix, dtype=numpy.float64)
+    except (TypeError, ValueError):   # ragged, or entries that are not numbers
+        raise RotationError('matrix', f'must be a 3×3 or 4×4 matrix of numbers, got '
+                                      f'{matrix!r}') from None
     if m.ndim != 2 or m.shape[0] < 3 or m.shape[1] < 3:
         raise RotationError('matrix', f'must be 3×3 or 4×4, got shape {m.shape}')
+    if not numpy.isfinite(m).all() and any(
+            v is None for v in numpy.asarray(matrix, dtype=object).ravel()):
+        # numpy reads None as nan: name what was given
+        raise RotationError('matrix', f'must hold numbers only, got {matrix!r}')
     return tuple(tuple(float(v) for v in row[:3]) for row in m[:3])
 
 

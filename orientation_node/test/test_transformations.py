@@ -772,3 +772,25 @@ def test_float32_and_fraction_inputs_are_read_as_float64():
     r[:3, 3] = [1.0, 0.5, -0.75]
     as_fractions = [[Fraction(c) for c in row] for row in r.tolist()]
     assert tft.is_same_transform(as_fractions, r) is True
+
+
+@pytest.mark.parametrize('function', [tft.quaternion_from_matrix, tft.euler_from_matrix])
+@pytest.mark.parametrize('matrix, text', [
+    ([[1, 0, 0], [0, 1, None], [0, 0, 1]],
+     'matrix must hold numbers only, got [[1, 0, 0], [0, 1, None], [0, 0, 1]]'),
+    ([[1, 0, 0], [0, 1], [0, 0, 1]],
+     'matrix must be a 3×3 or 4×4 matrix of numbers, got [[1, 0, 0], [0, 1], [0, 0, 1]]'),
+    ([['a', 0, 0], [0, 1, 0], [0, 0, 1]],
+     "matrix must be a 3×3 or 4×4 matrix of numbers, got [['a', 0, 0], [0, 1, 0], [0, 0, 1]]"),
+])
+def test_a_matrix_of_what_is_not_numbers_is_named_as_given(function, matrix, text):
+    # numpy alone reads None as nan, and a ragged or text matrix raises its own errors
+    with pytest.raises(RotationError) as info:
+        function(matrix)
+    assert str(info.value) == text
+
+
+def test_a_nan_entry_is_still_named_as_nan():
+    with pytest.raises(RotationError) as info:
+        tft.quaternion_from_matrix([[1, 0, 0], [0, 1, 0], [0, 0, math.nan]])
+    assert 'nan' in str(info.value) and 'numbers only' not in str(info.value)
