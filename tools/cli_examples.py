@@ -72,14 +72,15 @@ def main(argv=None):
     if stop.requested:
         return 130
     try:
-        check_domain(os.environ)
-    except StartupError as error:
-        print(f'cli_examples: {error}', file=sys.stderr)
-        return 1
-    try:
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     except RuntimeError as error:   # rcl refused the environment (e.g. ROS_DOMAIN_ID=abc)
         print(f'cli_examples: {environment_failure(error)}', file=sys.stderr)
+        return 1
+    try:
+        check_domain(os.environ, rclpy.get_default_context().get_domain_id())
+    except StartupError as error:
+        print(f'cli_examples: {error}', file=sys.stderr)
+        rclpy.try_shutdown()
         return 1
     node = rclpy.create_node('cli_examples')
     try:

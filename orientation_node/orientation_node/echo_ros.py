@@ -123,10 +123,6 @@ def run(args, style):
     # our stop handler (orientation_node.stop) instead of rclpy's, which raises
     # KeyboardInterrupt wherever Python runs when a signal arrives
     try:
-        startup.check_domain(os.environ)
-    except startup.StartupError as error:
-        raise echo.EchoError(str(error)) from None
-    try:
         rclpy.init(args=[echo.PROG], signal_handler_options=SignalHandlerOptions.NO)
     except RuntimeError as error:   # with no arguments given to it, rcl refused the environment
         raise echo.EchoError(startup.environment_failure(error)) from None
@@ -134,6 +130,10 @@ def run(args, style):
     try:
         if stop.requested:
             return 0
+        try:
+            startup.check_domain(os.environ, rclpy.get_default_context().get_domain_id())
+        except startup.StartupError as error:
+            raise echo.EchoError(str(error)) from None
         # a hidden name (leading underscore), as ros2cli's own nodes have
         node = Node(f'_orientation_echo_{os.getpid()}', enable_rosout=False,
                     start_parameter_services=False)

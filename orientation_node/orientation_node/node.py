@@ -505,7 +505,6 @@ def main(args=None):
         # line below replaces them (they are written out when the node does start)
         with startup.held_stderr():
             secured = startup.security_enabled(os.environ)
-            startup.check_domain(os.environ)
             if secured:
                 startup.fail_closed(os.environ)
             try:
@@ -518,6 +517,8 @@ def main(args=None):
                     environment=not secured and _refuses_environment())) from None
             if stop.requested:
                 return 0
+            # before the middleware creates its participant, which it may not survive
+            startup.check_domain(os.environ, rclpy.get_default_context().get_domain_id())
             with warnings.catch_warnings():
                 # rclpy warns 'Failed to fini rosout publisher' after a node it could not
                 # create (e.g. no DDS security); the error itself is reported below

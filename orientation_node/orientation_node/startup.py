@@ -48,22 +48,24 @@ class StartupError(Exception):
     """The node cannot start; ``str(error)`` is the reason, in the user's terms."""
 
 
-def check_domain(environ):
+def check_domain(environ, domain):
     """
-    Refuse a ROS_DOMAIN_ID that rcl takes but a DDS middleware cannot map to ports.
+    Refuse a domain that rcl took but a DDS middleware cannot map to ports.
 
-    rcl reads the value as an unsigned number (refusing text and values past 2^64 itself);
+    ``domain`` is what rcl read from ROS_DOMAIN_ID (``Context.get_domain_id()``, after
+    ``rclpy.init``): rcl reads it as C's ``strtoul`` does (``0300`` is 192, ``0x100`` is
+    256, ``-5`` wraps around), and takes ``-1`` (SIZE_MAX) as the default domain.
     ``rmw_zenoh_cpp`` has no port mapping, so any domain it is given is left to it.
 
-    :raises StartupError: naming the value and the range
+    :raises StartupError: naming the value (and the domain rcl read, where they differ)
     """
-    value = environ.get('ROS_DOMAIN_ID', '').strip()
-    if 'zenoh' in environ.get('RMW_IMPLEMENTATION', '') or not re.fullmatch('[0-9]+', value):
+    if 'zenoh' in environ.get('RMW_IMPLEMENTATION', ''):
         return
-    domain = int(value)
     if MAX_DDS_DOMAIN_ID < domain < _RCL_DEFAULT_DOMAIN_ID:
+        value = environ.get('ROS_DOMAIN_ID', '').strip()
+        read = '' if value == str(domain) else f' (rcl reads domain {domain})'
         raise StartupError(
-            f'ROS_DOMAIN_ID is {value}, but DDS maps a domain to UDP ports only up to '
+            f'ROS_DOMAIN_ID is {value}{read}, but DDS maps a domain to UDP ports only up to '
             f'{MAX_DDS_DOMAIN_ID}: choose a domain from 0 to {MAX_DDS_DOMAIN_ID} (0 to 101 '
             'keeps clear of the ephemeral ports on Linux)')
 

@@ -205,26 +205,34 @@ def test_held_stderr_writes_out_before_any_other_error(capfd):
     assert capfd.readouterr().err == 'context\n'
 
 
-@pytest.mark.parametrize('value', ['233', ' 300', '65535', '18446744073709551614'])
-def test_a_domain_dds_cannot_map_to_ports_is_refused(value):
-    with pytest.raises(startup.StartupError) as caught:
-        startup.check_domain({'ROS_DOMAIN_ID': value})
-    assert str(caught.value) == (
-        f'ROS_DOMAIN_ID is {value.strip()}, but DDS maps a domain to UDP ports only up to 232: '
-        'choose a domain from 0 to 232 (0 to 101 keeps clear of the ephemeral ports on Linux)')
+_RANGE = ('but DDS maps a domain to UDP ports only up to 232: choose a domain from 0 to 232 '
+          '(0 to 101 keeps clear of the ephemeral ports on Linux)')
 
 
-@pytest.mark.parametrize('environ', [
-    {}, {'ROS_DOMAIN_ID': ''}, {'ROS_DOMAIN_ID': '0'}, {'ROS_DOMAIN_ID': '232'},
-    {'ROS_DOMAIN_ID': ' 7 '},
-    # what rcl itself refuses or reads as the default domain is left to rcl
-    {'ROS_DOMAIN_ID': 'abc'}, {'ROS_DOMAIN_ID': '-1'}, {'ROS_DOMAIN_ID': '²'},
-    {'ROS_DOMAIN_ID': '18446744073709551615'}, {'ROS_DOMAIN_ID': '18446744073709551616'},
-    # a middleware without DDS ports
-    {'ROS_DOMAIN_ID': '300', 'RMW_IMPLEMENTATION': 'rmw_zenoh_cpp'},
+@pytest.mark.parametrize('value, domain, text', [
+    ('233', 233, 'ROS_DOMAIN_ID is 233, '),
+    (' 300', 300, 'ROS_DOMAIN_ID is 300, '),
+    ('18446744073709551614', 2 ** 64 - 2, 'ROS_DOMAIN_ID is 18446744073709551614, '),
+    # rcl reads it as C's strtoul does: the domain it read is named beside the value
+    ('0x100', 256, 'ROS_DOMAIN_ID is 0x100 (rcl reads domain 256), '),
+    ('300abc', 300, 'ROS_DOMAIN_ID is 300abc (rcl reads domain 300), '),
+    ('-5', 2 ** 64 - 5, 'ROS_DOMAIN_ID is -5 (rcl reads domain 18446744073709551611), '),
 ])
-def test_a_domain_rcl_or_the_middleware_decides_is_left_to_them(environ):
-    assert startup.check_domain(environ) is None
+def test_a_domain_dds_cannot_map_to_ports_is_refused(value, domain, text):
+    with pytest.raises(startup.StartupError) as caught:
+        startup.check_domain({'ROS_DOMAIN_ID': value}, domain)
+    assert str(caught.value) == text + _RANGE
+
+
+@pytest.mark.parametrize('environ, domain', [
+    ({}, 0), ({'ROS_DOMAIN_ID': '232'}, 232), ({'ROS_DOMAIN_ID': '0300'}, 192),
+    # what rcl reads as "no domain given" is the default domain
+    ({'ROS_DOMAIN_ID': '-1'}, 2 ** 64 - 1),
+    # a middleware without DDS ports
+    ({'ROS_DOMAIN_ID': '300', 'RMW_IMPLEMENTATION': 'rmw_zenoh_cpp'}, 300),
+])
+def test_a_domain_dds_can_use_or_that_is_not_dds_is_left_alone(environ, domain):
+    assert startup.check_domain(environ, domain) is None
 
 
 _REMAP = '(e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'
