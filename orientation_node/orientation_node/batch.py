@@ -37,13 +37,15 @@ from rclpy.exceptions import InvalidHandle
 from rclpy.executors import (ConditionReachedException, ExternalShutdownException,
                              ShutdownException, SingleThreadedExecutor, TimeoutException,
                              await_or_execute)
-
-from orientation_node import unlocked
+from rclpy.logging import get_logger
 
 from orientation_node import conversions as conv
 from orientation_node import rotation as rot
+from orientation_node import unlocked
 
 __all__ = ['Worker', 'WorkerGroup', 'rotate_in_place']
+
+_LOGGER = get_logger('orientation_node.batch')
 
 
 class WorkerGroup(CallbackGroup):
@@ -82,7 +84,9 @@ class _GroupExecutor(SingleThreadedExecutor):
 
     def _take_service(self, srv):
         if srv.srv_type not in self._io:
-            self._io[srv.srv_type] = unlocked.service_io(srv.srv_type)
+            # rclpy's handle gives the rcl_service_t address as .pointer; without it, rclpy's path
+            self._io[srv.srv_type] = (unlocked.service_io(srv.srv_type)
+                                      if hasattr(srv.handle, 'pointer') else None)
         io = self._io[srv.srv_type]
         if io is None:
             return super()._take_service(srv)
@@ -91,13 +95,20 @@ class _GroupExecutor(SingleThreadedExecutor):
                 taken = io.take(srv.handle)
         except InvalidHandle:   # destroyed meanwhile: nothing to do, as in rclpy
             return None
+        except Exception as error:  # noqa: B902 - rclpy would never wait on it again
+            # an exception here escapes before rclpy marks the service ready to be
+            # waited on again; this request is lost, the service goes on
+            _LOGGER.error(f'{srv.srv_name}: could not take a request: {error!r}',
+                          throttle_duration_sec=10.0)
+            return None
         if taken is None:
             return None
         request, request_id = taken
 
         async def _execute():
             response = await await_or_execute(srv.callback, request, srv.srv_type.Response())
-            if not isinstance(response, srv.srv_type.Response):
+            # exactly the type: the generated C conversion asserts it (a subclass too)
+            if type(response) is not srv.srv_type.Response:
                 raise TypeError(f'{srv.srv_name}: the callback returned {type(response)!r}')
             with srv.handle:
                 io.send(srv.handle, response, request_id)

@@ -124,6 +124,7 @@ class ServiceIO:
     def __init__(self, srv_type, rcl):
         self.request = _MessageType(srv_type.Request)
         self.response = _MessageType(srv_type.Response)
+        self._response_type = srv_type.Response
         self._rcl = rcl
 
     def take(self, handle):
@@ -151,6 +152,10 @@ class ServiceIO:
         Return False, with rclpy's warning, when the middleware gave up on a client it
         no longer sees; True when sent.
         """
+        if type(response) is not self._response_type:
+            # the generated conversion asserts the exact type: the process would abort
+            raise TypeError(f'a response must be a {self._response_type.__name__}, got '
+                            f'{type(response).__name__}')
         message = self.response.new()
         try:
             if not self.response.from_py(response, message):

@@ -40,3 +40,42 @@ def test_release_leaves_short_lists_and_other_fields():
     req = Interpolate.Request(fractions=[0.0, 0.5, 1.0])
     unlocked.release(req)
     assert list(req.fractions) == [0.0, 0.5, 1.0]
+
+
+def test_a_response_of_another_type_is_refused_before_the_c_conversion():
+    # the generated conversion asserts the exact type and would abort the process
+    io = unlocked.service_io(RotatePoints)
+
+    class Derived(RotatePoints.Response):
+        pass
+    for wrong in (RotatePoints.Request(), ComposePoses.Response(), Derived()):
+        with pytest.raises(TypeError) as info:
+            io.send(None, wrong, None)
+        assert str(info.value).startswith('a response must be a RotatePoints_Response, got ')
+
+
+def test_rclpy_still_takes_services_through_the_method_the_batch_executor_overrides():
+    """orientation_node.batch overrides Executor._take_service; rclpy must still call it."""
+    import inspect
+    from rclpy.executors import Executor
+    from orientation_node.batch import _GroupExecutor
+    assert list(inspect.signature(Executor._take_service).parameters) == ['self', 'srv']
+    assert 'self._take_service' in inspect.getsource(Executor._wait_for_ready_callbacks)
+    assert _GroupExecutor._take_service is not Executor._take_service
+
+
+@pytest.mark.dds   # a participant of its own (no other process)
+def test_the_service_handle_gives_its_rcl_pointer():
+    import rclpy
+    from rclpy.node import Node
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = Node('unlocked_pointer_test', context=context, start_parameter_services=False,
+                    enable_rosout=False)
+        srv = node.create_service(RotatePoints, 'unlocked_pointer_test', lambda q, r: r)
+        with srv.handle:
+            assert isinstance(srv.handle.pointer, int) and srv.handle.pointer
+        node.destroy_node()
+    finally:
+        context.try_shutdown()
