@@ -198,12 +198,13 @@ class Harness:
             self._clients[key] = self.node.create_client(srv_type, f'{NODE}/{name}')
         return self._clients[key]
 
-    def call(self, srv_type, name, request=None, timeout=10.0):
+    def call(self, srv_type, name, request=None, timeout=10.0, retry=True):
         """
         Call a service of the node and return the response.
 
         If no answer came in half the timeout, the request is sent once more, by a new
-        client (every service of the node is idempotent). Two ways an answer the node
+        client (the node's services change nothing but their counts on /diagnostics, so
+        a test that counts calls passes ``retry=False``). Two ways an answer the node
         sent can miss a client, neither the node's:
 
         - a client that has just discovered the service can lose its first response:
@@ -220,6 +221,9 @@ class Harness:
         assert client.wait_for_service(timeout_sec=timeout), f'{name} not available'
         request = request if request is not None else srv_type.Request()
         future = client.call_async(request)
+        if not retry:
+            assert self.spin_until(future.done, timeout), f'{name} did not answer'
+            return future.result()
         if not self.spin_until(future.done, timeout / 2):
             client.remove_pending_request(future)
             self.node.destroy_client(self._clients.pop((srv_type, name)))
