@@ -9,10 +9,10 @@ the same client in the same run.
 import json
 import math
 import os
-import select
 import statistics
 import subprocess
 import sys
+import threading
 import time
 
 from geometry_msgs.msg import Point, Quaternion
@@ -277,15 +277,23 @@ def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0)
     # The window opens when the caller calls (its line on stderr), not when it starts:
     # while a new process's participant is being discovered, this process's own
     # publish can block for about 330 ms here, which says nothing about the node.
+    # A thread reads the caller's stderr line by line (select on the pipe would miss a
+    # 'calling' already read into the file object's buffer with an earlier line).
     before = []
-    while True:
-        client.spin_until(lambda: select.select([caller.stderr], [], [], 0)[0], 120.0)
-        line = caller.stderr.readline()
-        if line.strip() == 'calling':
-            break
-        if not line:
-            raise RuntimeError('call_client failed: ' + '\n'.join(before)[-500:])
-        before.append(line.strip())
+    calling = threading.Event()
+
+    def read_stderr():
+        for line in caller.stderr:
+            if line.strip() == 'calling':
+                calling.set()
+            else:
+                before.append(line.strip())
+    reader = threading.Thread(target=read_stderr, daemon=True)
+    reader.start()
+    client.spin_until(lambda: calling.is_set() or caller.poll() is not None, 120.0)
+    if not calling.is_set():
+        reader.join(5.0)
+        raise RuntimeError('call_client failed: ' + '\n'.join(before)[-500:])
     t0 = time.perf_counter()
     del tf_times[:]
     next_send = t0
@@ -301,10 +309,14 @@ def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0)
             received_at[index] = time.perf_counter()
         rss_peak = max(rss_peak, rss_kib(pid))
     t1 = time.perf_counter()
-    out, err = caller.communicate()
+    out = caller.stdout.read()
+    caller.wait()
+    reader.join(5.0)
     if caller.returncode:
-        raise RuntimeError(f'call_client failed: {err.strip()[-500:]}')
+        raise RuntimeError('call_client failed: ' + '\n'.join(before)[-500:])
     call = json.loads(out)[f'{namespace}/orientation_node/rotate_points'][0]
+    if t1 - t0 < call:
+        raise RuntimeError(f'the window ({t1 - t0:.3f} s) did not cover the call ({call:.3f} s)')
     client.spin_until(lambda: len(got) >= len(sent_at), 5.0)
     for index in range(len(received_at), min(len(got), len(sent_at))):
         received_at[index] = time.perf_counter()
