@@ -216,7 +216,7 @@ def check_type(name, default, value, counted=True):
         raise ValueError(f'{name} must be {what}, got {value!r}')
 
 
-def type_words(default, counted=True):
+def type_words(default, counted):
     """Return what a value of ``default``'s type is, in the user's terms (see check_type)."""
     if not isinstance(default, (list, array.array)):
         return _KINDS[type(default)]

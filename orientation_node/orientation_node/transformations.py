@@ -195,7 +195,7 @@ def _rotation_part(matrix):
     if m.ndim != 2 or m.shape[0] < 3 or m.shape[1] < 3:
         raise RotationError('matrix', f'must be 3×3 or 4×4, got shape {m.shape}')
     if not numpy.isfinite(m).all() and any(
-            v is None for v in numpy.asarray(matrix, dtype=object).ravel()):
+            v is None for v in numpy.asarray(matrix).ravel()):   # object array if None
         # numpy reads None as nan: name what was given
         raise RotationError('matrix', f'must hold numbers only, got {matrix!r}')
     return tuple(tuple(float(v) for v in row[:3]) for row in m[:3])

@@ -509,6 +509,19 @@ def test_an_empty_list_of_another_type_is_named_in_the_users_terms(watched, fiel
     assert changes == [] and node.get_parameter('initial_pose.position').value == [0.0] * 3
 
 
+def test_an_empty_list_of_another_type_for_a_streams_list_names_no_length(watched):
+    from rcl_interfaces.msg import Parameter as ParameterMsg, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    node, params, _ = watched
+    node.declare_parameter('imu0.mount.rotation', [1.0, 0.0, 0.0, 0.0])
+    request = SetParameters.Request(parameters=[ParameterMsg(
+        name='imu0.mount.rotation', value=ParameterValue(type=9))])     # an empty string array
+    response = params.service._set_parameters_callback(request, SetParameters.Response())
+    assert [(r.successful, r.reason) for r in response.results] == [
+        (False, 'imu0.mount.rotation must be a list of floating-point numbers (each with a '
+                'decimal point, e.g. 0.0), got an empty string array []')]
+
+
 def test_a_one_element_list_default_names_its_element_type():
     with pytest.raises(ValueError) as info:
         check_type('streams', ['imu0'], 5)
