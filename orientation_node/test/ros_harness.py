@@ -185,6 +185,32 @@ class Harness:
             self.executor.spin_once(timeout_sec=min(0.05, remaining))
         return True
 
+    def publish_until(self, publisher, msg, collected, timeout=10.0, every=1.0):
+        """
+        Publish ``msg`` until ``collected`` holds a message of the same header.stamp.
+
+        Return the first such message, or None after ``timeout``. The message is
+        published again every ``every`` seconds until then: the graph shows the node's
+        output publisher before that publisher has matched the test's subscription, and
+        a volatile publisher drops what it writes before the match. The node copies an
+        input's stamp, so an output of an earlier message is never taken for this one.
+        """
+        stamp = (msg.header.stamp.sec, msg.header.stamp.nanosec)
+        mine = []
+
+        def arrived():
+            mine.extend(m for m in collected
+                        if (m.header.stamp.sec, m.header.stamp.nanosec) == stamp)
+            return bool(mine)
+        deadline = time.monotonic() + timeout
+        while True:
+            publisher.publish(msg)
+            left = deadline - time.monotonic()
+            if self.spin_until(arrived, min(every, max(left, 0.0))):
+                return mine[0]
+            if time.monotonic() >= deadline:
+                return None
+
     def spin_for(self, seconds):
         """Spin for a while (to let messages arrive)."""
         deadline = time.monotonic() + seconds

@@ -1,7 +1,6 @@
 """A re-framed Imu stream over DDS: its Euler angles (source stamp, robot angles), its health."""
 
 import math
-import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Vector3Stamped
@@ -37,25 +36,6 @@ def sensor_reading(robot):
     return rot.multiply(robot, rot.axis_angle_to_quaternion((1, 0, 0), math.pi))
 
 
-def publish_until_out(h, pub, msg, collected, every=1.0):
-    """
-    Publish ``msg`` every ``every`` s until ``collected`` holds an output of its stamp.
-
-    Return that output, or None after TIMEOUT. The graph shows the node's output publisher
-    before it has matched the test's collector, and what it writes before that is lost.
-    """
-    stamp = (msg.header.stamp.sec, msg.header.stamp.nanosec)
-
-    def mine():
-        return [m for m in collected if (m.header.stamp.sec, m.header.stamp.nanosec) == stamp]
-    deadline = time.monotonic() + TIMEOUT
-    while time.monotonic() < deadline:
-        pub.publish(msg)
-        if h.spin_until(mine, min(every, max(deadline - time.monotonic(), 0.0))):
-            return mine()[0]
-    return None
-
-
 def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
     h = harness
     euler = h.collector(Vector3Stamped, '/euler_test/imu/euler')
@@ -75,7 +55,7 @@ def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
             w, x, y, z = sensor_reading(robot)
             msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = (
                 x, y, z, w)
-            out = publish_until_out(h, pub, msg, euler)
+            out = h.publish_until(pub, msg, euler, TIMEOUT)
             assert out is not None, 'no euler angles'
             assert (out.header.stamp.sec, out.header.stamp.nanosec) == (1000 + i, 123)
             assert out.header.frame_id == 'base_link'
@@ -85,7 +65,7 @@ def test_imu_stream_euler_angles_carry_the_source_stamp(streams_node, harness):
         msg.orientation_covariance[0] = -1.0
         msg.header.stamp.sec = 2000
         # the re-framed Imu goes out after its angles would have
-        assert publish_until_out(h, pub, msg, reframed) is not None
+        assert h.publish_until(pub, msg, reframed, TIMEOUT) is not None
         h.spin_for(0.2)
         assert all(m.header.stamp.sec != 2000 for m in euler)
     finally:

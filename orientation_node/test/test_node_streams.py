@@ -14,7 +14,6 @@ from pathlib import Path
 import re
 import shlex
 import tempfile
-import time
 
 from geometry_msgs.msg import TransformStamped
 from hypothesis import given, HealthCheck, settings, strategies as st
@@ -99,27 +98,12 @@ class Pipe:
         """
         Publish ``msg`` and return its re-framed output, or None if none came in ``timeout``.
 
-        Each message gets its own header.stamp.nanosec, and the output is the one with
-        that stamp (the node copies the stamp), so a late one is never taken for another.
-        The message is published again every ``RESEND`` seconds until its output comes:
-        the graph shows the node's output publisher before that publisher has matched the
-        collector, and a volatile publisher drops what it writes before the match.
+        Each message gets its own header.stamp.nanosec; it is published again every
+        ``RESEND`` seconds until its output comes (Harness.publish_until).
         """
         Pipe.sent += 1
-        stamp = msg.header.stamp.nanosec = Pipe.sent
-        mine = []
-
-        def arrived():
-            mine.extend(m for m in self.got if m.header.stamp.nanosec == stamp)
-            return bool(mine)
-        deadline = time.monotonic() + timeout
-        while True:
-            self.pub.publish(msg)
-            left = deadline - time.monotonic()
-            if self.h.spin_until(arrived, min(self.RESEND, max(left, 0.0))):
-                return mine[0]
-            if time.monotonic() >= deadline:
-                return None
+        msg.header.stamp.nanosec = Pipe.sent
+        return self.h.publish_until(self.pub, msg, self.got, timeout, self.RESEND)
 
     def close(self):
         self.h.node.destroy_publisher(self.pub)
