@@ -221,17 +221,16 @@ _REMAP_EXAMPLE = '(e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'
 
 def _remap_problem(flag, rule):
     """Return why ``-r rule`` is not a remap rule rcl accepts, or ''."""
-    example = _REMAP_EXAMPLE
     if rule is None:
-        return f'{flag} is not followed by a from:=to rule {example}'
+        return f'{flag} is not followed by a from:=to rule {_REMAP_EXAMPLE}'
     match, sep, replacement = rule.partition(':=')
     if not sep:
         return (f"{flag} {rule} is not a remap rule: it is from:=to, with ':=' between the "
-                f'name and its new name {example}')
+                f'name and its new name {_REMAP_EXAMPLE}')
     if not match.rpartition(':')[2]:
-        return f'{flag} {rule} names nothing to remap {example}'
+        return f'{flag} {rule} names nothing to remap {_REMAP_EXAMPLE}'
     if not replacement:
-        return f'{flag} {rule} gives {match} no new name {example}'
+        return f'{flag} {rule} gives {match} no new name {_REMAP_EXAMPLE}'
     return ''
 
 
@@ -240,7 +239,7 @@ def _log_level_problem(flag, level):
     levels = ', '.join(_LOG_LEVELS)
     if level is None:
         return f'{flag} is not followed by a level (one of {levels}, or logger:=level)'
-    logger, sep, severity = level.rpartition(':=')
+    _, sep, severity = level.rpartition(':=')
     if severity.lower() not in _LOG_LEVELS:
         what = f'{flag} {level}: {severity!r} is' if sep else f'{flag} {level} is'
         return f'{what} not a log level: one of {levels}, or logger:=level'
