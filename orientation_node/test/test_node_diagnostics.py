@@ -8,6 +8,7 @@ import pytest
 
 from helpers import axis_angle_msg as axis_angle
 from ros_harness import LATCHED  # noqa: I100
+from test_readme import readme_diagnostics_status
 
 TIMEOUT = 20.0
 
@@ -45,6 +46,8 @@ def test_status_after_good_and_bad_inputs_and_calls(node, harness, statuses):
         'out quaternion [Hz]', 'out orientation [Hz]', 'out pose [Hz]', 'out markers [Hz]',
         'out /tf [Hz]', 'out euler [Hz]']
     assert list(first)[-4:] == ['dropped inputs', 'refused calls', 'last drop', 'last refusal']
+    # the README's example status lists the same values in the same order
+    assert list(first) == [v['key'] for v in readme_diagnostics_status()['values']]
     assert (first['dropped inputs'], first['refused calls']) == ('0', '0')
     assert statuses[-1].level == DiagnosticStatus.OK and statuses[-1].message == 'ok'
     # 3 good inputs and 2 bad ones; 1 good call and 1 refused one

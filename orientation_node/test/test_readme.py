@@ -335,3 +335,150 @@ def test_every_make_target_is_named_in_the_readme():
     for target in phony:
         assert re.search(rf'^{re.escape(target)}:', makefile, re.M), target
         assert f'`make {target}`' in TEXT or f'`make {target} ' in TEXT, target
+
+
+# ------------------------------------------------ issue 19's features: README outputs hold
+
+def _section(start, end):
+    return TEXT[TEXT.index(start):TEXT.index(end)]
+
+
+def _unstamped(line):
+    """Return an echo line with its stamp written as for a type without a header."""
+    return re.sub(r'^stamp \d+\.\d{9}  ', 'stamp -  ', line)
+
+
+def _echo_lines(section):
+    """Return the README's orientation-echo output lines of ``section``, unstamped."""
+    return [_unstamped(line) for line in section.splitlines() if line.startswith('stamp ')]
+
+
+def _poses_after_inputs(section, composition):
+    """
+    Return the node's pose before and after each ``/axis_angle`` input ``section`` publishes.
+
+    Computed with the node's own rules (policy.follow), from the default initial pose.
+    """
+    from orientation_node import conversions as conv, policy
+    from orientation_node.parameters import DEFAULTS
+    pose = (tuple(DEFAULTS['initial_pose.position']),
+            conv.quaternion_from_xyzw(DEFAULTS['initial_pose.orientation']))
+    poses = [pose]
+    for line in section.splitlines():
+        if line.startswith('ros2 topic pub --once /axis_angle '):
+            payload = yaml.safe_load(shlex.split(line)[-1])
+            axis = tuple(payload['axis'][c] for c in 'xyz')
+            pose = policy.follow(pose, policy.from_axis_angle(axis, payload['angle'], ''),
+                                 composition)
+            poses.append(pose)
+    return poses
+
+
+def _echo_line(pose, args=(), child=''):
+    """Return what orientation-echo prints (unstamped) for ``pose`` with ``args``."""
+    from orientation_node import echo
+    from orientation_node.parameters import DEFAULTS
+    style = echo.check_args(echo.parser().parse_args(['/topic', *args]))
+    record = echo.Record('-', DEFAULTS['frame_id'], child, 'orientation', pose[1])
+    return echo.line(record, style)
+
+
+def test_readme_orientation_echo_transcript_is_what_the_echo_prints():
+    from orientation_node.parameters import DEFAULTS
+    section = _section('### orientation-echo', '### Follow mode')
+    poses = _poses_after_inputs(section, DEFAULTS['composition'])
+    assert len(poses) == 3
+    shown = _echo_lines(section)
+    # the latched pose and one line per input, then the two one-shot commands on the last pose
+    assert shown[:3] == [_echo_line(p) for p in poses]
+    commands = [shlex.split(line[2:]) for line in section.splitlines()
+                if line.startswith('$ orientation-echo ') and '--once' in line
+                and '--wait' not in line]
+    assert [c[1] for c in commands] == ['/tf', '/pose']
+    tf_args = [a for a in commands[0][2:] if a not in ('--child', 'orientation')]
+    assert shown[3:] == [_echo_line(poses[-1], tf_args, child=DEFAULTS['child_frame_id']),
+                         _echo_line(poses[-1], commands[1][2:])]
+
+
+def test_readme_orientation_echo_error_lines_are_what_the_echo_prints():
+    from nav_msgs.msg import Odometry
+    from orientation_node import echo
+    section = _section('### orientation-echo', '### Follow mode')
+    msg = Odometry()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = 13, 500_000_000
+    msg.header.frame_id, msg.child_frame_id = 'odom', 'base_link'
+    msg.pose.pose.orientation.w = 0.0
+    lines, problems = echo.message_lines(msg, 'nav_msgs/msg/Odometry', echo.Style())
+    assert lines == [] and f'orientation-echo: {problems[0]}' in section.splitlines()
+    with pytest.raises(echo.EchoError) as info:
+        echo.check_type('/markers', ['visualization_msgs/msg/MarkerArray'], None)
+    assert f'orientation-echo: error: {info.value}' in section.splitlines()
+    no_child = echo.no_transform('/tf', 'nosuch', 3.0, {'orientation'})
+    assert f'`orientation-echo: error: {no_child}`' in ' '.join(section.split())
+
+
+def test_readme_follow_mode_transcript_is_what_the_echo_prints():
+    from orientation_node import policy
+    section = _section('### Follow mode', '### Euler angles for plotting')
+    assert 'ros2 param set /orientation_node composition replace' in section
+    shown = _echo_lines(section)
+    # the input is published twice (the README shows the command once and says so)
+    poses = _poses_after_inputs(section, policy.REPLACE)
+    assert len(poses) == 2 and 'Publishing the same input twice' in section
+    poses.append(policy.follow(poses[-1], poses[-1][1], policy.REPLACE))
+    assert shown == [_echo_line(p) for p in poses]
+    assert shown[1] == shown[2] != shown[0]
+
+
+def test_readme_euler_echo_is_what_the_node_publishes_for_its_input():
+    from orientation_node import policy
+    from orientation_node import rotation as rot
+    from orientation_node.parameters import DEFAULTS, Settings
+    section = _section('### Euler angles for plotting', '### Health on /diagnostics')
+    (pub,) = [line for line in section.splitlines()
+              if line.startswith('ros2 topic pub --once /euler_angles ')]
+    payload = yaml.safe_load(shlex.split(pub)[-1])
+    q = policy.from_euler_angles(payload['sequence'], payload['angles'], 'euler_angles',
+                                 Settings())
+    angles, _ = rot.quaternion_to_euler(q, DEFAULTS['euler_sequence'])
+    echoed = next(yaml.safe_load_all(
+        section[section.index('The echo prints:'):].split('```')[1]))
+    assert echoed['header']['frame_id'] == DEFAULTS['frame_id']
+    assert [echoed['vector'][c] for c in 'xyz'] == list(angles)
+
+
+def readme_diagnostics_status():
+    """Return the status the README's ``ros2 topic echo /diagnostics`` output shows."""
+    section = _section('### Health on /diagnostics', '## The tf tree')
+    block = section[section.index('ros2 topic echo /diagnostics\n```\n```'):].split('```')[2]
+    (status,) = next(yaml.safe_load_all(block))['status']
+    return status
+
+
+def test_readme_diagnostics_status_is_what_the_health_reports():
+    from orientation_node import conversions as conv, policy
+    from orientation_node.diagnostics import Health
+    from orientation_node.parameters import Settings
+    status = readme_diagnostics_status()
+    values = {v['key']: v['value'] for v in status['values']}
+    # one zero-axis input in the second shown, two in all, and one refused zero quaternion
+    clock = iter([0.0, 1.0, 2.0])
+    health = Health(clock=lambda: next(clock))
+    for topic in ('axis_angle', 'euler_parameters', 'euler_angles'):
+        health.input(topic)
+    with pytest.raises(policy.InputError) as axis:
+        policy.from_axis_angle((0.0, 0.0, 0.0), 1.0, 'axis_angle')
+    with pytest.raises(policy.InputError) as zero:
+        policy.unit(conv.quaternion_from_xyzw((0.0, 0.0, 0.0, 0.0)), 'quaternion', Settings())
+    health.drop('axis_angle', str(axis.value))
+    health.refuse('convert_quaternion', str(zero.value))
+    health.report()
+    health.receive('axis_angle')
+    health.drop('axis_angle', str(axis.value))
+    report = health.report()
+    assert (status['level'], status['message']) == ('\x01', report.message)
+    assert status['name'] == 'orientation_node'
+    mine = dict(report.values)
+    for key in ('in axis_angle [Hz]', 'dropped inputs', 'refused calls', 'last drop',
+                'last refusal'):
+        assert values[key] == mine[key], key
