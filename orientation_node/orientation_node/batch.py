@@ -14,7 +14,9 @@ those services with an executor of its own that takes only that group. The node 
 two: one for the services whose requests have arrays (``~/rotate_points``,
 ``~/compose_poses``, ``~/interpolate``: a big one takes seconds) and one for the six
 ``~/convert_*`` services (answered at once, also while a big request is served).
-Both kinds of callback only read the node's settings and count refusals. The
+The first also serves them from a DDS participant of its own (:class:`_Participant`),
+so a big response's megabytes never go through the transport that /tf and the topics
+use. Both kinds of callback only read the node's settings and count refusals. The
 topics, timers, ``~/reset`` and the parameter services stay on the node's executor,
 which is unchanged and now waits on 8 services instead of 17 on each wake-up. While
 a big request is (de)serialized the threads share the interpreter lock, which the
@@ -32,12 +34,16 @@ import gc
 import threading
 
 import numpy
+import rclpy
 from rclpy.callback_groups import CallbackGroup
+from rclpy.context import Context
 from rclpy.exceptions import InvalidHandle
 from rclpy.executors import (ConditionReachedException, ExternalShutdownException,
                              ShutdownException, SingleThreadedExecutor, TimeoutException,
                              await_or_execute)
 from rclpy.logging import get_logger
+from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
 
 from orientation_node import conversions as conv
 from orientation_node import rotation as rot
@@ -134,26 +140,47 @@ class _GroupView:
 class Worker:
     """The thread that serves the node's :class:`WorkerGroup` entities."""
 
-    def __init__(self, node, name, enabled=True):
+    def __init__(self, node, name, enabled=True, participant=None):
         """
-        Make the group; :meth:`start` once its services exist (thread ``name``).
+        Make the group; :meth:`create_service` its services, then :meth:`start`.
 
         Not ``enabled`` (the node on rclpy's EventsExecutor, which runs every entity of
         a node whatever its group), :attr:`group` is None, the node's default group,
-        and start and stop do nothing.
+        the services are the node's own, and start and stop do nothing.
+
+        ``participant``, when enabled: the command-line arguments the process was
+        started with. The services are then served from a DDS participant of their own
+        (see :class:`_Participant`), so the megabytes of a big response never share the
+        node's transport with /tf and the topics. None: from the node's participant.
         """
         self.node = node
         self.name = name
         self.group = WorkerGroup() if enabled else None
+        self._own = _Participant(node, participant) if enabled and participant is not None \
+            else None
+        self._serving = node if self._own is None else self._own.node
         self._stopping = False
         self._executor = None
         self._thread = None
+
+    def create_service(self, srv_type, name, callback):
+        """
+        Create the service ``name`` (resolved as the node resolves it) in this group.
+
+        Its name is the one the node would give it (``~/rotate_points`` is
+        ``<namespace>/<node name>/rotate_points``, the node's remappings applied), also
+        when it is served from a participant of its own.
+        """
+        if self._own is not None:   # the node's rules, not the hidden node's (it has none)
+            name = self.node.resolve_service_name(name)
+        return self._serving.create_service(srv_type, name, callback,
+                                            callback_group=self.group)
 
     def start(self):
         """Start serving the group's entities on a thread of their own."""
         if self.group is None:
             return
-        self._executor = _GroupExecutor(self.group, self.node.context)
+        self._executor = _GroupExecutor(self.group, self._serving.context)
         self._thread = threading.Thread(target=self._run, name=self.name, daemon=True)
         self._thread.start()
 
@@ -162,7 +189,7 @@ class Worker:
 
     def _run(self):
         self.group.thread_id = threading.get_ident()
-        nodes = [_GroupView(self.node, self.group)]
+        nodes = [_GroupView(self._serving, self.group)]
         while not self._stopping:
             try:
                 handler, _, _ = self._executor.wait_for_ready_callbacks(
@@ -189,6 +216,52 @@ class Worker:
             self._executor.wake()
             self._thread.join(timeout)
             self._executor.shutdown(0)
+        if self._own is not None:
+            self._own.close()     # and the participant of its own, if any
+            self._own = None
+
+
+class _Participant:
+    """
+    A DDS participant of the worker's own, with a hidden node to serve from.
+
+    Why: a big response (24 MB for 1 000 000 points) is written through the transport
+    of the participant that serves it. From the node's own participant it filled the
+    buffers /tf and the topic outputs share (Fast DDS's shared-memory segment and UDP
+    socket are per participant), so that now and then a /tf sample was dropped and
+    repaired by the reliable protocol 0.4-1.2 s later, and every later /tf sample
+    waited for it (bench/where_the_time_goes.md). rclpy makes one participant per
+    context: this is a second :class:`rclpy.context.Context`, initialized with the
+    process's own command line (so the same ``--enclave``, log level and domain) and
+    its own signal handlers off (the node's module handles signals), and one node in
+    it that ignores that command line's remappings and parameters.
+
+    The node is hidden (its name begins with ``_``, as ``ros2 node list`` and ``ros2
+    param list`` skip by default) and lives in the node's namespace:
+    ``_<node name>_arrays``. Its services keep the names the node gives them. It has
+    no parameter services, no type description service and no /rosout: its log lines
+    are the node's.
+    """
+
+    def __init__(self, node, args):
+        self.context = Context()
+        rclpy.init(args=args, context=self.context,
+                   domain_id=node.context.get_domain_id(),
+                   signal_handler_options=SignalHandlerOptions.NO)
+        try:
+            self.node = rclpy.create_node(
+                f'_{node.get_name()}_arrays', namespace=node.get_namespace(),
+                context=self.context, use_global_arguments=False,
+                start_parameter_services=False, enable_rosout=False,
+                parameter_overrides=[Parameter('start_type_description_service', value=False)])
+        except BaseException:
+            self.context.try_shutdown()
+            raise
+
+    def close(self):
+        """Destroy the node and shut its context down."""
+        self.node.destroy_node()
+        self.context.try_shutdown()
 
 
 #: Points rotated per numpy pass: bounds the temporary lists and arrays (about 150 B

@@ -123,9 +123,13 @@ def _guarded_topic(callback):
 class OrientationNode(Node):
     """Convert, compose, rotate and interpolate rotations over topics and services."""
 
-    def __init__(self, **kwargs):
+    def __init__(self, process_args=None, **kwargs):
         """
         Declare the parameters, create every entity, and only then watch parameter changes.
+
+        ``process_args``: the command line rclpy was initialized with (None: sys.argv,
+        as for rclpy.init); the services with arrays are served from a participant of
+        their own initialized with it (orientation_node.batch).
 
         One order: the values given at start are checked as a whole and declared; the
         publishers, subscriptions, services and the first pose follow; the parameter
@@ -197,31 +201,30 @@ class OrientationNode(Node):
 
         # the services are served beside the executor, on two threads of their own
         # (orientation_node.batch): the conversions, and the ones with arrays (a big
-        # request is read and answered there without holding up anything else)
+        # request is read and answered there without holding up anything else, and
+        # from a DDS participant of its own, so its megabytes never delay /tf)
         threads = s.executor == 'single_threaded'
-        self.worker = batch.Worker(self, 'orientation-batch', threads)
+        self.worker = batch.Worker(self, 'orientation-batch', threads,
+                                   participant=sys.argv if process_args is None
+                                   else process_args)
         self.converter = batch.Worker(self, 'orientation-services', threads)
-        convert = self.converter.group
+        convert, arrays = self.converter, self.worker
         self.service_handles = [
-            self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
-                                self.convert_axis_angle_callback, callback_group=convert),
-            self.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
-                                self.convert_euler_parameters_callback,
-                                callback_group=convert),
-            self.create_service(ConvertQuaternion, '~/convert_quaternion',
-                                self.convert_quaternion_callback, callback_group=convert),
-            self.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
-                                self.convert_rotation_matrix_callback, callback_group=convert),
-            self.create_service(ConvertRotationVector, '~/convert_rotation_vector',
-                                self.convert_rotation_vector_callback, callback_group=convert),
-            self.create_service(ConvertEulerAngles, '~/convert_euler_angles',
-                                self.convert_euler_angles_callback, callback_group=convert),
-            self.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback,
-                                callback_group=self.worker.group),
-            self.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback,
-                                callback_group=self.worker.group),
-            self.create_service(Interpolate, '~/interpolate', self.interpolate_callback,
-                                callback_group=self.worker.group),
+            convert.create_service(ConvertAxisAngle, '~/convert_axis_angle',
+                                   self.convert_axis_angle_callback),
+            convert.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
+                                   self.convert_euler_parameters_callback),
+            convert.create_service(ConvertQuaternion, '~/convert_quaternion',
+                                   self.convert_quaternion_callback),
+            convert.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
+                                   self.convert_rotation_matrix_callback),
+            convert.create_service(ConvertRotationVector, '~/convert_rotation_vector',
+                                   self.convert_rotation_vector_callback),
+            convert.create_service(ConvertEulerAngles, '~/convert_euler_angles',
+                                   self.convert_euler_angles_callback),
+            arrays.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback),
+            arrays.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback),
+            arrays.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
             self.create_service(Trigger, '~/reset', self.reset_callback),
         ]
         self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
@@ -524,7 +527,7 @@ def main(args=None):
                 # create (e.g. no DDS security); the error itself is reported below
                 warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
                 try:
-                    node = OrientationNode()
+                    node = OrientationNode(process_args=args)
                 except RuntimeError as error:
                     if not secured:
                         raise

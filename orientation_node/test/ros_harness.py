@@ -26,6 +26,9 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 NODE = '/orientation_node'
+#: the hidden node that serves ARRAY_SERVICES from a DDS participant of its own
+ARRAYS_NODE = '_orientation_node_arrays'
+ARRAY_SERVICES = ('compose_poses', 'rotate_points', 'interpolate')
 SERVICES = {
     'convert_axis_angle': 'orientation_interfaces/srv/ConvertAxisAngle',
     'convert_euler_parameters': 'orientation_interfaces/srv/ConvertEulerParameters',
@@ -273,8 +276,11 @@ class Harness:
         return self.spin_until(ready, timeout)
 
     def wait_gone(self, timeout=10.0):
-        """Wait until no orientation_node is left on the graph (after a stop)."""
-        return self.spin_until(lambda: not self.node_on_graph(), timeout)
+        """Wait until no orientation_node, nor its hidden node, is left on the graph."""
+        def gone():
+            names = self.node.get_node_names_and_namespaces()
+            return not {('orientation_node', '/'), (ARRAYS_NODE, '/')} & set(names)
+        return self.spin_until(gone, timeout)
 
     def set_parameters(self, **values):
         """Set parameters of the node (``a__b`` names ``a.b``); return the SetParametersResults."""

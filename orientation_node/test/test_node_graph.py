@@ -5,7 +5,8 @@ import signal
 import pytest
 from std_srvs.srv import Trigger
 
-from ros_harness import catches_sigterm, LATCHED, NODE, NodeProcess, SERVICES, TOPICS
+from ros_harness import (ARRAY_SERVICES, catches_sigterm, LATCHED, NODE, NodeProcess, SERVICES,
+                         TOPICS)
 
 
 @pytest.fixture(autouse=True)
@@ -41,6 +42,50 @@ def test_every_service_and_topic_is_on_the_graph(harness):
         code = proc.stop(signal.SIGINT)
     assert code == 0, proc.output()
     assert 'Traceback' not in proc.output()
+
+
+def services_by_node(harness, name, namespace):
+    return dict(harness.node.get_service_names_and_types_by_node(name, namespace))
+
+
+@pytest.mark.parametrize('remaps,namespace,name', [
+    ((), '/', 'orientation_node'),
+    (('-r', '__ns:=/arm', '-r', '__node:=wrist'), '/arm', 'wrist'),
+])
+def test_array_services_are_served_by_a_hidden_node_of_their_own(harness, remaps, namespace,
+                                                                 name):
+    """
+    The services with arrays keep their names, served by ``_<name>_arrays``.
+
+    That node is in a context, so a DDS participant, of its own (why: orientation_node.
+    batch._Participant); the conversions, ~/reset and the parameters stay the node's.
+    The node's remappings name both; the hidden one ignores them for its own name.
+    """
+    proc = NodeProcess(*remaps)
+    hidden = f'_{name}_arrays'
+    prefix = namespace.rstrip('/') + '/' + name
+    try:
+        def both_up():
+            nodes = harness.node.get_node_names_and_namespaces()
+            return (name, namespace) in nodes and (hidden, namespace) in nodes and len(
+                services_by_node(harness, hidden, namespace)) == len(ARRAY_SERVICES)
+        assert harness.spin_until(both_up, 30.0), proc.output()
+        arrays = services_by_node(harness, hidden, namespace)
+        assert arrays == {f'{prefix}/{s}': [SERVICES[s]] for s in ARRAY_SERVICES}
+        assert harness.spin_until(
+            lambda: f'{prefix}/reset' in services_by_node(harness, name, namespace), 10.0)
+        own = services_by_node(harness, name, namespace)
+        for service in set(SERVICES) - set(ARRAY_SERVICES):
+            assert own.get(f'{prefix}/{service}') == [SERVICES[service]], service
+        assert not set(arrays) & set(own)
+        assert f'{prefix}/get_parameters' in own
+    finally:
+        code = proc.stop(signal.SIGINT)
+    assert code == 0, proc.output()
+    assert 'Traceback' not in proc.output()
+    # both leave the graph when the node stops
+    assert harness.spin_until(lambda: not {(name, namespace), (hidden, namespace)} & set(
+        harness.node.get_node_names_and_namespaces()), 10.0)
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
