@@ -27,7 +27,8 @@ import re
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
-from rclpy.exceptions import InvalidParameterTypeException, ParameterNotDeclaredException
+from rclpy.exceptions import (InvalidParameterTypeException, ParameterNotDeclaredException,
+                              ParameterUninitializedException)
 from rclpy.parameter import Parameter
 from rclpy.parameter_service import ParameterService
 
@@ -433,7 +434,13 @@ class _WholeRequestParameterService(ParameterService):
 
 def _type_reason(node, parameter):
     """Return why ``parameter`` has the wrong type for ``node`` (as at start), or ''."""
-    current = node.get_parameter(parameter.name)
+    try:
+        current = node.get_parameter(parameter.name)
+    except ParameterUninitializedException:
+        # declared with a type and no value (streams, when none are configured): rclpy
+        # refused it for another reason (read-only), which stands; raising here would
+        # end the node from inside rclpy's parameter service
+        return ''
     if (Parameter.Type.NOT_SET in (current.type_, parameter.type_)
             or current.type_ == parameter.type_
             or node.describe_parameter(parameter.name).read_only):

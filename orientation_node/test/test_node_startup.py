@@ -340,6 +340,17 @@ def test_refused_at_start_is_refused_at_run_time(running, harness, name, value, 
     assert harness.get_parameters(name.replace('__', '.')) == before
 
 
+@pytest.mark.parametrize('value', [['imu0'], []])
+def test_setting_streams_unset_at_start_is_refused_and_the_node_runs(running, harness, value):
+    # streams is declared without a value when no streams are configured; a set request
+    # once ended the node ("cannot start: The parameter 'streams' is not initialized")
+    (result,) = harness.set_parameters(streams=value)
+    assert not result.successful
+    assert 'read-only' in result.reason, result.reason
+    assert running.alive(), running.output()
+    assert harness.get_parameters('composition') == ['fixed']
+
+
 def test_one_request_swaps_frame_id_and_child_frame_id(running, harness):
     got = harness.collector(TFMessage, '/tf', 100)
     results = harness.set_parameters(frame_id='orientation', child_frame_id='world')
