@@ -181,7 +181,13 @@ def _unreadable_remap_problem(error):
     found = re.search(r"Couldn't parse remap rule: '(-r|--remap) (.*?)'", str(error))
     if not found:
         return ''
-    return (f'{found[1]} {found[2]} is not a remap rule rcl can read: a name is made of '
+    flag, rule = found[1], found[2]
+    match, _, replacement = rule.partition(':=')
+    if match.rpartition(':')[2] == '__ns' and not replacement.startswith('/'):
+        # rcl: "Namespace not remapped to a fully qualified name" (on its log, not in error)
+        return (f"{flag} {rule} is not a remap rule rcl can read: a namespace starts with "
+                f"'/' (-r __ns:=/{replacement})")
+    return (f'{flag} {rule} is not a remap rule rcl can read: a name is made of '
             f"letters, digits, '_', '/', '~' and '{{}}' {_REMAP_EXAMPLE}")
 
 

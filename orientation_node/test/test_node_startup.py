@@ -107,6 +107,8 @@ def test_a_ros_argument_rcl_does_not_know():
     (['-r', 'imu:=im#u'], "-r imu:=im#u is not a remap rule rcl can read: a name is made of "
                           "letters, digits, '_', '/', '~' and '{}' (e.g. -r imu:=imu/data, or "
                           '-r __ns:=/robot for the namespace)'),
+    (['-r', '__ns:=arm'], "-r __ns:=arm is not a remap rule rcl can read: a namespace starts "
+                          "with '/' (-r __ns:=/arm)"),
     (['--log-level', 'loud'], '--log-level loud is not a log level: one of debug, info, warn, '
                               'error, fatal, unset, or logger:=level'),
     (['--enclave'], '--enclave is not followed by an enclave path (e.g. /orientation_node)'),

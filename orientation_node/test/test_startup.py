@@ -271,6 +271,16 @@ def test_arguments_rcl_accepts_leave_rcls_reason(ros_args):
         'rcl refused the command line: something else')
 
 
+@pytest.mark.parametrize('rule', ['__ns:=arm', 'orientation_node:__ns:=arm'])
+def test_a_relative_namespace_is_named(rule):
+    # rcl's error is only "Expected lexeme type 19, got 18": the letters are all allowed
+    error = RuntimeError(f"failed to initialize rcl: Couldn't parse remap rule: '-r {rule}'. "
+                         'Error: Expected lexeme type 19, got 18 at index 6')
+    assert startup.init_failure(['prog', '--ros-args', '-r', rule], {}, False, error) == (
+        f"-r {rule} is not a remap rule rcl can read: a namespace starts with '/' "
+        '(-r __ns:=/arm)')
+
+
 def test_a_remap_rule_rcl_cannot_read_is_named():
     error = RuntimeError("failed to initialize rcl: Couldn't parse remap rule: '-r foo:=ba#r'. "
                          'Error: Expected lexeme type (19) not found, search ended at index 7')
