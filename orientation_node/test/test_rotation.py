@@ -683,6 +683,15 @@ def test_readme_lists_exactly_the_public_names():
         assert helper not in rot.__all__ and hasattr(rot, helper)
 
 
+def test_readme_conjugate_example_is_what_the_library_returns():
+    # the Conventions' example of IEEE zeros; repr, since -0.0 == 0.0 (with ints,
+    # conjugate((1, 0, 0, 0)) is (1, 0, 0, 0): the example once showed that call)
+    text = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
+    shown = '`conjugate((1.0, 0.0, 0.0, 0.0))` is `(1.0, -0.0, -0.0, -0.0)`'
+    assert shown in ' '.join(text.split())
+    assert repr(rot.conjugate((1.0, 0.0, 0.0, 0.0))) == '(1.0, -0.0, -0.0, -0.0)'
+
+
 def test_every_tolerance_keyword_is_named_in_readme_and_docstring():
     table = {}
     for row in _readme_library_section().splitlines():
