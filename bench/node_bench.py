@@ -172,8 +172,11 @@ def startup_time(runs=3):
             ns = f'/startup{i}'
             t0 = time.perf_counter()
             proc = start('node', ns)
-            wanted = f'{ns}/orientation_node/reset'
-            while wanted not in {n for n, _ in probe.get_service_names_and_types()}:
+            # the last of the node's own and the services of its hidden node, which come
+            # from a participant of their own, so in either order
+            wanted = {f'{ns}/orientation_node/{name}' for name in (
+                'reset', 'compose_poses', 'rotate_points', 'interpolate')}
+            while not wanted <= {n for n, _ in probe.get_service_names_and_types()}:
                 time.sleep(0.005)
             best = min(best, time.perf_counter() - t0)
             stop(proc)
