@@ -163,26 +163,43 @@ def summary(times):
     return statistics.median(s) * 1e6, s[int(0.9 * (len(s) - 1))] * 1e6
 
 
-def startup_time(runs=3):
-    """Return the best time [s] from process start to all services on the graph."""
-    best = math.inf
+def startup_time(runs=5):
+    """
+    Return the times [s] from process start to the node's services on the graph.
+
+    One (own, arrays) pair per run, sorted by ``arrays``: ``own`` until the node's
+    ``~/reset`` and ``~/convert_axis_angle`` are seen, ``arrays`` until the three of its
+    hidden node are seen too (they come from a participant of their own, discovered on
+    its own, bench/where_the_time_goes.md). Each run starts in a namespace of its own
+    after a pause of 0.3-3.3 s (seeded), so the starts do not keep one phase of the
+    participants' 3 s announcements.
+    """
+    import random
+    pauses = random.Random(20)
+    times = []
     probe = Node('startup_probe')
     try:
         for i in range(runs):
             ns = f'/startup{i}'
+            own = {f'{ns}/orientation_node/{name}' for name in ('reset', 'convert_axis_angle')}
+            arrays = own | {f'{ns}/orientation_node/{name}' for name in (
+                'compose_poses', 'rotate_points', 'interpolate')}
             t0 = time.perf_counter()
             proc = start('node', ns)
-            # the last of the node's own and the services of its hidden node, which come
-            # from a participant of their own, so in either order
-            wanted = {f'{ns}/orientation_node/{name}' for name in (
-                'reset', 'compose_poses', 'rotate_points', 'interpolate')}
-            while not wanted <= {n for n, _ in probe.get_service_names_and_types()}:
+            own_at = None
+            while True:
+                names = {n for n, _ in probe.get_service_names_and_types()}
+                if own_at is None and own <= names:
+                    own_at = time.perf_counter() - t0
+                if arrays <= names:
+                    break
                 time.sleep(0.005)
-            best = min(best, time.perf_counter() - t0)
+            times.append((own_at, time.perf_counter() - t0))
             stop(proc)
+            time.sleep(pauses.uniform(0.3, 3.3))
     finally:
         probe.destroy_node()
-    return best
+    return sorted(times, key=lambda pair: pair[1])
 
 
 def max_rate(client, namespace, rates, seconds):

@@ -331,12 +331,22 @@ def bench_startup(sections, targets):
     """Import time of the library and start-up time of the node."""
     print('start-up ...', flush=True)
     imp = math_bench.import_time(sys.executable)
-    start = node_bench.startup_time()
-    sections.append('### Start-up\n\n| what | time |\n|---|---:|\n'
+    starts = node_bench.startup_time()
+    own = sorted(pair[0] for pair in starts)
+    arrays = [pair[1] for pair in starts]
+
+    def spread(times):
+        picked = (times[0], statistics.median(times), times[-1])
+        return ' / '.join(f'{t * 1e3:.0f}' for t in picked)
+    sections.append('### Start-up\n\n| what | time [ms] |\n|---|---:|\n'
                     f'| `import orientation_node.rotation` (fresh interpreter, best of 7) | '
-                    f'{imp * 1e3:.2f} ms |\n'
-                    f'| process start → all services on the graph (best of 3) | '
-                    f'{start * 1e3:.0f} ms |\n\nTarget: import under 20 ms.')
+                    f'{imp * 1e3:.2f} |\n'
+                    f'| process start → the node\'s own services on a running client\'s graph '
+                    f'(best / median / worst of {len(starts)}) | {spread(own)} |\n'
+                    f'| process start → all services, those of its hidden node too | '
+                    f'{spread(arrays)} |\n\nTarget: import under 20 ms. The hidden node\'s '
+                    'services come from a participant of their own, which Fast DDS now and '
+                    'then discovers seconds later (bench/where_the_time_goes.md).')
     targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
                   unit='ms')
 
