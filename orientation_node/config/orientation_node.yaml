@@ -18,5 +18,6 @@
     tf_rate: 20.0                 # [Hz] re-stamp rate of the transform (0 = only on change)
     executor: single_threaded     # single_threaded | events (experimental; read-only)
     input_history: keep_all       # keep_all | keep_last (read-only)
+    arrays_participant: own       # own | node: the services with arrays' participant (read-only)
     publish_euler: true           # Euler angles on euler and <stream output>/euler
     publish_diagnostics: true     # health on /diagnostics at 1 Hz

@@ -204,9 +204,9 @@ class OrientationNode(Node):
         # request is read and answered there without holding up anything else, and
         # from a DDS participant of its own, so its megabytes never delay /tf)
         threads = s.executor == 'single_threaded'
-        self.worker = batch.Worker(self, 'orientation-batch', threads,
-                                   participant=sys.argv if process_args is None
-                                   else process_args)
+        own = s.arrays_participant == 'own'
+        self.worker = batch.Worker(self, 'orientation-batch', threads, participant=(
+            (sys.argv if process_args is None else process_args) if own else None))
         self.converter = batch.Worker(self, 'orientation-services', threads)
         convert, arrays = self.converter, self.worker
         self.service_handles = [

@@ -176,6 +176,13 @@ PARAMETERS = (
          "has taken it, since each one changes the composed pose) or 'keep_last' (the last "
          'qos_depth inputs; older ones are dropped when the node falls behind). Read-only: '
          'set it at start-up.', read_only=True, choices=('keep_all', 'keep_last')),
+    Spec('arrays_participant', 'own',
+         "Where the services with arrays (rotate_points, compose_poses, interpolate) are served "
+         "from: 'own' (a DDS participant of their own, through a hidden node "
+         "_<node name>_arrays, so a big answer never delays /tf; Fast DDS may discover them "
+         "seconds after the node's other services at start) or 'node' (the node's own "
+         "participant). With executor 'events' they are always the node's. Read-only: set "
+         'it at start-up.', read_only=True, choices=('own', 'node')),
     Spec('publish_euler', True,
          'Publish the Euler angles [rad] of each input rotation on euler, and of each '
          "re-framed Imu stream's orientation on <output>/euler, as geometry_msgs/"
@@ -316,6 +323,7 @@ class Settings:
     tf_rate: float = _DEFAULT_FIELDS['tf_rate']
     executor: str = _DEFAULT_FIELDS['executor']
     input_history: str = _DEFAULT_FIELDS['input_history']
+    arrays_participant: str = _DEFAULT_FIELDS['arrays_participant']
     publish_euler: bool = _DEFAULT_FIELDS['publish_euler']
     publish_diagnostics: bool = _DEFAULT_FIELDS['publish_diagnostics']
 

@@ -5,8 +5,8 @@ import signal
 import pytest
 from std_srvs.srv import Trigger
 
-from ros_harness import (ARRAY_SERVICES, catches_sigterm, LATCHED, NODE, NodeProcess, SERVICES,
-                         TOPICS)
+from ros_harness import (ARRAY_SERVICES, ARRAYS_NODE, catches_sigterm, LATCHED, NODE,
+                         NodeProcess, SERVICES, TOPICS)
 
 
 @pytest.fixture(autouse=True)
@@ -88,6 +88,23 @@ def test_array_services_are_served_by_a_hidden_node_of_their_own(harness, remaps
         harness.node.get_node_names_and_namespaces()), 10.0)
 
 
+def test_arrays_participant_node_serves_them_from_the_node(harness):
+    """With arrays_participant:=node every service is the node's, and no hidden node."""
+    proc = NodeProcess('-p', 'arrays_participant:=node')
+    try:
+        assert harness.wait_for_graph(30.0), proc.output()
+
+        def all_own():
+            own = services_by_node(harness, 'orientation_node', '/')
+            return all(own.get(f'{NODE}/{s}') == [SERVICES[s]] for s in SERVICES)
+        assert harness.spin_until(all_own, 10.0), proc.output()
+        assert (ARRAYS_NODE, '/') not in harness.node.get_node_names_and_namespaces()
+    finally:
+        code = proc.stop(signal.SIGINT)
+    assert code == 0, proc.output()
+    assert 'Traceback' not in proc.output()
+
+
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
 def test_signal_ends_cleanly(harness, sig):
     proc = NodeProcess()
@@ -127,6 +144,7 @@ def test_signal_during_start_up_is_quiet(sig):
     ('child_frame_id:=world', "child_frame_id 'world' must differ from frame_id"),
     ('executor:=threads', "executor 'threads' is not one of 'single_threaded', 'events'"),
     ('input_history:=some', "input_history 'some' is not one of 'keep_all', 'keep_last'"),
+    ('arrays_participant:=shared', "arrays_participant 'shared' is not one of 'own', 'node'"),
 ])
 def test_bad_start_up_parameter_exits_non_zero(override, text):
     proc = NodeProcess('-p', override)
