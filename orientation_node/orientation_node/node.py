@@ -499,70 +499,23 @@ def _refuses_environment():
 
 
 def main(args=None):
-    """Run the node until SIGINT or SIGTERM; exit 1 with one clear line on bad start-up."""
+    """
+    Run the node until SIGINT or SIGTERM; exit 1 with one clear line on bad start-up.
+
+    Only the start can be refused (:func:`_start`); once the node runs, a callback that
+    raises is logged and the node goes on (:func:`spin`).
+    """
     stop.install()   # also when started as `python -m orientation_node.node`
     node = None
     code = 0
     try:
-        # rcl and the middleware print their own lines about a refused start; the one
-        # line below replaces them (they are written out when the node does start)
-        with startup.held_stderr():
-            secured = startup.security_enabled(os.environ)
-            if secured:
-                startup.fail_closed(os.environ)
-            try:
-                # rclpy's own signal handlers raise KeyboardInterrupt inside its C++ code
-                # on a second SIGINT (see orientation_node.stop); ours only set a flag.
-                rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-            except RuntimeError as error:   # rcl refused the command line or the keystore
-                raise startup.StartupError(startup.init_failure(
-                    sys.argv if args is None else args, os.environ, secured, error,
-                    environment=not secured and _refuses_environment())) from None
-            if stop.requested:
-                return 0
-            # before the middleware creates its participant, which it may not survive
-            startup.check_domain(os.environ, rclpy.get_default_context().get_domain_id())
-            with warnings.catch_warnings():
-                # rclpy warns 'Failed to fini rosout publisher' after a node it could not
-                # create (e.g. no DDS security); the error itself is reported below
-                warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
-                try:
-                    node = OrientationNode(process_args=args)
-                except RuntimeError as error:
-                    if not secured:
-                        raise
-                    raise startup.StartupError(startup.security_failure(
-                        os.environ, error, middleware=True)) from None
-        unknown = startup.unknown_parameters(given_parameters(node),
-                                             node.list_parameters([], 0).names)
-        if unknown:
-            node.get_logger().warning(unknown)
-        # Everything made so far lives as long as the node: keep it out of the
-        # garbage collector's scans, so collections stay short under load.
-        gc.collect()
-        gc.freeze()
-        if node.settings.executor == 'events':
-            executor = EventsExecutor()
-            executor.add_node(node)
-            while not stop.requested and rclpy.ok():
-                executor.spin_once(timeout_sec=0.1)
-        else:
-            # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
-            # A signal triggers a guard condition instead, whose (empty) callback ends
-            # the wait, and the loop sees stop.requested (stop.wake_on_signal).
-            executor = SingleThreadedExecutor()
-            executor.add_node(node)
-            woken = node.create_guard_condition(lambda: None)
-            stop.wake_on_signal(woken.trigger)
-            while not stop.requested and rclpy.ok():
-                executor.spin_once()
+        node = _start(args)
+        if node is not None:
+            spin(node)
     except ExternalShutdownException:
         pass
     except startup.StartupError as error:
         print(f'{startup.PREFIX}{error}', file=sys.stderr)
-        code = 1
-    except ParameterException as error:   # rclpy refused one of its own (use_sim_time:=5)
-        print(f'{startup.PREFIX}{rclpy_refusal(error)}', file=sys.stderr)
         code = 1
     finally:
         stop.ignore_further()
@@ -570,6 +523,93 @@ def main(args=None):
             node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+def _start(args):
+    """
+    Initialize rclpy and create the node; return it, or None if stopped meanwhile.
+
+    :raises orientation_node.startup.StartupError: why the start cannot go on
+    """
+    # rcl and the middleware print their own lines about a refused start; the one
+    # line of main() replaces them (they are written out when the node does start)
+    with startup.held_stderr():
+        secured = startup.security_enabled(os.environ)
+        if secured:
+            startup.fail_closed(os.environ)
+        try:
+            # rclpy's own signal handlers raise KeyboardInterrupt inside its C++ code
+            # on a second SIGINT (see orientation_node.stop); ours only set a flag.
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+        except RuntimeError as error:   # rcl refused the command line or the keystore
+            raise startup.StartupError(startup.init_failure(
+                sys.argv if args is None else args, os.environ, secured, error,
+                environment=not secured and _refuses_environment())) from None
+        if stop.requested:
+            return None
+        # before the middleware creates its participant, which it may not survive
+        startup.check_domain(os.environ, rclpy.get_default_context().get_domain_id())
+        with warnings.catch_warnings():
+            # rclpy warns 'Failed to fini rosout publisher' after a node it could not
+            # create (e.g. no DDS security); the error itself is reported below
+            warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
+            try:
+                node = OrientationNode(process_args=args)
+            except ParameterException as error:   # rclpy refused its own (use_sim_time:=5)
+                raise startup.StartupError(rclpy_refusal(error)) from None
+            except RuntimeError as error:
+                if not secured:
+                    raise
+                raise startup.StartupError(startup.security_failure(
+                    os.environ, error, middleware=True)) from None
+    unknown = startup.unknown_parameters(given_parameters(node),
+                                         node.list_parameters([], 0).names)
+    if unknown:
+        node.get_logger().warning(unknown)
+    return node
+
+
+def spin(node):
+    """Execute the node's callbacks until a stop is requested or rclpy shuts down."""
+    # Everything made so far lives as long as the node: keep it out of the
+    # garbage collector's scans, so collections stay short under load.
+    gc.collect()
+    gc.freeze()
+    if node.settings.executor == 'events':
+        executor = EventsExecutor()
+        executor.add_node(node)
+
+        def step():
+            executor.spin_once(timeout_sec=0.1)
+    else:
+        # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
+        # A signal triggers a guard condition instead, whose (empty) callback ends
+        # the wait, and the loop sees stop.requested (stop.wake_on_signal).
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        woken = node.create_guard_condition(lambda: None)
+        stop.wake_on_signal(woken.trigger)
+        step = executor.spin_once
+    execute(step, lambda: not stop.requested and rclpy.ok(), node.get_logger())
+
+
+def execute(step, running, logger):
+    """
+    Call ``step()`` (one executor wake-up) while ``running()``; no callback error ends it.
+
+    An error a callback lets escape into the executor (one raised inside rclpy's own
+    callbacks, for one) is logged with its traceback, throttled, and the loop goes on,
+    as the guarded topic and service callbacks do: once the node runs, a bad message or
+    call never ends it, and nothing it raises reads as a refused start.
+    """
+    while running():
+        try:
+            step()
+        except ExternalShutdownException:
+            raise
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            logger.error(f'a callback failed: {error!r}\n{traceback.format_exc()}',
+                         throttle_duration_sec=WARN_THROTTLE_SEC)
 
 
 if __name__ == '__main__':

@@ -24,6 +24,7 @@ import ast
 import dataclasses
 import math
 import re
+import traceback
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
@@ -411,9 +412,50 @@ class _WholeRequestParameterService(ParameterService):
     that is valid as a whole is applied atomically; otherwise each parameter is tried
     alone, in order, as rclpy does, so the valid ones are kept and each refused one
     gets its reason.
+
+    Both set services answer every request, as the node's own services do: a value
+    of no known type (rclpy would raise ValueError reading it) is refused naming the
+    parameter, and an unexpected error is logged and answered as an internal error,
+    instead of escaping into the executor and ending the node.
     """
 
     def _set_parameters_callback(self, request, response):
+        try:
+            return self._set_parameters(request, response)
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            reason = self._failed('set_parameters', error)
+            response.results = [SetParametersResult(successful=False, reason=reason)
+                                for _ in request.parameters]
+            return response
+
+    def _set_parameters_atomically_callback(self, request, response):
+        unknown = [reason for reason in map(_unknown_type, request.parameters) if reason]
+        if unknown:
+            response.result = SetParametersResult(successful=False, reason=unknown[0])
+            return response
+        try:
+            return super()._set_parameters_atomically_callback(request, response)
+        except Exception as error:  # noqa: B902 - the node must outlive any bug
+            response.result = SetParametersResult(
+                successful=False, reason=self._failed('set_parameters_atomically', error))
+            return response
+
+    def _failed(self, service, error):
+        """Log an unexpected error of a parameter service; return the reason answered."""
+        self._get_node().get_logger().error(
+            f'{service} failed: {error!r}\n{traceback.format_exc()}')
+        return f'internal error: {error!r}'
+
+    def _set_parameters(self, request, response):
+        unknown = [_unknown_type(p) for p in request.parameters]
+        if any(unknown):
+            # answer the ones of no known type here, the others as usual, in order
+            readable = type(request)(parameters=[
+                p for p, bad in zip(request.parameters, unknown) if not bad])
+            results = iter(self._set_parameters(readable, type(response)()).results)
+            response.results = [SetParametersResult(successful=False, reason=bad) if bad
+                                else next(results) for bad in unknown]
+            return response
         if len(request.parameters) > 1:
             try:
                 whole = self._get_node().set_parameters_atomically(
@@ -438,6 +480,25 @@ class _WholeRequestParameterService(ParameterService):
                 reason = _type_reason(node, Parameter.from_parameter_msg(given))
                 result.reason = reason or result.reason
         return response
+
+
+def _unknown_type(msg):
+    """
+    Return why the rcl_interfaces/Parameter ``msg`` has a value of no known type, or ''.
+
+    rclpy's parameter services raise ValueError reading such a value (type 42), from
+    inside the executor: the node would end.
+    """
+    kind = msg.value.type
+    if kind in _PARAMETER_TYPES:
+        return ''
+    return (f'{msg.name} has a value of type {kind}, which is not a parameter type '
+            f'(rcl_interfaces/msg/ParameterType: {min(_PARAMETER_TYPES)} to '
+            f'{max(_PARAMETER_TYPES)})')
+
+
+#: The value types of rcl_interfaces/msg/ParameterType (NOT_SET, BOOL, ..., STRING_ARRAY).
+_PARAMETER_TYPES = frozenset(t.value for t in Parameter.Type)
 
 
 def _type_reason(node, parameter):

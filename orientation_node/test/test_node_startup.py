@@ -353,6 +353,37 @@ def test_setting_streams_unset_at_start_is_refused_and_the_node_runs(running, ha
     assert harness.get_parameters('composition') == ['fixed']
 
 
+def _typed(name, kind):
+    from rcl_interfaces.msg import Parameter, ParameterValue
+    return Parameter(name=name, value=ParameterValue(type=kind))
+
+
+def test_a_value_of_no_known_type_is_refused_and_the_node_runs(running, harness):
+    # rclpy's parameter service raised ValueError('42 is not a valid Parameter.Type')
+    # inside the executor, and the node ended with a traceback
+    from rcl_interfaces.srv import SetParameters, SetParametersAtomically
+    reason = ('has a value of type 42, which is not a parameter type '
+              '(rcl_interfaces/msg/ParameterType: 0 to 9)')
+    frame = rclpy_parameter('frame_id', 'map')
+    results = harness.call(SetParameters, 'set_parameters', SetParameters.Request(
+        parameters=[_typed('composition', 42), frame])).results
+    assert [(r.successful, r.reason) for r in results] == [
+        (False, f'composition {reason}'), (True, '')], running.output()
+    result = harness.call(SetParametersAtomically, 'set_parameters_atomically',
+                          SetParametersAtomically.Request(
+                              parameters=[frame, _typed('strict', 200)])).result
+    assert (result.successful, result.reason) == (False, f'strict {reason.replace("42", "200")}')
+    assert running.alive(), running.output()
+    assert harness.get_parameters('frame_id', 'composition') == ['map', 'fixed']
+    assert 'Traceback' not in running.output()
+
+
+def rclpy_parameter(name, value):
+    """Return the rcl_interfaces/Parameter message of ``name`` set to ``value``."""
+    import rclpy
+    return rclpy.Parameter(name, value=value).to_parameter_msg()
+
+
 def test_one_request_swaps_frame_id_and_child_frame_id(running, harness):
     got = harness.collector(TFMessage, '/tf', 100)
     results = harness.set_parameters(frame_id='orientation', child_frame_id='world')
