@@ -9,11 +9,12 @@ unknown option first, with the closest known one, and writes every usage error a
 """
 
 import argparse
+import math
 import sys
 
 from orientation_node.startup import with_closest
 
-__all__ = ['Parser']
+__all__ = ['Parser', 'number', 'at_least_zero']
 
 
 class Parser(argparse.ArgumentParser):
@@ -55,6 +56,30 @@ class Parser(argparse.ArgumentParser):
                        for o in known):
                 return name
         return None
+
+
+def number(text):
+    """Return ``float(text)``; an argparse type whose refusal names the word."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'{text!r} is not a number') from None
+
+
+def at_least_zero(unit, zero):
+    """
+    Return an argparse type: a finite number of ``unit`` >= 0, where 0 means ``zero``.
+
+    Its refusal names the word as given and the rule, e.g. ``'-1' is not a finite
+    number of Hz >= 0 (0 = every message)``.
+    """
+    def parse(text):
+        value = number(text)
+        if not (math.isfinite(value) and value >= 0.0):
+            raise argparse.ArgumentTypeError(
+                f'{text!r} is not a finite number of {unit} >= 0 (0 = {zero})')
+        return value
+    return parse
 
 
 class _NegativeNumber:

@@ -57,16 +57,8 @@ class Rules:
     strict_phrase: str = '--strict is given'
 
 
-def _number(text):
-    """Return ``float(text)``; an argparse type whose refusal names the word."""
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'{text!r} is not a number') from None
-
-
 def _tolerance(text):
-    value = _number(text)
+    value = cli.number(text)
     if not 0.0 <= value <= 1.0:
         raise argparse.ArgumentTypeError(f'{text!r} is not in [0, 1]')
     return value
@@ -78,14 +70,14 @@ def _parser():
         '(radians unless --degrees; quaternions printed x y z w). Exit 0 converted, '
         '1 invalid value, 2 malformed command line.')
     group = parser.add_mutually_exclusive_group(required=True)
-    group.add_argument('--axis-angle', nargs=4, type=_number,
+    group.add_argument('--axis-angle', nargs=4, type=cli.number,
                        metavar=('X', 'Y', 'Z', 'ANGLE'))
-    group.add_argument('--quaternion', nargs=4, type=_number, metavar=('X', 'Y', 'Z', 'W'))
-    group.add_argument('--euler-parameters', nargs=4, type=_number,
+    group.add_argument('--quaternion', nargs=4, type=cli.number, metavar=('X', 'Y', 'Z', 'W'))
+    group.add_argument('--euler-parameters', nargs=4, type=cli.number,
                        metavar=('E0', 'E1', 'E2', 'E3'))
     group.add_argument('--euler', nargs=4, metavar=('SEQ', 'A', 'B', 'C'))
-    group.add_argument('--matrix', nargs=9, type=_number, metavar='M')
-    group.add_argument('--rotation-vector', nargs=3, type=_number, metavar=('X', 'Y', 'Z'))
+    group.add_argument('--matrix', nargs=9, type=cli.number, metavar='M')
+    group.add_argument('--rotation-vector', nargs=3, type=cli.number, metavar=('X', 'Y', 'Z'))
     parser.add_argument('--degrees', action='store_true',
                         help='every angle in and out in degrees (axis-angle angle, Euler '
                         'angles, rotation vector)')
@@ -109,7 +101,7 @@ def _parse(argv):
     if args.euler:
         sequence, *values = args.euler
         try:
-            args.euler = [sequence, *(_number(v) for v in values)]
+            args.euler = [sequence, *(cli.number(v) for v in values)]
         except argparse.ArgumentTypeError as error:
             parser.error(f'argument --euler: {error}')
     return args

@@ -25,13 +25,15 @@ that name a child frame. With ``--axis-angle`` the angles are replaced by
 is reported on stderr in one line and the echo goes on; a topic with no publisher
 found within ``--wait`` (or, with ``--child``, no transform to that frame), or whose
 type carries no orientation, is one line on stderr and exit code 1; a malformed
-command line (no topic, an unknown option) is one line and exit code 2, as
-orientation-convert's. Ctrl-C (SIGINT) or SIGTERM ends the echo with exit code 0.
+command line (no topic, an unknown option, a bad option value such as ``--rate -1``
+or ``--sequence xxy``) is one line and exit code 2, as orientation-convert's. Ctrl-C
+(SIGINT) or SIGTERM ends the echo with exit code 0.
 
 The reading and formatting below are plain functions on messages (no rclpy); only
 :func:`main` starts ROS.
 """
 
+import argparse
 import dataclasses
 import math
 import sys
@@ -200,7 +202,7 @@ def parser():
         'angles (or axis-angle), one line per message. Types: '
         + ', '.join(FIELDS) + '.')
     p.add_argument('topic', help='topic name, e.g. /imu/data')
-    p.add_argument('--sequence', default='xyz',
+    p.add_argument('--sequence', default='xyz', type=_sequence,
                    help="Euler sequence: three letters from 'xyz', lower case extrinsic, "
                    "upper case intrinsic (default xyz = roll, pitch, yaw)")
     p.add_argument('--radians', action='store_true', help='angles in radians (default degrees)')
@@ -208,29 +210,29 @@ def parser():
                    help='print the rotation axis and angle instead of Euler angles')
     p.add_argument('--once', action='store_true',
                    help='exit after the first message (exit 1 if it had no valid orientation)')
-    p.add_argument('--rate', type=float, default=0.0, metavar='HZ',
-                   help='print at most HZ messages a second (default: every message)')
+    p.add_argument('--rate', type=cli.at_least_zero('Hz', 'every message'), default=0.0,
+                   metavar='HZ', help='print at most HZ messages a second (default: every '
+                   'message)')
     p.add_argument('--child', metavar='FRAME',
                    help='tf2_msgs/TFMessage only: print the transform to this child frame')
-    p.add_argument('--wait', type=float, default=DEFAULT_WAIT_SEC, metavar='SECONDS',
+    p.add_argument('--wait', type=cli.at_least_zero('seconds', 'until a publisher appears'),
+                   default=DEFAULT_WAIT_SEC, metavar='SECONDS',
                    help='how long to wait for a publisher of the topic, and with --child for '
                    f'a transform to that frame (default {DEFAULT_WAIT_SEC:g}; 0 = until one '
                    'appears)')
     return p
 
 
-def check_args(args):
-    """Return the :class:`Style` of valid arguments, or raise EchoError."""
+def _sequence(text):
+    """Return ``text`` if it names an Euler sequence; an argparse type."""
     try:
-        rot.check_sequence(args.sequence)
+        return rot.check_sequence(text)
     except rot.RotationError as error:
-        raise EchoError(f'--sequence {error.detail}') from None
-    if not (math.isfinite(args.rate) and args.rate >= 0.0):
-        raise EchoError(f'--rate {args.rate!r} must be a finite number of Hz >= 0 '
-                        '(0 = every message)')
-    if not (math.isfinite(args.wait) and args.wait >= 0.0):
-        raise EchoError(f'--wait {args.wait!r} must be a finite number of seconds >= 0 '
-                        '(0 = until a publisher appears)')
+        raise argparse.ArgumentTypeError(error.detail) from None
+
+
+def style_of(args):
+    """Return the :class:`Style` of parsed arguments (the parser has checked their values)."""
     return Style(args.sequence, args.radians, args.axis_angle)
 
 
@@ -281,12 +283,8 @@ def _error(text):
 def main(argv=None):
     """Run orientation-echo; return the exit code (0 also after Ctrl-C)."""
     stop.install()   # before rclpy loads: a Ctrl-C from here on exits 0, quietly
-    args = parser().parse_args(argv)
-    try:
-        style = check_args(args)
-    except EchoError as error:
-        _error(error)
-        return 1
+    args = parser().parse_args(argv)   # a bad option or value: one line, exit 2
+    style = style_of(args)
     from orientation_node import echo_ros   # rclpy, the message packages (~0.3 s)
     try:
         return echo_ros.run(args, style)

@@ -134,28 +134,37 @@ def signal_handlers():
 
 
 @pytest.mark.parametrize('argv, text', [
-    (['/imu', '--sequence', 'xyq'], '--sequence '),
-    (['/imu', '--rate', '-1'], '--rate -1.0 must be'),
-    (['/imu', '--rate', 'nan'], '--rate nan must be'),
-    (['/imu', '--wait', 'inf'], '--wait inf must be'),
-])
-def test_bad_options_are_one_line(argv, text, capsys, signal_handlers):
-    assert echo.main(argv) == 1
-    err = capsys.readouterr().err
-    assert err.startswith(f'orientation-echo: error: {text}')
-    assert err.count('\n') == 1
-
-
-@pytest.mark.parametrize('argv, text', [
     ([], 'the following arguments are required: topic'),
     (['/imu', '--onse'], "unrecognized option '--onse' (did you mean '--once'?)"),
     (['/imu', '--rate'], 'argument --rate: expected one argument'),
+    # a bad option value is a usage error too, worded as orientation-convert's
+    (['/imu', '--rate', 'abc'], "argument --rate: 'abc' is not a number"),
+    (['/imu', '--rate', '-1'],
+     "argument --rate: '-1' is not a finite number of Hz >= 0 (0 = every message)"),
+    (['/imu', '--rate', 'nan'],
+     "argument --rate: 'nan' is not a finite number of Hz >= 0 (0 = every message)"),
+    (['/imu', '--wait', '-1'], "argument --wait: '-1' is not a finite number of seconds >= 0 "
+     '(0 = until a publisher appears)'),
+    (['/imu', '--wait', 'inf'], "argument --wait: 'inf' is not a finite number of seconds >= 0 "
+     '(0 = until a publisher appears)'),
+    (['/imu', '--sequence', 'xxy'], "argument --sequence: 'xxy' is not one of the 24 Euler "
+     "sequences: three letters from 'xyz', no letter twice in a row, all lower case "
+     "(extrinsic) or all upper case (intrinsic), e.g. 'xyz', 'ZYX', 'zxz'"),
 ])
 def test_usage_errors_are_one_line_exit_2(argv, text, capsys, signal_handlers):
     with pytest.raises(SystemExit) as done:
         echo.main(argv)
     assert done.value.code == 2
     assert capsys.readouterr() == ('', f'orientation-echo: error: {text} (see --help)\n')
+
+
+@pytest.mark.parametrize('argv', [['/imu', '--rate', '0'], ['/imu', '--wait', '0'],
+                                  ['/imu', '--rate', '2.5', '--wait', '1e-3']])
+def test_zero_and_positive_option_values_are_taken(argv):
+    args = echo.parser().parse_args(argv)
+    assert (args.rate, args.wait) == tuple(
+        float(argv[argv.index(o) + 1]) if o in argv else d
+        for o, d in (('--rate', 0.0), ('--wait', echo.DEFAULT_WAIT_SEC)))
 
 
 def test_readme_usage_error_is_what_a_user_sees(capsys, signal_handlers):
@@ -187,3 +196,14 @@ def test_throttle_lets_one_message_through_per_period():
     assert passed == [True, False, False, False] * 2 + [True, False]
     unthrottled = echo.Throttle(0.0, clock=lambda: now[0])
     assert all(unthrottled.ready() for _ in range(5))
+
+
+@pytest.mark.parametrize('argv', [['/imu', '--rate', 'abc'], ['/imu', '--wait', 'inf']])
+def test_readme_quotes_the_option_value_errors(argv, capsys, signal_handlers):
+    text = ' '.join((Path(__file__).resolve().parents[2] / 'README.md').read_text().split())
+    with pytest.raises(SystemExit):
+        echo.main(argv)
+    err = capsys.readouterr().err
+    quoted = err.removeprefix('orientation-echo: error: ').removesuffix(' (see --help)\n')
+    assert f'`{quoted}`' in text, quoted
+    assert f'`{" ".join(argv[1:])}`' in text

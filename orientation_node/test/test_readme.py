@@ -325,7 +325,7 @@ def test_readme_shows_orientation_echo():
 def test_orientation_echo_commands_are_valid(command):
     from orientation_node import echo
     args = echo.parser().parse_args(shlex.split(command)[1:])
-    echo.check_args(args)
+    echo.style_of(args)
     assert args.topic.startswith('/')
 
 
@@ -378,7 +378,7 @@ def _echo_line(pose, args=(), child=''):
     """Return what orientation-echo prints (unstamped) for ``pose`` with ``args``."""
     from orientation_node import echo
     from orientation_node.parameters import DEFAULTS
-    style = echo.check_args(echo.parser().parse_args(['/topic', *args]))
+    style = echo.style_of(echo.parser().parse_args(['/topic', *args]))
     record = echo.Record('-', DEFAULTS['frame_id'], child, 'orientation', pose[1])
     return echo.line(record, style)
 
