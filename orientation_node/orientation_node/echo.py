@@ -211,8 +211,8 @@ def parser():
     p.add_argument('--once', action='store_true',
                    help='exit after the first message (exit 1 if it had no valid orientation)')
     p.add_argument('--rate', type=cli.at_least_zero('Hz', 'every message'), default=0.0,
-                   metavar='HZ', help='print at most HZ messages a second (default: every '
-                   'message)')
+                   metavar='HZ', help='print at most HZ messages a second (default 0: print '
+                   'every message)')
     p.add_argument('--child', metavar='FRAME',
                    help='tf2_msgs/TFMessage only: print the transform to this child frame')
     p.add_argument('--wait', type=cli.at_least_zero('seconds', 'until a publisher appears'),

@@ -167,6 +167,15 @@ def test_zero_and_positive_option_values_are_taken(argv):
         for o, d in (('--rate', 0.0), ('--wait', echo.DEFAULT_WAIT_SEC)))
 
 
+def test_help_says_rate_0_prints_every_message(capsys, signal_handlers):
+    with pytest.raises(SystemExit) as done:
+        echo.main(['--help'])
+    assert done.value.code == 0
+    text = ' '.join(capsys.readouterr().out.split())
+    assert '--rate HZ print at most HZ messages a second (default 0: print every message)' \
+        in text
+
+
 def test_readme_usage_error_is_what_a_user_sees(capsys, signal_handlers):
     text = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
     block = text[text.index('A malformed command line (no topic'):].split('```')[1]
@@ -207,3 +216,13 @@ def test_readme_quotes_the_option_value_errors(argv, capsys, signal_handlers):
     quoted = err.removeprefix('orientation-echo: error: ').removesuffix(' (see --help)\n')
     assert f'`{quoted}`' in text, quoted
     assert f'`{" ".join(argv[1:])}`' in text
+
+
+def test_readme_says_rate_0_prints_every_message():
+    text = ' '.join((Path(__file__).resolve().parents[2] / 'README.md').read_text().split())
+    assert ('`--rate HZ` (print at most HZ messages a second; 0, the default, prints every '
+            'message)') in text
+    # and it holds: the default is 0, and a throttle of 0 Hz lets every message through
+    assert echo.parser().parse_args(['/imu']).rate == 0.0
+    throttle = echo.Throttle(0.0, clock=lambda: 1.0)
+    assert all(throttle.ready() for _ in range(100))
