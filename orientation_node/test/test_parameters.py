@@ -457,6 +457,18 @@ def test_refusals_that_are_not_about_the_type_keep_rclpys_reason(watched):
     assert node.get_parameter('tf_rate').value == 20.0
 
 
+@pytest.mark.parametrize('value', [['a'], []])
+def test_a_parameter_declared_without_a_value_keeps_rclpys_reason(watched, value):
+    """streams with no streams configured: declared with a type and no value, read-only."""
+    from rcl_interfaces.msg import ParameterDescriptor
+    node, params, changes = watched
+    node.declare_parameter('streams', Parameter.Type.STRING_ARRAY,
+                           ParameterDescriptor(read_only=True))
+    assert _call_named(params.service, 'streams', value) == [
+        (False, 'Trying to set a read-only parameter: streams.')]
+    assert changes == []
+
+
 def test_an_unknown_dotted_name_gets_the_closest_dotted_parameter(watched):
     _, params, _ = watched
     assert _call_named(params.service, 'initial_pose.positon', [1.0, 2.0, 3.0]) == [
