@@ -32,7 +32,7 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
 import rclpy
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
-from rclpy.exceptions import ParameterException
+from rclpy.exceptions import NameValidationException, ParameterException
 from rclpy.signals import SignalHandlerOptions
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
@@ -207,31 +207,38 @@ class OrientationNode(Node):
         own = s.arrays_participant == 'own'
         self.worker = batch.Worker(self, 'orientation-batch', threads, participant=(
             (sys.argv if process_args is None else process_args) if own else None))
-        self.converter = batch.Worker(self, 'orientation-services', threads)
-        convert, arrays = self.converter, self.worker
-        self.service_handles = [
-            convert.create_service(ConvertAxisAngle, '~/convert_axis_angle',
-                                   self.convert_axis_angle_callback),
-            convert.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
-                                   self.convert_euler_parameters_callback),
-            convert.create_service(ConvertQuaternion, '~/convert_quaternion',
-                                   self.convert_quaternion_callback),
-            convert.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
-                                   self.convert_rotation_matrix_callback),
-            convert.create_service(ConvertRotationVector, '~/convert_rotation_vector',
-                                   self.convert_rotation_vector_callback),
-            convert.create_service(ConvertEulerAngles, '~/convert_euler_angles',
-                                   self.convert_euler_angles_callback),
-            arrays.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback),
-            arrays.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback),
-            arrays.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
-            self.create_service(Trigger, '~/reset', self.reset_callback),
-        ]
-        self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
-        self.publish_pose()
-        self.parameter_state.watch(self._on_settings_changed)
-        self.worker.start()
-        self.converter.start()
+        try:
+            self.converter = batch.Worker(self, 'orientation-services', threads)
+            convert, arrays = self.converter, self.worker
+            self.service_handles = [
+                convert.create_service(ConvertAxisAngle, '~/convert_axis_angle',
+                                       self.convert_axis_angle_callback),
+                convert.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
+                                       self.convert_euler_parameters_callback),
+                convert.create_service(ConvertQuaternion, '~/convert_quaternion',
+                                       self.convert_quaternion_callback),
+                convert.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
+                                       self.convert_rotation_matrix_callback),
+                convert.create_service(ConvertRotationVector, '~/convert_rotation_vector',
+                                       self.convert_rotation_vector_callback),
+                convert.create_service(ConvertEulerAngles, '~/convert_euler_angles',
+                                       self.convert_euler_angles_callback),
+                arrays.create_service(ComposePoses, '~/compose_poses',
+                                      self.compose_poses_callback),
+                arrays.create_service(RotatePoints, '~/rotate_points',
+                                      self.rotate_points_callback),
+                arrays.create_service(Interpolate, '~/interpolate',
+                                      self.interpolate_callback),
+                self.create_service(Trigger, '~/reset', self.reset_callback),
+            ]
+            self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
+            self.publish_pose()
+            self.parameter_state.watch(self._on_settings_changed)
+            self.worker.start()
+            self.converter.start()
+        except BaseException:   # e.g. a service name too long: the worker's context too
+            self._stop_workers()
+            raise
         self.get_logger().info(
             f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
             f'frame_id={s.frame_id}')
@@ -266,11 +273,14 @@ class OrientationNode(Node):
 
     def destroy_node(self):
         """Stop the service threads (a call in progress ends first), then destroy the node."""
+        self._stop_workers()
+        return super().destroy_node()
+
+    def _stop_workers(self):
         for name in ('converter', 'worker'):
             worker = getattr(self, name, None)
             if worker is not None:
                 worker.stop()
-        return super().destroy_node()
 
     # ------------------------------------------------------------------ settings
 
@@ -557,11 +567,20 @@ def _start(args):
                 node = OrientationNode(process_args=args)
             except ParameterException as error:   # rclpy refused its own (use_sim_time:=5)
                 raise startup.StartupError(rclpy_refusal(error)) from None
+            except NameValidationException as error:   # -r __node:= too long for its services
+                raise startup.StartupError(startup.name_refusal(error)) from None
             except RuntimeError as error:
-                if not secured:
+                # rcl checks the namespace and the name only when it creates the node
+                problem = startup.node_name_failure(sys.argv if args is None else args)
+                if problem:
+                    raise startup.StartupError(problem) from None
+                if secured:
+                    raise startup.StartupError(startup.security_failure(
+                        os.environ, error, middleware=True)) from None
+                if type(error).__name__ != 'RCLError':   # not rcl's: the node's own error
                     raise
-                raise startup.StartupError(startup.security_failure(
-                    os.environ, error, middleware=True)) from None
+                raise startup.StartupError(
+                    f'rcl could not create the node: {startup.rcl_text(error)}') from None
     unknown = startup.unknown_parameters(given_parameters(node),
                                          node.list_parameters([], 0).names)
     if unknown:

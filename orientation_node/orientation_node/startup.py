@@ -185,8 +185,14 @@ def _unreadable_remap_problem(error):
     match, _, replacement = rule.partition(':=')
     if match.rpartition(':')[2] == '__ns' and not replacement.startswith('/'):
         # rcl: "Namespace not remapped to a fully qualified name" (on its log, not in error)
+        fixed = '/' + replacement.rstrip('/')
+        example = (f'{flag} {match}:={fixed}' if not name_reason('__ns', fixed)
+                   else 'e.g. -r __ns:=/robot')
         return (f"{flag} {rule} is not a remap rule rcl can read: a namespace starts with "
-                f"'/' (-r __ns:=/{replacement})")
+                f"'/' ({example})")
+    problem = _name_problem(flag, rule)
+    if problem:
+        return problem
     return (f'{flag} {rule} is not a remap rule rcl can read: a name is made of '
             f"letters, digits, '_', '/', '~' and '{{}}' {_REMAP_EXAMPLE}")
 
@@ -223,6 +229,54 @@ def _parameters_tree(tree):
 
 
 _REMAP_EXAMPLE = '(e.g. -r imu:=imu/data, or -r __ns:=/robot for the namespace)'
+
+
+def name_reason(target, name):
+    """
+    Return why ``name`` cannot be a node's namespace (``target`` '__ns') or name ('__node').
+
+    '' if it can (or ``target`` is neither): rclpy's validation, which rcl applies only
+    when the node is created (``-r __ns:=/arm/`` passes the command line), in its words
+    (e.g. "namespace must not end with a '/', unless only a '/'").
+    """
+    if target not in ('__ns', '__node'):
+        return ''
+    from rclpy.exceptions import NameValidationException
+    from rclpy.validate_namespace import validate_namespace
+    from rclpy.validate_node_name import validate_node_name
+    try:
+        (validate_namespace if target == '__ns' else validate_node_name)(name)
+    except NameValidationException as error:
+        return str(error).split('\n')[0].partition(': ')[2].rstrip(':')
+    return ''
+
+
+def _name_problem(flag, rule):
+    """Return why the remap ``rule`` gives the node a namespace or name ROS refuses, or ''."""
+    match, _, replacement = rule.partition(':=')
+    target = match.rpartition(':')[2]
+    if target == '__ns' and not replacement.startswith('/'):
+        return ''   # rcl refuses it when it reads the command line (_unreadable_remap_problem)
+    reason = name_reason(target, replacement)
+    what = 'namespace' if target == '__ns' else 'node name'
+    return f'{flag} {rule} is not a {what} ROS accepts: {reason}' if reason else ''
+
+
+def name_refusal(error):
+    """Return rclpy's refusal of a name made from the node's namespace and name, in one line."""
+    first = str(error).split('\n')[0].rstrip(':')
+    return (f"{first}, made from the node's namespace and name (shorten -r __ns:= or "
+            '-r __node:=)')
+
+
+def node_name_failure(args):
+    """Return why a -r __ns:= or -r __node:= rule of ``args`` cannot name the node, or ''."""
+    for flag, value in _ros_arguments(args):
+        if flag in ('-r', '--remap') and value and ':=' in value:
+            problem = _name_problem(flag, value)
+            if problem:
+                return problem
+    return ''
 
 
 def _remap_problem(flag, rule):

@@ -109,6 +109,14 @@ def test_a_ros_argument_rcl_does_not_know():
                           '-r __ns:=/robot for the namespace)'),
     (['-r', '__ns:=arm'], "-r __ns:=arm is not a remap rule rcl can read: a namespace starts "
                           "with '/' (-r __ns:=/arm)"),
+    (['-r', '__ns:=/arm/'], "-r __ns:=/arm/ is not a namespace ROS accepts: namespace must "
+                            "not end with a '/', unless only a '/'"),    # rcl reads it
+    (['-r', '__node:=' + 'a' * 222], "Invalid service name: topic length should not exceed "
+                                     "'255U - 8U', made from the node's namespace and name "
+                                     '(shorten -r __ns:= or -r __node:=)'),
+    (['-r', '__node:=' + 'a' * 230], 'rcl could not create the node: Failed to initialize type '
+                                     'description service: Failed to construct '
+                                     '~/get_type_description service name'),
     (['--log-level', 'loud'], '--log-level loud is not a log level: one of debug, info, warn, '
                               'error, fatal, unset, or logger:=level'),
     (['--enclave'], '--enclave is not followed by an enclave path (e.g. /orientation_node)'),

@@ -459,7 +459,7 @@ def test_refusals_that_are_not_about_the_type_keep_rclpys_reason(watched):
 
 @pytest.mark.parametrize('value', [['a'], []])
 def test_a_parameter_declared_without_a_value_keeps_rclpys_reason(watched, value):
-    """streams with no streams configured: declared with a type and no value, read-only."""
+    """The streams parameter with none configured: declared with a type, no value, read-only."""
     from rcl_interfaces.msg import ParameterDescriptor
     node, params, changes = watched
     node.declare_parameter('streams', Parameter.Type.STRING_ARRAY,

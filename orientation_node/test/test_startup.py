@@ -271,14 +271,54 @@ def test_arguments_rcl_accepts_leave_rcls_reason(ros_args):
         'rcl refused the command line: something else')
 
 
-@pytest.mark.parametrize('rule', ['__ns:=arm', 'orientation_node:__ns:=arm'])
-def test_a_relative_namespace_is_named(rule):
+@pytest.mark.parametrize('rule,example', [
+    ('__ns:=arm', '-r __ns:=/arm'),
+    ('orientation_node:__ns:=arm', '-r orientation_node:__ns:=/arm'),   # the node's rule
+    ('__ns:=arm/', '-r __ns:=/arm'),                # not /arm/, which ROS refuses
+    ('__ns:=~/arm', 'e.g. -r __ns:=/robot'),        # /~/arm is no namespace either
+    ('__ns:=ar#m', 'e.g. -r __ns:=/robot'),
+])
+def test_a_relative_namespace_is_named(rule, example):
     # rcl's error is only "Expected lexeme type 19, got 18": the letters are all allowed
     error = RuntimeError(f"failed to initialize rcl: Couldn't parse remap rule: '-r {rule}'. "
                          'Error: Expected lexeme type 19, got 18 at index 6')
     assert startup.init_failure(['prog', '--ros-args', '-r', rule], {}, False, error) == (
         f"-r {rule} is not a remap rule rcl can read: a namespace starts with '/' "
-        '(-r __ns:=/arm)')
+        f'({example})')
+
+
+@pytest.mark.parametrize('rule,reason', [
+    ('__ns:=/arm/', "a namespace ROS accepts: namespace must not end with a '/', unless only "
+                    "a '/'"),
+    ('wrist:__ns:=/1arm', 'a namespace ROS accepts: namespace must not have a token that '
+                          'starts with a number'),
+    ('__node:=1x', 'a node name ROS accepts: node name must not start with a number'),
+    ('--remap', None),
+])
+def test_a_namespace_or_name_rclpy_refuses_is_named(rule, reason):
+    args = ['prog', '--ros-args', '-r', 'imu:=x', '-r', rule]
+    if reason is None:     # a flag without a rule names nothing
+        assert startup.node_name_failure(args) == ''
+        return
+    assert startup.node_name_failure(args) == f'-r {rule} is not {reason}'
+    # rcl reads /arm/ and refuses 1x before the node exists: named the same way
+    error = RuntimeError(f"failed to initialize rcl: Couldn't parse remap rule: '-r {rule}'.")
+    assert startup.init_failure(args, {}, False, error) == f'-r {rule} is not {reason}'
+
+
+@pytest.mark.parametrize('rule', ['__ns:=/arm', '__node:=wrist', 'imu:=1imu', '__ns:=arm'])
+def test_a_namespace_and_name_ros_accepts_are_not_named(rule):
+    # (a relative namespace is rcl's to refuse, when it reads the command line)
+    assert startup.node_name_failure(['prog', '--ros-args', '-r', rule]) == ''
+
+
+def test_a_name_too_long_for_a_service_is_one_line():
+    from rclpy.exceptions import InvalidServiceNameException
+    error = InvalidServiceNameException('/' + 'a' * 250 + '/reset', "topic length should not "
+                                        "exceed '255U - 8U'", 0)
+    assert startup.name_refusal(error) == (
+        "Invalid service name: topic length should not exceed '255U - 8U', made from the "
+        "node's namespace and name (shorten -r __ns:= or -r __node:=)")
 
 
 def test_a_remap_rule_rcl_cannot_read_is_named():
