@@ -88,9 +88,10 @@ def test_array_services_are_served_by_a_hidden_node_of_their_own(harness, remaps
         harness.node.get_node_names_and_namespaces()), 10.0)
 
 
-def test_arrays_participant_node_serves_them_from_the_node(harness):
-    """With arrays_participant:=node every service is the node's, and no hidden node."""
-    proc = NodeProcess('-p', 'arrays_participant:=node')
+@pytest.mark.parametrize('rule', ['arrays_participant:=node', 'executor:=events'])
+def test_arrays_participant_node_serves_them_from_the_node(harness, rule):
+    """With arrays_participant:=node, or on the events executor, every service is the node's."""
+    proc = NodeProcess('-p', rule)
     try:
         assert harness.wait_for_graph(30.0), proc.output()
 
