@@ -306,6 +306,35 @@ def _log_level_problem(flag, level):
     return ''
 
 
+def _enclave_problem(flag, enclave):
+    """
+    Return why ``--enclave enclave`` is not an enclave path rcl accepts, or ''.
+
+    rcl checks the path before the keystore, with its namespace rules: absolute, no
+    trailing or repeated '/', made of letters, digits, '_' and '/', no part starting
+    with a digit; it says only "context name must be absolute... Invalid index: 0".
+    """
+    if not enclave:
+        return f'{flag} is not followed by an enclave path (e.g. /orientation_node)'
+    parts = [p for p in enclave.split('/') if p]
+    fixed = '/' + '/'.join(parts)
+    if not enclave.startswith('/'):
+        why = "an enclave path starts with '/'"
+    elif enclave != '/' and enclave.endswith('/'):
+        why = "an enclave path does not end with '/'"
+    elif '//' in enclave:
+        why = "an enclave path has no empty part ('//')"
+    elif not re.fullmatch(r'[A-Za-z0-9_/]+', enclave):
+        return (f"{flag} {enclave!r}: an enclave path is made of letters, digits, '_' and "
+                "'/' (e.g. /orientation_node)")
+    elif any(p[0].isdigit() for p in parts):
+        return (f'{flag} {enclave}: no part of an enclave path starts with a digit '
+                '(e.g. /orientation_node)')
+    else:
+        return ''
+    return f'{flag} {enclave}: {why} ({flag} {fixed})'
+
+
 def _rule_problem(flag, rule):
     """Return why ``-p rule`` (or -r, --log-level, --enclave) is not what rcl accepts, or ''."""
     if flag in ('-r', '--remap'):
@@ -313,8 +342,7 @@ def _rule_problem(flag, rule):
     if flag == '--log-level':
         return _log_level_problem(flag, rule)
     if flag in ('-e', '--enclave'):
-        return '' if rule else (f'{flag} is not followed by an enclave path '
-                                '(e.g. /orientation_node)')
+        return _enclave_problem(flag, rule)
     if rule is None:
         return f'{flag} is not followed by a name:=value rule'
     name, sep, value = rule.partition(':=')

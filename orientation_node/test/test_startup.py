@@ -260,10 +260,42 @@ def test_remap_log_level_and_enclave_arguments_are_named(ros_args, reason):
     assert startup.init_failure(['prog', '--ros-args', *ros_args], {}, False, error) == reason
 
 
+#: What rcl says of each (rcl_validate_enclave_name, with security on or off).
+_ENCLAVES = [
+    ('bad', "--enclave bad: an enclave path starts with '/' (--enclave /bad)",
+     "context name must be absolute, it must lead with a '/'", 0),
+    ('robot/arm', "--enclave robot/arm: an enclave path starts with '/' (--enclave "
+     '/robot/arm)', "context name must be absolute, it must lead with a '/'", 0),
+    ('/bad/', "--enclave /bad/: an enclave path does not end with '/' (--enclave /bad)",
+     "context name must not end with a '/', unless only a '/'", 4),
+    ('//x', "--enclave //x: an enclave path has no empty part ('//') (--enclave /x)",
+     "context name must not contain repeated '/'", 1),
+    ('/a b', "--enclave '/a b': an enclave path is made of letters, digits, '_' and '/' "
+     '(e.g. /orientation_node)',
+     "context name must not contain characters other than alphanumerics, '_', or '/'", 2),
+    ('/9a', '--enclave /9a: no part of an enclave path starts with a digit (e.g. '
+     '/orientation_node)', 'context name must not have a token that starts with a number', 1),
+]
+
+
+@pytest.mark.parametrize('enclave, reason, rcl, index', _ENCLAVES, ids=[e[0] for e in _ENCLAVES])
+@pytest.mark.parametrize('flag', ['--enclave', '-e'])
+@pytest.mark.parametrize('secured', [False, True])
+def test_an_enclave_path_rcl_refuses_is_named(tmp_path, enclave, reason, rcl, index, flag,
+                                              secured):
+    # with security on rcl's refusal read as the keystore's ("rcl refused the keystore")
+    error = RuntimeError(f"failed to initialize rcl: Enclave name is not valid: '{rcl}'. "
+                         f'Invalid index: {index}, at /p/src/rcl/arguments.c:1')
+    (tmp_path / 'enclaves').mkdir()
+    environ = {'ROS_SECURITY_KEYSTORE': str(tmp_path)} if secured else {}
+    assert startup.init_failure(['prog', '--ros-args', flag, enclave], environ, secured,
+                                error) == reason.replace('--enclave', flag)
+
+
 @pytest.mark.parametrize('ros_args', [
     ['-r', 'imu:=imu/data'], ['-r', 'orientation_node:imu:=data'], ['-r', '__ns:=/robot'],
     ['--log-level', 'debug'], ['--log-level', 'WARN'], ['--log-level', 'rcl:=Unset'],
-    ['--enclave', '/orientation_node'],
+    ['--enclave', '/orientation_node'], ['--enclave', '/'], ['-e', '/robot_1/arm_2'],
 ])
 def test_arguments_rcl_accepts_leave_rcls_reason(ros_args):
     error = RuntimeError('failed to initialize rcl: something else')
@@ -327,3 +359,12 @@ def test_a_remap_rule_rcl_cannot_read_is_named():
     assert startup.init_failure(['prog', '--ros-args', '-r', 'foo:=ba#r'], {}, False, error) == (
         "-r foo:=ba#r is not a remap rule rcl can read: a name is made of letters, digits, "
         f"'_', '/', '~' and '{{}}' {_REMAP}")
+
+
+def test_readme_quotes_the_relative_enclave_reason():
+    from pathlib import Path
+    readme = (Path(__file__).resolve().parents[2] / 'README.md').read_text()
+    enclave, reason, rcl, index = _ENCLAVES[0]
+    error = RuntimeError(f"Enclave name is not valid: '{rcl}'. Invalid index: {index}")
+    assert startup.init_failure(['--ros-args', '--enclave', enclave], {}, False, error) == reason
+    assert f'`{reason}`' in ' '.join(readme.split())
