@@ -23,8 +23,9 @@ A line (stdout)::
 that name a child frame. With ``--axis-angle`` the angles are replaced by
 ``axis X Y Z  angle [deg] A``. A message whose orientation is zero or not finite
 is reported on stderr in one line and the echo goes on; a topic with no publisher
-found within ``--wait`` (or, with ``--child``, no transform to that frame), or whose
-type carries no orientation, is one line on stderr and exit code 1; a malformed
+found within ``--wait`` (or, with ``--child``, no transform to that frame), whose
+type carries no orientation, or that has publishers of two types (found at the start
+or later), is one line on stderr and exit code 1; a malformed
 command line (no topic, an unknown option, a bad option value such as ``--rate -1``
 or ``--sequence xxy``) is one line and exit code 2, as orientation-convert's. Ctrl-C
 (SIGINT) or SIGTERM ends the echo with exit code 0.

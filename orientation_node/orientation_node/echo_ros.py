@@ -26,6 +26,8 @@ from orientation_node import stop
 DEPTH = 10
 #: Seconds between two looks at the graph while waiting for a publisher.
 GRAPH_POLL_SEC = 0.05
+#: Seconds between two looks at the types of the topic's publishers while echoing.
+TYPES_POLL_SEC = 0.2
 
 
 def message_class(type_name):
@@ -80,6 +82,19 @@ def _wait_for_publishers(node, topic, wait):
                 "'ros2 topic list' shows the topics there are")
         time.sleep(GRAPH_POLL_SEC)
     return []
+
+
+def _check_types(node, topic, type_name, child):
+    """
+    Raise EchoError once ``topic`` has a publisher of a type other than ``type_name``.
+
+    Discovery brings the publishers one by one, so the type was chosen from the first
+    ones found; a publisher of another type found later (or all along) would otherwise
+    go unread without a word, since DDS matches only the chosen type.
+    """
+    types = sorted({i.topic_type for i in node.get_publishers_info_by_topic(topic)})
+    if types and types != [type_name]:
+        echo.check_type(topic, types if len(types) > 1 else sorted([type_name, *types]), child)
 
 
 class _Printer:
@@ -151,11 +166,16 @@ def run(args, style):
         executor.add_node(node)
         # --child: the transform it names must come within --wait too (0 = no limit)
         deadline = time.monotonic() + args.wait if args.child and args.wait > 0 else None
+        look = time.monotonic() + TYPES_POLL_SEC
         while not stop.requested and not printer.done and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
-            if deadline is not None and not printer.matched and time.monotonic() >= deadline:
+            now = time.monotonic()
+            if deadline is not None and not printer.matched and now >= deadline:
                 raise echo.EchoError(echo.no_transform(topic, args.child, args.wait,
                                                        printer.seen))
+            if now >= look:
+                look = now + TYPES_POLL_SEC
+                _check_types(node, topic, type_name, args.child)
         return printer.code
     except ExternalShutdownException:
         return 0

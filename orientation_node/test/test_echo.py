@@ -226,3 +226,10 @@ def test_readme_says_rate_0_prints_every_message():
     assert echo.parser().parse_args(['/imu']).rate == 0.0
     throttle = echo.Throttle(0.0, clock=lambda: 1.0)
     assert all(throttle.ready() for _ in range(100))
+
+
+def test_readme_quotes_the_two_types_refusal():
+    text = ' '.join((Path(__file__).resolve().parents[2] / 'README.md').read_text().split())
+    with pytest.raises(echo.EchoError) as refused:
+        echo.check_type('/two', ['nav_msgs/msg/Odometry', 'sensor_msgs/msg/Imu'], None)
+    assert f'`orientation-echo: error: {refused.value}`' in text

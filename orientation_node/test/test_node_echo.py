@@ -289,6 +289,57 @@ def test_usage_errors_are_one_line_exit_2(echo_runs, args, text):
     assert echo_runs(*args).wait() == (2, [], [f'orientation-echo: error: {text} (see --help)'])
 
 
+@pytest.fixture
+def other_participant():
+    """Give a node in a context (a DDS participant) of its own; it publishes another type."""
+    import rclpy
+    from rclpy.node import Node
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = Node(f'echo_other_{os.getpid()}', context=context)
+    try:
+        yield node
+    finally:
+        node.destroy_node()
+        context.try_shutdown()
+
+
+def _imu():
+    msg = Imu()
+    msg.orientation.w = 1.0
+    return msg
+
+
+def _odometry():
+    msg = Odometry()
+    msg.pose.pose.orientation.w = 1.0
+    return msg
+
+
+TWO_TYPES = ('has 2 types (nav_msgs/msg/Odometry, sensor_msgs/msg/Imu); orientation-echo '
+             'reads a topic of one type')
+
+
+def test_a_topic_of_two_types_is_one_line(publish, echo_runs, other_participant):
+    topic, _ = publish(Imu, [_imu()])
+    other_participant.create_publisher(Odometry, topic, LATCHED).publish(_odometry())
+    # whichever the echo finds first, it ends naming both (also once it has printed)
+    code, out, err = echo_runs(topic, '--wait', '10').wait()
+    assert (code, err) == (1, [f'orientation-echo: error: topic {topic} {TWO_TYPES}']), out
+    assert all(line.startswith('stamp 0.000000000  frame ') for line in out), out
+
+
+def test_a_publisher_of_another_type_found_later_ends_the_echo(publish, echo_runs,
+                                                               other_participant):
+    # the echo read the Imu and went on without a word once an Odometry publisher came
+    topic, _ = publish(Imu, [_imu()])
+    e = echo_runs(topic)
+    assert e.lines(1) == ['stamp 0.000000000  frame   xyz [deg]  0.0000  0.0000  0.0000  '
+                          'gimbal_lock no']
+    other_participant.create_publisher(Odometry, topic, LATCHED).publish(_odometry())
+    assert e.wait() == (1, [], [f'orientation-echo: error: topic {topic} {TWO_TYPES}'])
+
+
 def test_a_topic_without_orientation_is_one_line(publish, echo_runs):
     topic, _ = publish(String, [String(data='hello')])
     code, out, err = echo_runs(topic).wait()
