@@ -66,6 +66,14 @@ def test_readme_table_lists_every_parameter_with_type_and_default():
 
 
 @pytest.mark.parametrize('spec', [s for s in PARAMETERS if s.value_range], ids=lambda s: s.name)
+def test_readme_table_states_each_range_as_enforced(spec):
+    # tf_rate's upper limit (10000, the descriptor's range) was stated nowhere
+    row = re.search(rf'^\| `{re.escape(spec.name)}` \|(.+)\|$', README, re.M).group(1)
+    low, high = (f'{v:g}' if isinstance(v, float) else str(v) for v in spec.value_range)
+    assert re.search(rf'(?<![\d.]){low}\.\.{high}(?![\d.])', row), (spec.name, row)
+
+
+@pytest.mark.parametrize('spec', [s for s in PARAMETERS if s.value_range], ids=lambda s: s.name)
 def test_ranges_are_the_same_in_the_descriptor_and_the_check(spec):
     low, high = spec.value_range
     d = descriptor(spec)
