@@ -795,9 +795,10 @@ def test_error_messages_in_full(call, text):
 
 
 def test_inverse_values_in_and_out_of_the_fast_range():
-    assert rot.inverse((2.0, 0.0, 1.0, 0.0)) == (0.4, -0.0, -0.2, -0.0)
+    # repr, not ==: -0.0 == 0.0, so == could not see the conjugate's signed zeros
+    assert repr(rot.inverse((2.0, 0.0, 1.0, 0.0))) == '(0.4, -0.0, -0.2, -0.0)'
     # |q|² overflows: computed through the unit direction
-    assert rot.inverse((1e200, 1e200, 0.0, 0.0)) == (5e-201, -5e-201, -0.0, -0.0)
+    assert repr(rot.inverse((1e200, 1e200, 0.0, 0.0))) == '(5e-201, -5e-201, -0.0, -0.0)'
     assert rot.inverse((1e-200, 0.0, -1e-200, 0.0)) == pytest.approx(
         (5e199, -0.0, 5e199, -0.0), rel=1e-15)
 
@@ -961,7 +962,7 @@ def test_refusals_by_type_and_message(call, kind, text):
 
 
 def test_large_and_tiny_points_and_quaternions_by_value():
-    assert rot.conjugate((1e308, 1e308, 0.0, 0.0)) == (1e308, -1e308, -0.0, -0.0)
+    assert repr(rot.conjugate((1e308, 1e308, 0.0, 0.0))) == '(1e+308, -1e+308, -0.0, -0.0)'
     big = (1e308, 1e308, 1e308)
     # each axis keeps its coordinate: the rescaled path keeps x (about x) and z (about z)
     assert rot.rotate(QX45, big) == pytest.approx((1e308, 0.0, math.sqrt(2.0) * 1e308),

@@ -122,7 +122,8 @@ def test_the_issue_example_inverse_is_right():
     # (1.7e308, 1.7e308, 0, 0) gave (0, -0, -0, -0): the inverse is 1 / 3.4e308 = 2.9e-309
     got = rot.inverse((1.7e308, 1.7e308, 0.0, 0.0))
     expected = float(1 / (2 * Fraction(1.7e308)))
-    assert got == (expected, -expected, -0.0, -0.0) and 2.9e-309 < expected < 3e-309
+    # repr, not ==: -0.0 == 0.0, so == could not see the signs of the zeros (the conjugate's)
+    assert repr(got) == repr((expected, -expected, -0.0, -0.0)) and 2.9e-309 < expected < 3e-309
     with pytest.raises(RotationOverflowError, match='inverse beyond the largest float'):
         rot.inverse((1e-320, 0.0, 0.0, 0.0))
 
@@ -245,5 +246,6 @@ def test_readme_example_is_what_the_library_returns():
     shown = '`inverse((1.7e308, 1.7e308, 0, 0))`\nis `(2.941176470588236e-309, ' \
         '-2.941176470588236e-309, -0.0, -0.0)`'
     assert ' '.join(shown.split()) in ' '.join(readme.split())
-    assert rot.inverse((1.7e308, 1.7e308, 0, 0)) == (
-        2.941176470588236e-309, -2.941176470588236e-309, -0.0, -0.0)
+    # the repr the README shows, signed zeros included (== could not tell -0.0 from 0.0)
+    assert repr(rot.inverse((1.7e308, 1.7e308, 0, 0))) == (
+        '(2.941176470588236e-309, -2.941176470588236e-309, -0.0, -0.0)')
