@@ -360,13 +360,13 @@ EQUIVALENT = [
      'before': ['to_value=float(high), step=0.0)]'], 'after': ['to_value=float(high), )]'],
      'why': "FloatingPointRange's step defaults to 0.0 (no step), the value given"},
     {'file': 'orientation_node/parameters.py',
-     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters_callback',
+     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters',
      'before': ['if len(request.parameters) > 1:'], 'after': ['if len(request.parameters) >= 1:'],
      'why': 'one parameter set atomically is that parameter set alone: accepted or refused '
             "with the same reason (a refused one is then tried once more by rclpy's path, "
             'which refuses it the same way)'},
     {'file': 'orientation_node/parameters.py',
-     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters_callback',
+     'function': 'xǁ_WholeRequestParameterServiceǁ_set_parameters',
      'before': ['whole = SetParametersResult(successful=False)'],
      'after': ['whole = SetParametersResult(successful=None)'],
      'why': 'only the truth of successful is read (None is falsy, like False), and this '
@@ -379,6 +379,19 @@ EQUIVALENT = [
      'before': ['return SetParametersResult(successful=False, reason=str(error))'],
      'after': ['return SetParametersResult(reason=str(error))'],
      'why': "SetParametersResult's successful defaults to False, the value given"},
+    *({'file': 'orientation_node/parameters.py',
+       'function': f'xǁ_WholeRequestParameterServiceǁ{function}',
+       'before': [before], 'after': [before.replace('successful=False, ', '')],
+       'why': "SetParametersResult's successful defaults to False, the value given"}
+      for function, before in (
+          ('_set_parameters_callback',
+           'response.results = [SetParametersResult(successful=False, reason=reason)'),
+          ('_set_parameters',
+           'response.results = [SetParametersResult(successful=False, reason=bad) if bad'),
+          ('_set_parameters_atomically_callback',
+           'response.result = SetParametersResult(successful=False, reason=unknown[0])'),
+          ('_set_parameters_atomically_callback',
+           "successful=False, reason=self._failed('set_parameters_atomically', error))"))),
     # rotation/: sums that only detect what cannot be added (or a non-finite value)
     *({'file': file, 'function': function, 'before': [before], 'after': [after],
        'why': _SUM_CHECK}

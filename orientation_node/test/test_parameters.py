@@ -560,3 +560,161 @@ def test_rclpys_type_wording_from_another_exception_keeps_its_text():
     error = ParameterException("Trying to set parameter 'use_sim_time' to '5' of type "
                                "'INTEGER', expecting type 'BOOL'", 'use_sim_time')
     assert rclpy_refusal(error) == str(error)
+
+
+# ------------------------------------------- a value of no known type; an unexpected error
+# rclpy's parameter services raise ValueError reading a value of a type outside
+# rcl_interfaces/msg/ParameterType; the node's set services answer instead (the same
+# requests go to a node process in test_node_startup.py).
+
+def _typed(name, kind):
+    """Return the rcl_interfaces/Parameter ``name`` with a value of type ``kind`` (no value)."""
+    from rcl_interfaces.msg import Parameter as ParameterMsg, ParameterValue
+    return ParameterMsg(name=name, value=ParameterValue(type=kind))
+
+
+def _msg(name, value):
+    return Parameter(name, value=value).to_parameter_msg()
+
+
+def _no_type(name, kind):
+    return (f'{name} has a value of type {kind}, which is not a parameter type '
+            '(rcl_interfaces/msg/ParameterType: 0 to 9)')
+
+
+def _set_each(service, *parameters):
+    from rcl_interfaces.srv import SetParameters
+    response = service._set_parameters_callback(
+        SetParameters.Request(parameters=list(parameters)), SetParameters.Response())
+    return [(r.successful, r.reason) for r in response.results]
+
+
+def _set_whole(service, *parameters):
+    from rcl_interfaces.srv import SetParametersAtomically
+    response = service._set_parameters_atomically_callback(
+        SetParametersAtomically.Request(parameters=list(parameters)),
+        SetParametersAtomically.Response())
+    return response.result.successful, response.result.reason
+
+
+def _values(node, *names):
+    return [node.get_parameter(name).value for name in names]
+
+
+@pytest.mark.parametrize('kind', [10, 42, 255])
+def test_set_parameters_refuses_a_value_of_no_known_type_naming_it(watched, kind):
+    node, params, changes = watched
+    assert _set_each(params.service, _typed('composition', kind)) == [
+        (False, _no_type('composition', kind))]
+    assert _values(node, 'composition') == ['fixed'] and changes == []
+
+
+def test_the_other_parameters_of_the_request_are_set_in_order(watched):
+    node, params, changes = watched
+    results = _set_each(params.service, _typed('strict', 42), _msg('tf_rate', 3.0),
+                        _typed('composition', 12), _msg('frame_id', ''),
+                        _msg('euler_sequence', 'zyx'))
+    assert results == [(False, _no_type('strict', 42)), (True, ''),
+                       (False, _no_type('composition', 12)),
+                       (False, 'frame_id must not be empty'), (True, '')]
+    assert _values(node, 'tf_rate', 'frame_id', 'euler_sequence', 'strict', 'composition') == [
+        3.0, 'world', 'zyx', False, 'fixed']
+    assert params.settings == validate_all(Settings(), {'tf_rate': 3.0, 'euler_sequence': 'zyx'})
+    assert changes[-1][1] == params.settings
+
+
+def test_the_other_parameters_are_still_tried_as_a_whole(watched):
+    # a swap: each value alone would clash with the other's old value
+    node, params, changes = watched
+    results = _set_each(params.service, _msg('frame_id', 'orientation'), _typed('tf_rate', 42),
+                        _msg('child_frame_id', 'world'))
+    assert results == [(True, ''), (False, _no_type('tf_rate', 42)), (True, '')]
+    assert _values(node, 'frame_id', 'child_frame_id', 'tf_rate') == [
+        'orientation', 'world', 20.0]
+    assert changes == [(Settings(), params.settings)]        # one change, reported once
+
+
+def test_every_value_of_no_known_type_sets_nothing(watched):
+    node, params, changes = watched
+    assert _set_each(params.service, _typed('tf_rate', 42), _typed('nope', 99)) == [
+        (False, _no_type('tf_rate', 42)), (False, _no_type('nope', 99))]
+    assert changes == [] and _values(node, 'tf_rate') == [20.0]
+
+
+@pytest.mark.parametrize('kind', [0, 9])
+def test_the_first_and_last_parameter_types_are_read_as_usual(watched, kind):
+    # NOT_SET (0) asks rclpy to undeclare; an empty STRING_ARRAY (9) is a list of strings
+    node, params, _ = watched
+    node.declare_parameter('imu0.names', ['imu'])
+    expected = {0: (False, 'Static parameter cannot be undeclared'), 9: (True, '')}[kind]
+    assert _set_each(params.service, _typed('imu0.names', kind)) == [expected]
+    assert _set_whole(params.service, _typed('imu0.names', kind)) == expected
+
+
+def test_set_parameters_atomically_refuses_the_whole_request_naming_the_first(watched):
+    node, params, changes = watched
+    assert _set_whole(params.service, _msg('frame_id', 'map'), _typed('strict', 200),
+                      _typed('composition', 42)) == (False, _no_type('strict', 200))
+    assert _values(node, 'frame_id', 'strict') == ['world', False] and changes == []
+
+
+def test_set_parameters_atomically_sets_a_readable_request_as_rclpy_does(watched):
+    node, params, changes = watched
+    assert _set_whole(params.service, _msg('frame_id', 'orientation'),
+                      _msg('child_frame_id', 'world')) == (True, '')
+    assert _values(node, 'frame_id', 'child_frame_id') == ['orientation', 'world']
+    assert len(changes) == 1
+    assert _set_whole(params.service, _msg('tf_rate', 3.0), _msg('frame_id', '')) == (
+        False, 'frame_id must not be empty')
+    assert _values(node, 'tf_rate') == [20.0] and len(changes) == 1
+
+
+class _Bug(Exception):
+    """An error no parameter service expects."""
+
+
+@pytest.fixture
+def failing(make_node):
+    """Return a watched node whose change callback raises _Bug('on_change broke')."""
+    from orientation_node.parameters import NodeParameters
+    node = make_node()
+    params = NodeParameters(node)
+
+    def on_change(old, new):
+        raise _Bug('on_change broke')
+    params.watch(on_change)
+    return node, params
+
+
+_BUG = "_Bug('on_change broke')"
+
+
+def _logged_error(capfd, service):
+    """Return the error lines of the log, checking the one of ``service`` and its traceback."""
+    err = capfd.readouterr().err
+    assert f'{service} failed: {_BUG}\n' in err, err
+    after = err.split(f'{service} failed: {_BUG}\n', 1)[1]
+    assert after.startswith('Traceback (most recent call last):\n'), err
+    assert 'in on_change\n' in after and f"{__name__}._Bug: on_change broke" in after, err
+    return [line for line in err.splitlines() if 'failed:' in line]
+
+
+@pytest.mark.parametrize('count', [1, 2])
+def test_an_unexpected_error_in_set_parameters_is_answered_and_logged(failing, capfd, count):
+    node, params = failing
+    capfd.readouterr()
+    parameters = [_msg('tf_rate', 3.0), _msg('frame_id', 'map')][:count]
+    assert _set_each(params.service, *parameters) == [
+        (False, f'internal error: {_BUG}')] * count
+    lines = _logged_error(capfd, 'set_parameters')
+    assert len(lines) == 1 and '[ERROR]' in lines[0], lines
+
+
+def test_an_unexpected_error_in_set_parameters_atomically_is_answered_and_logged(
+        failing, capfd):
+    node, params = failing
+    capfd.readouterr()
+    assert _set_whole(params.service, _msg('tf_rate', 3.0)) == (
+        False, f'internal error: {_BUG}')
+    lines = _logged_error(capfd, 'set_parameters_atomically')
+    assert len(lines) == 1 and '[ERROR]' in lines[0], lines
