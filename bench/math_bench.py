@@ -1,8 +1,8 @@
 """
 Math benchmark: each public op of orientation_node.rotation against the floor and the peers.
 
-Per single call, in one process, interleaved rounds; the best of several rounds
-per candidate (the least disturbed by a noisy machine). Peers: transforms3d,
+Per single call, in one process, interleaved rounds that each time every op and
+peer once; the best of the rounds per candidate (the least disturbed by a noisy machine). Peers: transforms3d,
 scipy.spatial.transform.Rotation, pyquaternion; each gets its inputs in its own
 natural type (numpy arrays where it wants them), conversions of the result excluded.
 """
@@ -127,27 +127,34 @@ def _time(func, args, number):
     return timer.timeit(number) / number
 
 
-def run(rounds=7, budget=0.02):
+def _best_of(cases, rounds, budget):
+    """Return {op: {peer: best seconds per call}} for ``cases`` ({op: {peer: (func, args)}}).
+
+    The rounds are the outer loop: each round times every op and peer once, so the
+    samples of one op are spread over the whole run and its best is taken from the
+    quiet moments of a shared machine, for the op and its floor alike (a disturbance
+    lasting seconds otherwise lands on all the rounds of one op and not of the next).
+    """
+    numbers = {}
+    for name, peers in cases.items():
+        for peer, (func, args) in peers.items():
+            func(*args)
+            numbers[name, peer] = max(100, int(budget / max(_time(func, args, 200), 1e-9)))
+    best = {name: {peer: math.inf for peer in peers} for name, peers in cases.items()}
+    for _ in range(rounds):
+        for name, peers in cases.items():
+            for peer, (func, args) in peers.items():
+                best[name][peer] = min(best[name][peer],
+                                       _time(func, args, numbers[name, peer]))
+    return best
+
+
+def run(rounds=21, budget=0.007):
     """Return {op: {peer: seconds per call}} (best of ``rounds``)."""
     cases, _ = _cases()
-    results = {}
-    for name, candidates in cases.items():
-        numbers = {}
-        for peer, cand in zip(PEERS, candidates):
-            if cand is None:
-                continue
-            func, args = cand
-            func(*args)
-            per = _time(func, args, 200)
-            numbers[peer] = max(100, int(budget / max(per, 1e-9)))
-        best = {peer: math.inf for peer in numbers}
-        for _ in range(rounds):
-            for peer, cand in zip(PEERS, candidates):
-                if cand is None:
-                    continue
-                best[peer] = min(best[peer], _time(cand[0], cand[1], numbers[peer]))
-        results[name] = best
-    return results
+    return _best_of({name: {peer: cand for peer, cand in zip(PEERS, candidates)
+                            if cand is not None}
+                     for name, candidates in cases.items()}, rounds, budget)
 
 
 def table(results):
@@ -218,21 +225,10 @@ def tf_cases():
     }
 
 
-def run_tf(rounds=7, budget=0.02):
+def run_tf(rounds=21, budget=0.007):
     """Return {op: {'ours': s, 'transforms3d': s}} for the tf_transformations-style calls."""
-    results = {}
-    for name, candidates in tf_cases().items():
-        pairs = dict(zip(('ours', 'transforms3d'), candidates))
-        numbers = {}
-        for peer, (func, args) in pairs.items():
-            func(*args)
-            numbers[peer] = max(100, int(budget / max(_time(func, args, 200), 1e-9)))
-        best = {peer: math.inf for peer in pairs}
-        for _ in range(rounds):
-            for peer, (func, args) in pairs.items():
-                best[peer] = min(best[peer], _time(func, args, numbers[peer]))
-        results[name] = best
-    return results
+    return _best_of({name: dict(zip(('ours', 'transforms3d'), candidates))
+                     for name, candidates in tf_cases().items()}, rounds, budget)
 
 
 def tf_table(results):

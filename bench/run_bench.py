@@ -60,7 +60,7 @@ def load():
 def bench_math(sections, targets):
     """Library calls against the floor and the peers, and the tf_transformations calls."""
     print('math ...', flush=True)
-    results = math_bench.run(rounds=3 if QUICK else 7)
+    results = math_bench.run(rounds=5 if QUICK else 21)
     table = math_bench.table(results)
     worst = max(r['ours'] / r['floor'] for r in results.values())
     t3d = min(r['transforms3d'] / r['ours'] for r in results.values() if 'transforms3d' in r)
@@ -78,7 +78,7 @@ def bench_math(sections, targets):
         '### tf_transformations-style calls\n\n`orientation_node.transformations` '
         '(x, y, z, w in, numpy arrays out) against what tf_transformations runs for the '
         'same call: transforms3d plus the reordering to x, y, z, w.\n\n'
-        + math_bench.tf_table(math_bench.run_tf(rounds=3 if QUICK else 7)))
+        + math_bench.tf_table(math_bench.run_tf(rounds=5 if QUICK else 21)))
 
 
 def bench_node(sections, targets, client):

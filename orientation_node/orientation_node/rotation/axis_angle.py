@@ -99,8 +99,21 @@ def axis_angle_to_quaternion(axis, angle):
     :returns: unit quaternion ``(w, x, y, z)`` with ``w >= 0``
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
-    x, y, z = unit3(axis, 'axis')
-    angle = finite_number(angle, 'angle')
+    # unit3 and finite_number inlined for the common case (this is the node's per-input
+    # call); anything else goes through them, for their checks and error messages
+    try:
+        x, y, z = axis
+        n = _hypot(x, y, z)
+        ok = SAFE_NORM_MIN < n < SAFE_NORM_MAX and angle - angle == 0.0
+    except (TypeError, ValueError):
+        ok = False
+    if ok:
+        x = x / n
+        y = y / n
+        z = z / n
+    else:
+        x, y, z = unit3(axis, 'axis')
+        angle = finite_number(angle, 'angle')
     h = 0.5 * angle
     w = _cos(h)
     s = _sin(h)
@@ -235,7 +248,10 @@ def quaternion_to_rotation_vector(q):
 
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
-    return axis_angle_to_rotation_vector(*quaternion_to_axis_angle(q))
+    # quaternion_to_axis_angle's axis is unit and its angle in [0, π], so the product
+    # is finite and needs none of axis_angle_to_rotation_vector's checks
+    (x, y, z), angle = quaternion_to_axis_angle(q)
+    return (x * angle, y * angle, z * angle)
 
 
 def axis_angle_to_rotation_vector(axis, angle):
