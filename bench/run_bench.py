@@ -31,7 +31,7 @@ from targets import Targets  # noqa: E402
 
 QUICK = os.environ.get('BENCH_QUICK') == '1'
 #: Interleaved rounds of the round-trip measurements (each path gets n / ROUNDS per round).
-ROUNDS = 4
+ROUNDS = 16
 
 
 def machine():
