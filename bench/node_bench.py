@@ -163,43 +163,46 @@ def summary(times):
     return statistics.median(s) * 1e6, s[int(0.9 * (len(s) - 1))] * 1e6
 
 
-def startup_time(runs=5):
+def startup_time(runs=5, modes=('own', 'node')):
     """
-    Return the times [s] from process start to the node's services on the graph.
+    Return {mode: [(own, arrays), ...]}: times [s] from process start to the node's services.
 
-    One (own, arrays) pair per run, sorted by ``arrays``: ``own`` until the node's
-    ``~/reset`` and ``~/convert_axis_angle`` are seen, ``arrays`` until the three of its
-    hidden node are seen too (they come from a participant of their own, discovered on
-    its own, bench/where_the_time_goes.md). Each run starts in a namespace of its own
-    after a pause of 0.3-3.3 s (seeded), so the starts do not keep one phase of the
-    participants' 3 s announcements.
+    ``mode`` is the node's ``arrays_participant``; the modes are started in turn, in a
+    seeded order per run. ``own`` until the node's ``~/reset`` and
+    ``~/convert_axis_angle`` are on a running client's graph, ``arrays`` until the three
+    services with arrays are too (with ``own`` they come from a participant of their
+    own, discovered on its own, bench/where_the_time_goes.md). Each start is in a
+    namespace of its own after a pause of 0.3-3.3 s (seeded), so the starts do not keep
+    one phase of the participants' 3 s announcements. Each list is sorted by ``arrays``.
     """
     import random
     pauses = random.Random(20)
-    times = []
+    times = {mode: [] for mode in modes}
     probe = Node('startup_probe')
     try:
         for i in range(runs):
-            ns = f'/startup{i}'
-            own = {f'{ns}/orientation_node/{name}' for name in ('reset', 'convert_axis_angle')}
-            arrays = own | {f'{ns}/orientation_node/{name}' for name in (
-                'compose_poses', 'rotate_points', 'interpolate')}
-            t0 = time.perf_counter()
-            proc = start('node', ns)
-            own_at = None
-            while True:
-                names = {n for n, _ in probe.get_service_names_and_types()}
-                if own_at is None and own <= names:
-                    own_at = time.perf_counter() - t0
-                if arrays <= names:
-                    break
-                time.sleep(0.005)
-            times.append((own_at, time.perf_counter() - t0))
-            stop(proc)
-            time.sleep(pauses.uniform(0.3, 3.3))
+            for mode in pauses.sample(list(modes), len(modes)):
+                ns = f'/startup_{mode}{i}'
+                own = {f'{ns}/orientation_node/{name}'
+                       for name in ('reset', 'convert_axis_angle')}
+                arrays = own | {f'{ns}/orientation_node/{name}' for name in (
+                    'compose_poses', 'rotate_points', 'interpolate')}
+                t0 = time.perf_counter()
+                proc = start('node', ns, ('-p', f'arrays_participant:={mode}'))
+                own_at = None
+                while True:
+                    names = {n for n, _ in probe.get_service_names_and_types()}
+                    if own_at is None and own <= names:
+                        own_at = time.perf_counter() - t0
+                    if arrays <= names:
+                        break
+                    time.sleep(0.005)
+                times[mode].append((own_at, time.perf_counter() - t0))
+                stop(proc)
+                time.sleep(pauses.uniform(0.3, 3.3))
     finally:
         probe.destroy_node()
-    return sorted(times, key=lambda pair: pair[1])
+    return {mode: sorted(pairs, key=lambda pair: pair[1]) for mode, pairs in times.items()}
 
 
 def max_rate(client, namespace, rates, seconds):

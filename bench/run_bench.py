@@ -332,21 +332,26 @@ def bench_startup(sections, targets):
     print('start-up ...', flush=True)
     imp = math_bench.import_time(sys.executable)
     starts = node_bench.startup_time()
-    own = sorted(pair[0] for pair in starts)
-    arrays = [pair[1] for pair in starts]
 
     def spread(times):
+        times = sorted(times)
         picked = (times[0], statistics.median(times), times[-1])
         return ' / '.join(f'{t * 1e3:.0f}' for t in picked)
-    sections.append('### Start-up\n\n| what | time [ms] |\n|---|---:|\n'
-                    f'| `import orientation_node.rotation` (fresh interpreter, best of 7) | '
-                    f'{imp * 1e3:.2f} |\n'
-                    f'| process start → the node\'s own services on a running client\'s graph '
-                    f'(best / median / worst of {len(starts)}) | {spread(own)} |\n'
-                    f'| process start → all services, those of its hidden node too | '
-                    f'{spread(arrays)} |\n\nTarget: import under 20 ms. The hidden node\'s '
-                    'services come from a participant of their own, which Fast DDS now and '
-                    'then discovers seconds later (bench/where_the_time_goes.md).')
+    n = len(starts['own'])
+    sections.append(
+        '### Start-up\n\n| what | time [ms] |\n|---|---:|\n'
+        f'| `import orientation_node.rotation` (fresh interpreter, best of 7) | '
+        f'{imp * 1e3:.2f} |\n'
+        f'| process start → the node\'s own services on a running client\'s graph '
+        f'(best / median / worst of {n}) | {spread(p[0] for p in starts["own"])} |\n'
+        f'| process start → all services, those of its hidden node too | '
+        f'{spread(p[1] for p in starts["own"])} |\n'
+        f'| the same with `arrays_participant:=node` (one participant; {n} starts '
+        f'interleaved with those above) | {spread(p[1] for p in starts["node"])} |\n\n'
+        'Target: import under 20 ms. With the default `arrays_participant:=own` the '
+        'services with arrays come from a participant of their own, which Fast DDS now '
+        'and then discovers seconds later (bench/where_the_time_goes.md); with `node` all '
+        'services come from the one participant, as before that change.')
     targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
                   unit='ms')
 
