@@ -86,3 +86,28 @@ def test_rotate_many_refuses_a_bad_point_of_an_iterator(points):
     with pytest.raises(rot.RotationError) as caught:
         rot.rotate_many(Q, iter(points))
     assert caught.value.field.startswith('points')
+
+
+def _outcome(call):
+    try:
+        return call()
+    except rot.RotationError as error:
+        return type(error).__name__, error.field, str(error)
+
+
+@pytest.mark.parametrize('axis, angle', [
+    ((0.3, -1.2, 0.8), 1.1),                  # the fast path
+    ((1e-200, 0.0, 0.0), 1.0),                # below the safe norm: the scaled path
+    ((1.7e308, 1.7e308, 0.0), 1.0),           # above it (the norm overflows)
+    ((0.0, 0.0, 0.0), 1.0),                   # zero
+    ((float('inf'), 0.0, 0.0), 1.0),          # not finite
+    ((1.0, 0.0, 0.0), float('nan')),          # the angle's errors, the axis read
+    ((1.0, 0.0, 0.0), float('-inf')),
+    ((1.0, 0.0, 0.0), 'half'),
+])
+def test_axis_angle_to_quaternion_reads_an_iterator_axis_as_its_tuple(axis, angle):
+    # the fast path reads the axis once; what it falls back to must not read it again
+    expected = _outcome(lambda: rot.axis_angle_to_quaternion(axis, angle))
+    assert _outcome(lambda: rot.axis_angle_to_quaternion(iter(axis), angle)) == expected
+    assert _outcome(lambda: rot.axis_angle_to_quaternion((c for c in axis), angle)) == expected
+    assert _outcome(lambda: rot.axis_angle_to_quaternion(list(axis), angle)) == expected

@@ -100,7 +100,9 @@ def axis_angle_to_quaternion(axis, angle):
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
     # unit3 and finite_number inlined for the common case (this is the node's per-input
-    # call); anything else goes through them, for their checks and error messages
+    # call); anything else goes through them, for their checks and error messages, with
+    # the components already read (``axis`` may be an iterator that reading used up)
+    n = -1.0
     try:
         x, y, z = axis
         n = _hypot(x, y, z)
@@ -112,7 +114,7 @@ def axis_angle_to_quaternion(axis, angle):
         y = y / n
         z = z / n
     else:
-        x, y, z = unit3(axis, 'axis')
+        x, y, z = unit3(axis if n < 0.0 else (x, y, z), 'axis')
         angle = finite_number(angle, 'angle')
     h = 0.5 * angle
     w = _cos(h)
