@@ -196,6 +196,11 @@ def startup_time(runs=5, modes=('own', 'node')):
                         own_at = time.perf_counter() - t0
                     if arrays <= names:
                         break
+                    if time.perf_counter() - t0 > 30.0:
+                        stop(proc)
+                        raise RuntimeError(f'start-up: {sorted(arrays - names)} not on the '
+                                           f'graph 30 s after the node started '
+                                           f'(arrays_participant:={mode})')
                     time.sleep(0.005)
                 times[mode].append((own_at, time.perf_counter() - t0))
                 stop(proc)

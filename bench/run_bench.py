@@ -383,4 +383,9 @@ def main(argv=None):
 
 
 if __name__ == '__main__':
-    main()
+    try:
+        main()
+    except (AssertionError, RuntimeError) as error:
+        # a measurement that could not be taken (a node that did not come up, a message
+        # lost where none may be): one line, not a traceback; no report is written
+        sys.exit(f'make bench: the run stopped: {error or type(error).__name__}')
