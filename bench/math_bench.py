@@ -2,9 +2,10 @@
 Math benchmark: each public op of orientation_node.rotation against the floor and the peers.
 
 Per single call, in one process, interleaved rounds that each time every op and
-peer once; the best of the rounds per candidate (the least disturbed by a noisy machine). Peers: transforms3d,
-scipy.spatial.transform.Rotation, pyquaternion; each gets its inputs in its own
-natural type (numpy arrays where it wants them), conversions of the result excluded.
+peer once (a sample of about 7 ms each); the best of the rounds per candidate (the
+least disturbed by a noisy machine). Peers: transforms3d, scipy.spatial.transform.Rotation,
+pyquaternion; each gets its inputs in its own natural type (numpy arrays where it
+wants them), conversions of the result excluded.
 """
 
 import math
@@ -128,12 +129,13 @@ def _time(func, args, number):
 
 
 def _best_of(cases, rounds, budget):
-    """Return {op: {peer: best seconds per call}} for ``cases`` ({op: {peer: (func, args)}}).
+    """
+    Return {op: {peer: best seconds per call}} for ``cases`` ({op: {peer: (func, args)}}).
 
-    The rounds are the outer loop: each round times every op and peer once, so the
-    samples of one op are spread over the whole run and its best is taken from the
-    quiet moments of a shared machine, for the op and its floor alike (a disturbance
-    lasting seconds otherwise lands on all the rounds of one op and not of the next).
+    The rounds are the outer loop: each round times every op and peer once (a sample
+    of about ``budget`` seconds each), so the samples of one op are spread over the
+    whole run (about 11 s for the math table) instead of well under a second, and its
+    best and its floor's are more likely both taken in quiet moments of a shared machine.
     """
     numbers = {}
     for name, peers in cases.items():
