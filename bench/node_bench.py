@@ -57,6 +57,7 @@ class Client:
         self.executor = SingleThreadedExecutor()
         self.executor.add_node(self.node)
         self.clients = {}
+        self.round_trip_pairs = {}
 
     def spin_until(self, predicate, timeout):
         deadline = time.monotonic() + timeout
@@ -101,7 +102,16 @@ class Client:
         return pub, sub, got
 
     def topic_round_trips(self, namespace, count):
-        pub, sub, got = self.topic_pair(namespace)
+        """
+        Time ``count`` round trips (after 20 unmeasured) through ``namespace``.
+
+        One publisher and subscription per namespace, made on the first call and kept,
+        so the interleaved rounds do not add and remove endpoints on the measured node.
+        """
+        pair = self.round_trip_pairs.get(namespace)
+        if pair is None:
+            pair = self.round_trip_pairs[namespace] = self.topic_pair(namespace)
+        pub, _, got = pair
         msg = AxisAngle()
         msg.axis.x = msg.axis.y = msg.axis.z = 1.0
         msg.angle = 2.0943951
@@ -113,8 +123,6 @@ class Client:
             assert self.spin_until(lambda: len(got) > n, 5.0), 'lost a message'
             if i >= 20:
                 times.append(time.perf_counter() - t0)
-        self.node.destroy_subscription(sub)
-        self.node.destroy_publisher(pub)
         return times
 
     def service_round_trips(self, srv_type, name, request, count, warmup=20):
@@ -196,6 +204,9 @@ def startup_time(runs=5, modes=('own', 'node')):
                         own_at = time.perf_counter() - t0
                     if arrays <= names:
                         break
+                    if proc.poll() is not None:
+                        raise RuntimeError(f'start-up: the node in {ns} exited with '
+                                           f'{proc.returncode} (arrays_participant:={mode})')
                     if time.perf_counter() - t0 > 30.0:
                         stop(proc)
                         raise RuntimeError(f'start-up: {sorted(arrays - names)} not on the '

@@ -120,7 +120,7 @@ def bench_node(sections, targets, client):
         s = {k: node_bench.summary(v) for k, v in lat.items()}
         sections.append(
             '### Node round trips\n\nMedian / p90 [µs], the same client, '
-            f'{n} round trips each, interleaved.\n\n'
+            f'{n // ROUNDS * ROUNDS} round trips each, in {ROUNDS} interleaved rounds.\n\n'
             '| path | node | bare rclpy | node / bare (median) |\n|---|---:|---:|---:|\n'
             f'| publish `axis_angle` → receive `quaternion` | {fmt_us(s["node topic"])} | '
             f'{fmt_us(s["bare topic"])} | {s["node topic"][0] / s["bare topic"][0]:.2f} |\n'
@@ -331,7 +331,7 @@ def bench_startup(sections, targets):
     """Import time of the library and start-up time of the node."""
     print('start-up ...', flush=True)
     imp = math_bench.import_time(sys.executable)
-    starts = node_bench.startup_time()
+    starts = node_bench.startup_time(runs=8)
 
     def spread(times):
         times = sorted(times)
@@ -348,12 +348,23 @@ def bench_startup(sections, targets):
         f'{spread(p[1] for p in starts["own"])} |\n'
         f'| the same with `arrays_participant:=node` (one participant; {n} starts '
         f'interleaved with those above) | {spread(p[1] for p in starts["node"])} |\n\n'
-        'Target: import under 20 ms. With the default `arrays_participant:=own` the '
-        'services with arrays come from a participant of their own, which Fast DDS now '
-        'and then discovers seconds later (bench/where_the_time_goes.md); with `node` all '
-        'services come from the one participant, as before that change.')
+        'Targets: import under 20 ms; start-up not worse than with one participant '
+        '(`arrays_participant:=node`, the start of before the hidden node), median against '
+        'median, within 1.2x for the spread of Fast DDS\'s discovery. With the default '
+        '`arrays_participant:=own` the services with arrays come from a participant of '
+        'their own, which Fast DDS now and then discovers seconds later '
+        '(bench/where_the_time_goes.md).')
     targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
                   unit='ms')
+    single = statistics.median(p[1] for p in starts['node'])
+    targets.check('startup_own', 'process start to the node\'s own services (median) '
+                  'against one participant\'s start to all services',
+                  statistics.median(p[0] for p in starts['own']) / single, '<=', 1.2,
+                  unit='x')
+    targets.check('startup_all', 'process start to all services, those of the hidden node '
+                  'too (median), against one participant\'s start',
+                  statistics.median(p[1] for p in starts['own']) / single, '<=', 1.2,
+                  unit='x')
 
 
 def main(argv=None):

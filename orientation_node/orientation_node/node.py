@@ -205,11 +205,9 @@ class OrientationNode(Node):
         # from a DDS participant of its own, so its megabytes never delay /tf)
         threads = s.executor == 'single_threaded'
         own = s.arrays_participant == 'own'
-        self.worker = batch.Worker(self, 'orientation-batch', threads, participant=(
-            (sys.argv if process_args is None else process_args) if own else None))
+        self.converter = batch.Worker(self, 'orientation-services', threads)
         try:
-            self.converter = batch.Worker(self, 'orientation-services', threads)
-            convert, arrays = self.converter, self.worker
+            convert = self.converter
             self.service_handles = [
                 convert.create_service(ConvertAxisAngle, '~/convert_axis_angle',
                                        self.convert_axis_angle_callback),
@@ -223,16 +221,23 @@ class OrientationNode(Node):
                                        self.convert_rotation_vector_callback),
                 convert.create_service(ConvertEulerAngles, '~/convert_euler_angles',
                                        self.convert_euler_angles_callback),
+                self.create_service(Trigger, '~/reset', self.reset_callback),
+            ]
+            self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
+            self.publish_pose()
+            # the participant of the services with arrays comes last, so that making it
+            # does not hold back the node's own entities and their announcement
+            self.worker = arrays = batch.Worker(
+                self, 'orientation-batch', threads,
+                participant=(sys.argv if process_args is None else process_args) if own else None)
+            self.service_handles += [
                 arrays.create_service(ComposePoses, '~/compose_poses',
                                       self.compose_poses_callback),
                 arrays.create_service(RotatePoints, '~/rotate_points',
                                       self.rotate_points_callback),
                 arrays.create_service(Interpolate, '~/interpolate',
                                       self.interpolate_callback),
-                self.create_service(Trigger, '~/reset', self.reset_callback),
             ]
-            self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
-            self.publish_pose()
             self.parameter_state.watch(self._on_settings_changed)
             self.worker.start()
             self.converter.start()

@@ -100,8 +100,10 @@ def axis_angle_to_quaternion(axis, angle):
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
     # unit3 and finite_number inlined for the common case (this is the node's per-input
-    # call); anything else goes through them, for their checks and error messages, with
-    # the components already read (``axis`` may be an iterator that reading used up)
+    # call); anything else goes through them, for their checks and error messages: with
+    # the components once they were read and their norm taken (``axis`` may be an
+    # iterator that reading used up), else with ``axis`` itself, whose len() and repr()
+    # are all unit3's error then quotes
     n = -1.0
     try:
         x, y, z = axis
