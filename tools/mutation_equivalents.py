@@ -184,6 +184,14 @@ _MORE_ROTATION = [
     # axis_angle_to_quaternion
     {'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_quaternion',
      'before': ['if w < 0.0:'], 'after': ['if w <= 0.0:'], 'why': _UNREACHABLE_W0},
+    {'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_quaternion',
+     'before': ['n = -1.0'], 'after': ['n = -2.0'],
+     'why': '`n < 0.0` sees the start value only when reading the axis or _hypot raised '
+            "(else n is _hypot's norm, never negative), so any negative start marks "
+            '"not read" alike'},
+    {'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_quaternion',
+     'before': ['ok = False'], 'after': ['ok = None'],
+     'why': 'ok is read only by `if ok:`, where None and False are both false'},
     {'file': _R + 'matrix.py', 'function': 'x__matrix_error',
      'before': ['if err <= tol and det <= 0.0:'], 'after': ['if err <= tol and det <= 1.0:'],
      'why': '_matrix_error is called only for a matrix that is not a rotation (err > tol or '

@@ -4,14 +4,18 @@ Every public function of orientation_node.rotation refuses a wrong argument with
 Each parameter of each function in ``rotation.__all__`` is given, in turn, None, a
 string, a tuple of the wrong length and a tuple of strings (the other parameters
 valid); each call must raise RotationError (never TypeError, IndexError or
-AttributeError) whose field names that parameter. No ROS.
+AttributeError) whose field names that parameter. Also what axis_angle_to_quaternion's
+inlined fast path (unit3 and finite_number written out) must keep: an iterator axis read
+once, the inputs it takes exactly those unit3 divides directly, the same results. No ROS.
 """
 
 import inspect
+import math
 
 import pytest
 
 import orientation_node.rotation as rot
+from orientation_node.rotation import axis_angle as axis_angle_module
 
 Q = (1.0, 0.0, 0.0, 0.0)
 V = (1.0, 0.0, 0.0)
@@ -111,3 +115,63 @@ def test_axis_angle_to_quaternion_reads_an_iterator_axis_as_its_tuple(axis, angl
     assert _outcome(lambda: rot.axis_angle_to_quaternion(iter(axis), angle)) == expected
     assert _outcome(lambda: rot.axis_angle_to_quaternion((c for c in axis), angle)) == expected
     assert _outcome(lambda: rot.axis_angle_to_quaternion(list(axis), angle)) == expected
+
+
+LOW = axis_angle_module.SAFE_NORM_MIN     # the norms unit3 divides by directly lie between
+HIGH = axis_angle_module.SAFE_NORM_MAX
+
+
+def _checks_called(monkeypatch, axis, angle):
+    """Return axis_angle_to_quaternion's outcome and which checked helpers it called."""
+    called = []
+    for name in ('unit3', 'finite_number'):
+        def spy(*args, _real=getattr(axis_angle_module, name), _name=name):
+            called.append(_name)
+            return _real(*args)
+        monkeypatch.setattr(axis_angle_module, name, spy)
+    return _outcome(lambda: rot.axis_angle_to_quaternion(axis, angle)), called
+
+
+@pytest.mark.parametrize('axis, angle', [
+    ((0.3, -1.2, 0.8), 1.1),
+    ((1, 2, 2), 3),                                   # ints
+    ((math.nextafter(LOW, 1.0), 0.0, 0.0), 1.0),      # norms just inside the bounds
+    ((0.0, -math.nextafter(HIGH, 0.0), 0.0), 1.0),
+    ((0.0, 0.0, 1.0), 0.0), ((0.0, 0.0, 1.0), -7.0), ((0.0, 0.0, 1.0), 1e300),
+])
+def test_axis_angle_to_quaternion_takes_its_fast_path_for_a_finite_axis_of_safe_norm(
+        monkeypatch, axis, angle):
+    expected = _outcome(lambda: rot.axis_angle_to_quaternion(axis, angle))
+    assert _checks_called(monkeypatch, axis, angle) == (expected, [])
+
+
+@pytest.mark.parametrize('axis, angle, called', [
+    ((LOW, 0.0, 0.0), 1.0, ['unit3', 'finite_number']),      # at the bounds: unit3 scales
+    ((HIGH, 0.0, 0.0), 1.0, ['unit3', 'finite_number']),
+    ((math.nextafter(LOW, 0.0), 0.0, 0.0), 1.0, ['unit3', 'finite_number']),   # beyond
+    ((0.0, 0.0, -math.nextafter(HIGH, math.inf)), 1.0, ['unit3', 'finite_number']),
+    ((0.0, 0.0, 0.0), 1.0, ['unit3']),                       # refused: the axis first
+    ((0.0, 0.0, 0.0), float('nan'), ['unit3']),
+    ((float('inf'), 0.0, 0.0), 'half', ['unit3']),
+    ((1.0, 2.0), 1.0, ['unit3']),
+    ((0.0, 0.0, 1.0), float('nan'), ['unit3', 'finite_number']),
+    ((0.0, 0.0, 1.0), float('-inf'), ['unit3', 'finite_number']),
+    ((0.0, 0.0, 1.0), 'half', ['unit3', 'finite_number']),
+    ((0.0, 0.0, 1.0), None, ['unit3', 'finite_number']),
+])
+def test_axis_angle_to_quaternion_leaves_the_rest_to_unit3_and_finite_number(
+        monkeypatch, axis, angle, called):
+    expected = _outcome(lambda: rot.axis_angle_to_quaternion(axis, angle))
+    assert _checks_called(monkeypatch, axis, angle) == (expected, called)
+
+
+@pytest.mark.parametrize('norm', [LOW, math.nextafter(LOW, 0.0), math.nextafter(LOW, 1.0),
+                                  HIGH, math.nextafter(HIGH, 0.0),
+                                  math.nextafter(HIGH, math.inf)])
+def test_axis_angle_to_quaternion_at_the_safe_norms_is_that_of_unit3s_axis(norm):
+    # 1e-160 / 1e150 is subnormal: dividing by the norm keeps it, unit3's scaled path
+    # (above HIGH and at it) rounds it away, so the two paths differ in that component
+    for axis in [(norm, 0.0, 1e-160), (-1e-160, norm, 0.0), (5e-324, 0.0, -norm)]:
+        for angle in (1.0, -2.5):
+            assert rot.axis_angle_to_quaternion(axis, angle) == \
+                rot.axis_angle_to_quaternion(rot.unit3(axis), angle), (axis, angle)
