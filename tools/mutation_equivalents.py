@@ -15,8 +15,10 @@ _SUM_CHECK = ('the sum is computed only to raise TypeError for what cannot be ad
               'turn a non-finite component into a non-finite sum; + and - do both alike, an '
               'overflowing sum falls through to the per-component check, and the sum itself '
               'is never returned')
-_SAME_AT_BOUNDARY = ('at the boundary value both paths compute the same result (the safe '
-                     'range is chosen with margin; the other path is the scaled one)')
+_SAME_AT_BOUNDARY = ('at the boundary value the other path is the scaled one, and the two '
+                     'agree within the documented accuracy: bit for bit in every normal '
+                     'component; a component whose quotient is subnormal (1e-160 beside '
+                     '1e150 gives about 1e-310) may come out 0.0 on the scaled path')
 _OUTSIDE_FAST_RANGE = ('here |v| is outside (SAFE_NORM_MIN, SAFE_NORM_MAX): below 1e-154 '
                        'or above 1e+154, never between 1 and 2')
 _SUM_CHECKS = (
