@@ -24,8 +24,8 @@ HEADLINE = ('math_floor', 'math_transforms3d', 'topic', 'service', 'batch_10k', 
 
 def headline_line(stamp, targets):
     """Return the README headline: what the last run measured, against which target."""
-    return (f'Headline of the last full `make bench-docs` run ({stamp}): {targets.summary()}: '
-            f'{targets.headline(HEADLINE)}. Every target and verdict: '
+    return (f'Headline of the last full `make bench-docs` run ({stamp}): {targets.summary()}. '
+            f'The headline figures: {targets.headline(HEADLINE)}. Every target and verdict: '
             '[docs/benchmarks.md](docs/benchmarks.md).\n')
 
 

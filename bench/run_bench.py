@@ -349,8 +349,9 @@ def bench_startup(sections, targets):
         f'| the same with `arrays_participant:=node` (one participant; {n} starts '
         f'interleaved with those above) | {spread(p[1] for p in starts["node"])} |\n\n'
         'Targets: import under 20 ms; start-up not worse than with one participant '
-        '(`arrays_participant:=node`, the start of before the hidden node), median against '
-        'median, within 1.2x for the spread of Fast DDS\'s discovery. With the default '
+        '(`arrays_participant:=node`, which starts as the node did before it had a hidden '
+        'node), median against median, within 1.2x for the spread of Fast DDS\'s '
+        'discovery. With the default '
         '`arrays_participant:=own` the services with arrays come from a participant of '
         'their own, which Fast DDS now and then discovers seconds later '
         '(bench/where_the_time_goes.md).')

@@ -84,10 +84,11 @@ class Targets:
         return [t for t in self.items if not t.met]
 
     def summary(self):
-        """Return e.g. '7 of 9 targets met; missed: topic, service'."""
+        """Return e.g. '8 of 9 targets met; missed: a service call 1.24x (target <= 1.05x)'."""
         missed = self.missed()
         text = f'{len(self.items) - len(missed)} of {len(self.items)} targets met'
-        return text + (f'; missed: {", ".join(t.key for t in missed)}' if missed else '')
+        return text + ('; missed: ' + '; '.join(
+            f'{t.what} {t.value()} (target {t.goal()})' for t in missed) if missed else '')
 
     def report(self):
         """Return the lines `make bench` prints at the end: one per target, then the summary."""

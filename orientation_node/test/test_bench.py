@@ -37,11 +37,16 @@ def sample_targets():
     return targets
 
 
+#: The summary of sample_targets(): the missed ones by their words, value and target.
+MISSED_SUMMARY = ("5 of 7 targets met; missed: a topic round trip against a bare relay's "
+                  '1.24x (target <= 1.10x); zero-loss rate 2000 msg/s (target >= 3000 msg/s)')
+
+
 def test_each_target_is_met_or_missed_as_its_relation_says():
     targets = sample_targets()
     assert [t.verdict for t in targets.items] == ['MISSED', 'met', 'met', 'met', 'MISSED',
                                                   'met', 'met']
-    assert targets.summary() == '5 of 7 targets met; missed: topic, throughput'
+    assert targets.summary() == MISSED_SUMMARY
     assert Target('x', 'x', 1.0, '<', 1.0).met is False          # the boundary of <
     assert Target('x', 'x', 1.0, '<=', 1.0).met is True
     assert Target('x', 'x', math.nan, '<=', 1.0).met is False     # a failed measurement
@@ -53,7 +58,7 @@ def test_the_printed_lines_say_met_or_missed_with_value_and_target():
                         '(target <= 1.10x)')
     assert lines[1] == 'met    every library op within: 1.29x (target <= 1.50x)'
     assert lines[4] == 'MISSED zero-loss rate: 2000 msg/s (target >= 3000 msg/s)'
-    assert lines[-1] == '5 of 7 targets met; missed: topic, throughput'
+    assert lines[-1] == MISSED_SUMMARY
 
 
 def test_targets_are_checked_once_with_a_known_relation_and_unit():
@@ -69,7 +74,7 @@ def test_targets_are_checked_once_with_a_known_relation_and_unit():
 def test_headline_says_what_was_measured_against_which_target():
     line = report.headline_line('2026-12-15 21:00', sample_targets())
     assert line.startswith('Headline of the last full `make bench-docs` run (2026-12-15 21:00): '
-                           '5 of 7 targets met; missed: topic, throughput: ')
+                           + MISSED_SUMMARY + '. The headline figures: ')
     assert ("a topic round trip against a bare relay's 1.24x (target <= 1.10x: MISSED)"
             in line)
     assert "a service call against a bare server's 1.05x (target <= 1.05x: met)" in line
@@ -164,6 +169,8 @@ def test_readme_headline_matches_the_committed_docs():
     stamp = re.match(r'Headline of the last full `make bench-docs` run \(([\d-]+ [\d:]+)\): '
                      r'(\d+) of (\d+) targets met', headline)
     assert stamp, headline
+    # written by report.headline_line: the summary, then the headline figures
+    assert '. The headline figures: ' in headline, headline
     docs = (REPO / 'docs' / 'benchmarks.md').read_text()
     assert f'Measured {stamp.group(1)} on ' in docs
     clauses = re.findall(r'(\d+(?:\.\d+)?)x \(target (<=|>) (\d+\.\d+)x: (met|MISSED)\)',
