@@ -32,6 +32,8 @@ from targets import Targets  # noqa: E402
 QUICK = os.environ.get('BENCH_QUICK') == '1'
 #: Interleaved rounds of the round-trip measurements (each path gets n / ROUNDS per round).
 ROUNDS = 16
+#: Interleaved rounds of the Imu stream (node, bare relay, node, ...), each seconds / IMU_ROUNDS.
+IMU_ROUNDS = 4
 
 
 def machine():
@@ -286,8 +288,12 @@ def bench_sensors(sections, targets, client):
         med = {k: statistics.median(v) * 1e3 for k, v in times.items()}
         ours, tf2 = sensor_bench.in_process_times(cloud)
         rate, seconds = 1000, (3.0 if QUICK else 10.0)
-        imu = {kind: sensor_bench.imu_stream(client, kind, rate, seconds)
-               for kind in ('node', 'bare')}
+        imu = {'node': (0, []), 'bare': (0, [])}
+        for _ in range(IMU_ROUNDS):    # interleaved, as the round trips are
+            for kind in ('node', 'bare'):
+                sent, received = sensor_bench.imu_stream(client, kind, rate,
+                                                         seconds / IMU_ROUNDS)
+                imu[kind] = (imu[kind][0] + sent, imu[kind][1] + received)
         lat = {k: (statistics.median(r) * 1e6 if r else math.nan) for k, (_, r) in imu.items()}
         p90 = {k: (sorted(r)[int(0.9 * (len(r) - 1))] * 1e6 if r else math.nan)
                for k, (_, r) in imu.items()}
@@ -307,7 +313,8 @@ def bench_sensors(sections, targets, client):
             'The re-framing alone, in-process on the same cloud (median of 10): '
             f'orientation_node.cloud {ours * 1e3:.2f} ms, the tf2_sensor_msgs-style numpy path '
             f'{tf2 * 1e3:.2f} ms.\n\n'
-            f'A {rate} Hz Imu stream for {seconds:g} s (reliable; the inputs of the node and '
+            f'A {rate} Hz Imu stream for {seconds:g} s, in {IMU_ROUNDS} interleaved rounds '
+            f'(reliable; the inputs of the node and '
             'of the bare relay keep every message, the node by its default `input_history`, '
             'and so does the measuring subscriber), latency = receive time − the send time '
             'carried in `header.stamp`:\n\n'
