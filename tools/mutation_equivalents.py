@@ -15,12 +15,14 @@ _SUM_CHECK = ('the sum is computed only to raise TypeError for what cannot be ad
               'turn a non-finite component into a non-finite sum; + and - do both alike, an '
               'overflowing sum falls through to the per-component check, and the sum itself '
               'is never returned')
-_SAME_AT_BOUNDARY = ('at the boundary value the other path is the scaled one, and the two '
-                     'agree within the documented accuracy: bit for bit in every normal '
-                     'component; a component whose quotient is subnormal (1e-160 beside '
-                     '1e150 gives about 1e-310) may come out 0.0 on the scaled path')
-_OUTSIDE_FAST_RANGE = ('here |v| is outside (SAFE_NORM_MIN, SAFE_NORM_MAX): below 1e-154 '
-                       'or above 1e+154, never between 1 and 2')
+_SAME_AT_BOUNDARY = ('tolerated, not strictly equivalent: at the boundary value the other '
+                     'path is the scaled one (by an exact power of two); scaling up, at a '
+                     'lower boundary, changes no bit, and scaling down, at an upper one, can '
+                     'round away the low bits of components far below the norm (below about '
+                     '1e-127 beside 1e150), a difference under 1e-270, far inside the '
+                     'documented accuracy')
+_OUTSIDE_FAST_RANGE = ('here |v| is outside (SAFE_NORM_MIN, SAFE_NORM_MAX): below 1e-150 '
+                       'or above 1e+150, never between 1 and 2')
 _SUM_CHECKS = (
     ('orientation_node/rotation/_base.py', 'x_finite3', 's = x + y + z'),
     ('orientation_node/rotation/quaternion.py', 'x_conjugate', 's = w + x + y + z'),
@@ -410,7 +412,7 @@ EQUIVALENT = [
        'before': [before], 'after': [after], 'why': _SUM_CHECK}
       for before, after in (('s = s - s', 's = None'), ('s = s - s', 's = s + s'),
                             ('if s == 0.0:', 'if s == 1.0:'))),
-    # boundaries between two paths that compute the same value there
+    # boundaries between two paths that agree there within the documented accuracy
     *({'file': file, 'function': function, 'before': [before],
        'after': [before.replace(' < ', ' <= ', 1) if first else
                  before[::-1].replace(' < '[::-1], ' <= '[::-1], 1)[::-1]],

@@ -37,9 +37,11 @@ UNIT_TOLERANCE = 1e-9
 #: The axis reported for the identity rotation (angle 0), where any axis is valid.
 IDENTITY_AXIS = (1.0, 0.0, 0.0)
 
-# Safe ranges of the fast paths (private: they change no answer, only which path
-# computes it). Inside them no square, product or quotient can under- or overflow;
-# outside, the slow path rescales by an exact power of two first.
+# Safe ranges of the fast paths (private: they change no answer beyond the documented
+# accuracy, only which path computes it; at the upper ones, scaling down can round away
+# the low bits of components far below the norm). Inside them no square, product or
+# quotient can under- or overflow; outside, the slow path rescales by an exact power of
+# two first.
 #: Squared norms in (SAFE_SQUARED_MIN, SAFE_SQUARED_MAX) are used as they are: 1e±290
 #: leaves ~18 decades of headroom to the float limits (1e-308 normal, 1.8e308).
 SAFE_SQUARED_MIN = 1e-290
