@@ -76,7 +76,7 @@ class Client:
         client = self.clients.get(name)
         if client is None:
             client = self.clients[name] = self.node.create_client(srv_type, name)
-        assert client.wait_for_service(timeout_sec=timeout), name
+        assert client.wait_for_service(timeout_sec=timeout), f'{name}: not there in {timeout:g} s'
         return client
 
     def wait_on_graph(self, name, timeout=30.0):
@@ -97,7 +97,7 @@ class Client:
         pub = self.node.create_publisher(AxisAngle, f'{namespace}/axis_angle', 10)
         assert self.spin_until(lambda: pub.get_subscription_count() > 0
                                and self.node.count_publishers(f'{namespace}/quaternion') > 0,
-                               30.0)
+                               30.0), f'{namespace}: the node\'s topics did not match in 30 s'
         self.spin_until(lambda: False, 0.5)   # let discovery settle
         return pub, sub, got
 
@@ -149,7 +149,7 @@ class Client:
         counter = subprocess.Popen([sys.executable, PEERS, 'count', str(seconds + 6.0)],
                                    stdout=subprocess.PIPE, text=True, env=env)
         try:
-            assert counter.stdout.readline().strip() == 'ready'
+            assert counter.stdout.readline().strip() == 'ready', 'the counter did not start'
             subprocess.run([sys.executable, PEERS, 'send', str(total), str(rate)],
                            capture_output=True, text=True, timeout=120, env=env, check=True)
             received = int(counter.stdout.readline().split()[0])
@@ -239,7 +239,7 @@ def rotate_points_times(client, namespace, n, count=5):
                                points=[Point(x=float(i), y=1.0, z=-1.0) for i in range(n)])
     times, res = client.service_round_trips(
         RotatePoints, f'{namespace}/orientation_node/rotate_points', req, count, warmup=1)
-    assert res.success and len(res.points) == n
+    assert res.success and len(res.points) == n, f'rotate_points: {res.message!r}'
     return times
 
 

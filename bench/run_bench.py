@@ -16,6 +16,7 @@ import math
 import os
 import platform
 import statistics
+import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -364,15 +365,13 @@ def bench_startup(sections, targets):
         '(bench/where_the_time_goes.md).')
     targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
                   unit='ms')
-    single = statistics.median(p[1] for p in starts['node'])
-    targets.check('startup_own', 'process start to the node\'s own services (median) '
-                  'against one participant\'s start to all services',
-                  statistics.median(p[0] for p in starts['own']) / single, '<=', 1.2,
-                  unit='x')
-    targets.check('startup_all', 'process start to all services, those of the hidden node '
-                  'too (median), against one participant\'s start',
-                  statistics.median(p[1] for p in starts['own']) / single, '<=', 1.2,
-                  unit='x')
+    for key, what, index in (
+            ('startup_own', 'the node\'s own services', 0),
+            ('startup_all', 'all services, those of the hidden node too', 1)):
+        targets.check(key, f'process start to {what} (median), against the same with one '
+                      'participant', statistics.median(p[index] for p in starts['own'])
+                      / statistics.median(p[index] for p in starts['node']), '<=', 1.2,
+                      unit='x')
 
 
 def main(argv=None):
@@ -404,7 +403,8 @@ def main(argv=None):
 if __name__ == '__main__':
     try:
         main()
-    except (AssertionError, RuntimeError) as error:
+    except (AssertionError, RuntimeError, subprocess.SubprocessError, OSError) as error:
         # a measurement that could not be taken (a node that did not come up, a message
-        # lost where none may be): one line, not a traceback; no report is written
-        sys.exit(f'make bench: the run stopped: {error or type(error).__name__}')
+        # lost where none may be, a helper process that failed or hung): one line, not a
+        # traceback; no report is written
+        sys.exit(f'make bench: the run stopped: {str(error) or type(error).__name__}')

@@ -118,7 +118,7 @@ def check_cloud_outputs(client, cloud):
     for kind in ('node', 'tf2'):
         pub, sub, got = _pair(client, PointCloud2, kind, 'cloud')
         pub.publish(cloud)
-        assert client.spin_until(lambda: got, 30.0)
+        assert client.spin_until(lambda: got, 30.0), f'{kind}: no cloud came back in 30 s'
         outs[kind] = numpy.frombuffer(bytes(got[0].data), numpy.float32).reshape(-1, 4)
         client.node.destroy_subscription(sub)
         client.node.destroy_publisher(pub)
@@ -149,17 +149,30 @@ def imu_stream(client, kind, rate, seconds):
     Publish Imu at ``rate`` Hz for ``seconds`` through ``kind``; return (sent, latencies).
 
     Each message carries its send time (wall clock) in header.stamp, which the node
-    and the relay pass on; the latency is the receive time minus that stamp.
+    and the relay pass on; the latency is the receive time minus that stamp. One
+    publisher and subscription per ``kind``, made on the first call and kept (the
+    rounds are interleaved: endpoints made and removed each round would come and go
+    on the measured node), each round's latencies in a list of its own.
     """
-    pub, sub, got = _pair(client, Imu, kind, 'imu', KEEP_ALL)
-    received = []
+    pairs = client.__dict__.setdefault('imu_pairs', {})
+    if kind not in pairs:
+        pub, sub, _ = _pair(client, Imu, kind, 'imu', KEEP_ALL)
+        client.node.destroy_subscription(sub)
+        sink = {}
 
-    def take(msg):
-        now = time.time()
-        received.append(now - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9))
-    client.node.destroy_subscription(sub)
-    sub = client.node.create_subscription(Imu, f'{NAMESPACES[kind]}/imu_out', take, KEEP_ALL)
-    client.spin_until(lambda: False, 0.5)
+        def take(msg):
+            now = time.time()
+            sink['received'].append(
+                now - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9))
+        sink['received'] = []
+        sub = client.node.create_subscription(Imu, f'{NAMESPACES[kind]}/imu_out', take,
+                                              KEEP_ALL)
+        assert client.spin_until(lambda: sub.get_publisher_count() > 0, 60.0), \
+            f'{kind}: no imu_out publisher matched'
+        client.spin_until(lambda: False, 0.5)   # let discovery settle
+        pairs[kind] = (pub, sub, sink)
+    pub, _, sink = pairs[kind]
+    received = sink['received'] = []
     msg = Imu()
     msg.orientation.x = 1.0
     msg.orientation.w = 0.0
@@ -182,8 +195,7 @@ def imu_stream(client, kind, rate, seconds):
             pub.publish(msg)
         client.spin_until(lambda: len(received) >= total, 10.0)
     finally:
-        client.node.destroy_subscription(sub)
-        client.node.destroy_publisher(pub)
+        sink['received'] = []     # a late message of this round is not counted in the next
     return total, received
 
 

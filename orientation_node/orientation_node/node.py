@@ -132,9 +132,10 @@ class OrientationNode(Node):
         their own initialized with it (orientation_node.batch).
 
         One order: the values given at start are checked as a whole and declared; the
-        publishers, subscriptions, services and the first pose follow; the parameter
-        services and the change callback come last, so a change only ever meets a
-        complete node.
+        publishers, subscriptions, the node's own services and the first pose follow,
+        then the participant of the services with arrays and those services; the
+        parameter services and the change callback come last, so a change only ever
+        meets a complete node.
 
         :raises orientation_node.startup.StartupError: if a value given at start is invalid
         """

@@ -172,6 +172,8 @@ def test_readme_headline_matches_the_committed_docs():
     # written by report.headline_line: the summary, then the headline figures
     assert '. The headline figures: ' in headline, headline
     docs = (REPO / 'docs' / 'benchmarks.md').read_text()
+    summary = headline.split('): ', 1)[1].split('. The headline figures: ')[0]
+    assert f'\n\n{summary}.\n' in docs, summary     # the same run's verdicts, word for word
     assert f'Measured {stamp.group(1)} on ' in docs
     clauses = re.findall(r'(\d+(?:\.\d+)?)x \(target (<=|>) (\d+\.\d+)x: (met|MISSED)\)',
                          headline)
