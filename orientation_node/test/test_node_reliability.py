@@ -336,6 +336,13 @@ def set_param(harness, name, value):
 def test_large_requests_finish_and_limit_refuses(node, harness):
     n = 100_000
     points = [Point(x=float(i), y=1.0, z=0.0) for i in range(n)]
+    # both clients answered once first (harness.call sends again by a new client if the
+    # first answer is lost to a discovery race: a fresh client's response reader may not
+    # be matched yet; seen once here under load), so the calls below test the node
+    assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
+        rotation=q(0.0, 0.0, 0.0, 1.0), points=[Point()])).success
+    assert not harness.call(ConvertAxisAngle, 'convert_axis_angle', ConvertAxisAngle.Request(
+        axis_angle=AxisAngle(angle=1.0))).success       # a zero axis: refused, but answered
     big = harness.client(RotatePoints, 'rotate_points')
     assert big.wait_for_service(timeout_sec=10)
     t0 = time.perf_counter()
