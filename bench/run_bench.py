@@ -280,9 +280,9 @@ def bench_sensors(sections, targets, client):
     try:
         cloud = sensor_bench.make_cloud(100_000)
         sensor_bench.check_cloud_outputs(client, cloud)
-        count = 5 if QUICK else 15
+        count, rounds = (5, 2) if QUICK else (3, 10)
         times = {}
-        for _ in range(2):    # interleave to share the machine's mood
+        for _ in range(rounds):    # interleave to share the machine's mood
             for kind in ('node', 'bare', 'tf2'):
                 times.setdefault(kind, []).extend(
                     sensor_bench.cloud_round_trips(client, kind, cloud, count))
@@ -301,8 +301,9 @@ def bench_sensors(sections, targets, client):
         sections.append(
             '### Sensor streams\n\nA 100 000-point PointCloud2 (float32 x, y, z, intensity; '
             '1.6 MB) re-framed end to end (publish to receive, the same client, '
-            f'{2 * count} clouds each, interleaved; median [ms]), against a bare rclpy relay '
-            'of the same cloud (the (de)serialization floor) and a relay doing what '
+            f'{rounds * count} clouds each, in {rounds} interleaved rounds; median [ms]), '
+            'against a bare rclpy relay of the same cloud (the (de)serialization floor) and '
+            'a relay doing what '
             "tf2_sensor_msgs' Python `do_transform_cloud` does (bench/sensor_relays.py); "
             'all on the single-threaded executor.\n\n'
             '| path | median [ms] | / bare relay |\n|---|---:|---:|\n'
@@ -339,7 +340,7 @@ def bench_startup(sections, targets):
     """Import time of the library and start-up time of the node."""
     print('start-up ...', flush=True)
     imp = math_bench.import_time(sys.executable)
-    starts = node_bench.startup_time(runs=8)
+    starts = node_bench.startup_time(runs=12)
 
     def spread(times):
         times = sorted(times)

@@ -94,21 +94,27 @@ def _pair(client, msg_type, kind, topic, qos=10):
 
 
 def cloud_round_trips(client, kind, cloud, count):
-    """Return the round-trip times [s] of ``cloud`` through ``kind`` (after 2 warm-ups)."""
-    pub, sub, got = _pair(client, PointCloud2, kind, 'cloud')
+    """
+    Return the round-trip times [s] of ``count`` clouds through ``kind``.
+
+    One publisher and subscription per ``kind``, made on the first call (with 2
+    unmeasured warm-ups) and kept, so interleaved rounds add no endpoints.
+    """
+    pairs = client.__dict__.setdefault('cloud_pairs', {})
+    warmups = 0
+    if kind not in pairs:
+        pairs[kind] = _pair(client, PointCloud2, kind, 'cloud')
+        warmups = 2
+    pub, _, got = pairs[kind]
     times = []
-    try:
-        for i in range(count + 2):
-            n = len(got)
-            t0 = time.perf_counter()
-            pub.publish(cloud)
-            assert client.spin_until(lambda: len(got) > n, 30.0), f'{kind}: lost a cloud'
-            if i >= 2:
-                times.append(time.perf_counter() - t0)
-            del got[:]
-    finally:
-        client.node.destroy_subscription(sub)
-        client.node.destroy_publisher(pub)
+    for i in range(count + warmups):
+        del got[:]
+        t0 = time.perf_counter()
+        pub.publish(cloud)
+        assert client.spin_until(lambda: got, 30.0), f'{kind}: lost a cloud'
+        if i >= warmups:
+            times.append(time.perf_counter() - t0)
+    del got[:]
     return times
 
 
