@@ -200,7 +200,7 @@ def bench_batch(sections, targets, client):
     node_srv = '/bench_node/orientation_node/rotate_points'
     bare_srv = '/bench_bare/bare_relay/rotate_points'
     rows = []
-    for count, calls in ((10_000, 6 if QUICK else 20), (100_000, 2 if QUICK else 6)):
+    for count, calls in ((10_000, 6 if QUICK else 20), (100_000, 2 if QUICK else 12)):
         times = node_bench.lean_calls(count, calls, [node_srv, bare_srv])
         ours, bare = times[node_srv], times[bare_srv]
         ratio = statistics.median(ours) / statistics.median(bare)
