@@ -58,6 +58,7 @@ class Client:
         self.executor.add_node(self.node)
         self.clients = {}
         self.round_trip_pairs = {}
+        self.kept_pairs = {}     # the sensor bench's endpoints, kept for the run
 
     def spin_until(self, predicate, timeout):
         deadline = time.monotonic() + timeout

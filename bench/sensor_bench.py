@@ -81,31 +81,43 @@ def start_all():
     return procs, path
 
 
-def _pair(client, msg_type, kind, topic, qos=10):
+def _pair(client, msg_type, kind, topic, qos=10, measure=None):
+    """
+    Return (pub, sub, got) into and out of ``kind``'s ``topic``, both matched.
+
+    ``got`` receives each message, or ``measure(message)`` taken as it arrives.
+    """
     ns = NAMESPACES[kind]
     got = []
-    sub = client.node.create_subscription(msg_type, f'{ns}/{topic}_out', got.append, qos)
+    sub = client.node.create_subscription(
+        msg_type, f'{ns}/{topic}_out',
+        got.append if measure is None else lambda msg: got.append(measure(msg)), qos)
     pub = client.node.create_publisher(msg_type, f'{ns}/{topic}_in', 10)
     assert client.spin_until(lambda: pub.get_subscription_count() > 0
-                             and client.node.count_publishers(f'{ns}/{topic}_out') > 0,
-                             60.0), f'{kind}: no {topic} relay'
+                             and sub.get_publisher_count() > 0, 60.0), \
+        f'{kind}: no {topic} relay matched'
     client.spin_until(lambda: False, 0.5)   # let discovery settle
     return pub, sub, got
 
 
-def cloud_round_trips(client, kind, cloud, count):
+def _kept_pair(client, msg_type, kind, topic, qos=10, measure=None):
     """
-    Return the round-trip times [s] of ``count`` clouds through ``kind``.
+    Return ((pub, sub, got), new): :func:`_pair`, made once per ``kind`` and ``topic``.
 
-    One publisher and subscription per ``kind``, made on the first call (with 2
-    unmeasured warm-ups) and kept, so interleaved rounds add no endpoints.
+    Kept for the whole run (``new`` on the first call), so interleaved rounds add and
+    remove no endpoints on the measured node.
     """
-    pairs = client.__dict__.setdefault('cloud_pairs', {})
-    warmups = 0
-    if kind not in pairs:
-        pairs[kind] = _pair(client, PointCloud2, kind, 'cloud')
-        warmups = 2
-    pub, _, got = pairs[kind]
+    key = (kind, topic)
+    new = key not in client.kept_pairs
+    if new:
+        client.kept_pairs[key] = _pair(client, msg_type, kind, topic, qos, measure)
+    return client.kept_pairs[key], new
+
+
+def cloud_round_trips(client, kind, cloud, count):
+    """Return the round-trip times [s] of ``count`` clouds (2 unmeasured first, once)."""
+    (pub, _, got), new = _kept_pair(client, PointCloud2, kind, 'cloud')
+    warmups = 2 if new else 0
     times = []
     for i in range(count + warmups):
         del got[:]
@@ -150,6 +162,11 @@ def in_process_times(cloud, rounds=10):
     return statistics.median(a), statistics.median(b)
 
 
+def _latency(msg):
+    """Return the time [s] from the send time carried in ``msg.header.stamp`` to now."""
+    return time.time() - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+
+
 def imu_stream(client, kind, rate, seconds):
     """
     Publish Imu at ``rate`` Hz for ``seconds`` through ``kind``; return (sent, latencies).
@@ -160,25 +177,8 @@ def imu_stream(client, kind, rate, seconds):
     rounds are interleaved: endpoints made and removed each round would come and go
     on the measured node), each round's latencies in a list of its own.
     """
-    pairs = client.__dict__.setdefault('imu_pairs', {})
-    if kind not in pairs:
-        pub, sub, _ = _pair(client, Imu, kind, 'imu', KEEP_ALL)
-        client.node.destroy_subscription(sub)
-        sink = {}
-
-        def take(msg):
-            now = time.time()
-            sink['received'].append(
-                now - (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9))
-        sink['received'] = []
-        sub = client.node.create_subscription(Imu, f'{NAMESPACES[kind]}/imu_out', take,
-                                              KEEP_ALL)
-        assert client.spin_until(lambda: sub.get_publisher_count() > 0, 60.0), \
-            f'{kind}: no imu_out publisher matched'
-        client.spin_until(lambda: False, 0.5)   # let discovery settle
-        pairs[kind] = (pub, sub, sink)
-    pub, _, sink = pairs[kind]
-    received = sink['received'] = []
+    (pub, _, got), _ = _kept_pair(client, Imu, kind, 'imu', KEEP_ALL, _latency)
+    del got[:]     # a late message of an earlier round is not counted in this one
     msg = Imu()
     msg.orientation.x = 1.0
     msg.orientation.w = 0.0
@@ -187,21 +187,20 @@ def imu_stream(client, kind, rate, seconds):
     total = int(rate * seconds)
     period = 1.0 / rate
     start = time.perf_counter()
-    try:
-        for i in range(total):
-            due = start + i * period
-            while True:
-                left = due - time.perf_counter()
-                if left <= 0:
-                    break
-                client.executor.spin_once(timeout_sec=left)
-            now = time.time()
-            msg.header.stamp.sec = int(now)
-            msg.header.stamp.nanosec = int((now - int(now)) * 1e9)
-            pub.publish(msg)
-        client.spin_until(lambda: len(received) >= total, 10.0)
-    finally:
-        sink['received'] = []     # a late message of this round is not counted in the next
+    for i in range(total):
+        due = start + i * period
+        while True:
+            left = due - time.perf_counter()
+            if left <= 0:
+                break
+            client.executor.spin_once(timeout_sec=left)
+        now = time.time()
+        msg.header.stamp.sec = int(now)
+        msg.header.stamp.nanosec = int((now - int(now)) * 1e9)
+        pub.publish(msg)
+    client.spin_until(lambda: len(got) >= total, 10.0)
+    received = got[:]
+    del got[:]
     return total, received
 
 
