@@ -1003,8 +1003,8 @@ def test_a_quaternion_of_any_norm_gives_its_rotation_matrix():
     (lambda: rot.rotation_vector_to_quaternion((1.7e308, 1.7e308, 0.0)),
      'rotation_vector (1.7e+308, 1.7e+308, 0.0) has a length (the angle) above the largest '
      'float'),
-    (lambda: rot.axis_angle_to_rotation_vector((1.0, 0.0, 0.0), math.inf),
-     'axis (1.0, 0.0, 0.0) times angle inf is not finite'),
+    (lambda: rot.axis_angle_to_rotation_vector((1e200, 0.0, 0.0), 1e200),
+     'axis (1e+200, 0.0, 0.0) times angle 1e+200 is not finite'),
 ])
 def test_overflows_are_their_own_type_in_full(call, text):
     with pytest.raises(rot.RotationOverflowError) as info:

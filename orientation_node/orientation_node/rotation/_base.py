@@ -10,7 +10,9 @@ finite and not all zero), and only when that fast test fails does the slow path
 work out which value was wrong and say so.
 """
 
+from collections.abc import Mapping, Set
 import math
+import numbers
 
 __all__ = [
     'RotationError',
@@ -164,19 +166,6 @@ def _fmt(values):
         return repr(values)
 
 
-def _length_error(field, value, length):
-    """Return the RotationError for a value that is not `length` numbers."""
-    try:
-        n = len(value)
-    except TypeError:
-        return RotationError(field, f'must be a sequence of {length} numbers, got {value!r}')
-    if n != length:
-        return RotationError(field, f'must have {length} elements, got {n}')
-    if length == 4:
-        return RotationError(field, 'must hold numbers only, got {}', quoted=[value])
-    return RotationError(field, f'must hold numbers only, got {value!r}')
-
-
 def _norm_error(field, values, otherwise='is zero', kind=RotationError):
     """
     Return the RotationError for values of which one is not finite.
@@ -212,11 +201,11 @@ def rotation_parts(q):
     try:
         w, x, y, z = q
         n2 = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
-        return w, x, y, z, n2
-    w, x, y, z = unit4(q)
+        if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
+            return w, x, y, z, n2
+    except (TypeError, ValueError, OverflowError):
+        return rotation_parts(floats(q, 'quaternion', 4))
+    w, x, y, z = unit4((w, x, y, z))
     return w, x, y, z, 1.0
 
 
@@ -258,10 +247,11 @@ def unit3(v, field='vector'):
     try:
         x, y, z = v
         n = _hypot(x, y, z)
-    except (TypeError, ValueError):
-        raise _length_error(field, v, 3) from None
-    if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
-        return (x / n, y / n, z / n)
+        if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
+            return (x / n, y / n, z / n)
+    except (TypeError, ValueError, OverflowError):
+        return unit3(floats(v, field, 3), field)
+    x, y, z = floats((x, y, z), field, 3)   # Decimals: the scaled path computes with floats
     scale, n = _scaled_norm(field, (x, y, z))
     return (x * scale / n, y * scale / n, z * scale / n)
 
@@ -281,10 +271,11 @@ def unit4(q, field='quaternion'):
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
-    except (TypeError, ValueError):
-        raise _length_error(field, q, 4) from None
-    if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
-        return (w / n, x / n, y / n, z / n)
+        if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
+            return (w / n, x / n, y / n, z / n)
+    except (TypeError, ValueError, OverflowError):
+        return unit4(floats(q, field, 4), field)
+    w, x, y, z = floats((w, x, y, z), field, 4)   # Decimals: the scaled path computes with floats
     scale, n = _scaled_norm(field, (w, x, y, z))
     return (w * scale / n, x * scale / n, y * scale / n, z * scale / n)
 
@@ -301,16 +292,112 @@ def finite3(v, field='vector'):
     try:
         x, y, z = v
         s = x + y + z
-        s = s - s
-    except (TypeError, ValueError):
-        raise _length_error(field, v, 3) from None
-    if s == 0.0:
-        return (x, y, z)
+        if s - s <= 0.0:   # an ordering, which complex values do not have
+            return (x, y, z)
+    except (TypeError, ValueError, OverflowError):
+        return finite3(floats(v, field, 3), field)
     # inf - inf or nan: some component is not finite (or the sum overflowed).
     for c in (x, y, z):
         if not _isfinite(c):
             raise RotationError(field, f'{_fmt((x, y, z))} is not finite')
     return (x, y, z)
+
+
+#: What is never a number nor a sequence of numbers, though ``float()`` or unpacking
+#: reads it: text and bytes (and, as sequences, mappings, whose keys unpacking reads, and
+#: sets, which have no order).
+_TEXT = (str, bytes, bytearray)
+_NOT_SEQUENCES = (str, bytes, bytearray, Mapping, Set)
+_FLOAT_RANGE = 'within the float range (about ±1.8e308)'
+
+
+def _to_float(value):
+    """Return ``float(value)`` of a real number; raise TypeError, or OverflowError if too large."""
+    if isinstance(value, _TEXT) or (
+            isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real)):
+        raise TypeError(value)
+    try:
+        return float(value)
+    except ValueError:   # a Decimal signalling NaN
+        raise TypeError(value) from None
+
+
+def real(value, field):
+    """
+    Return ``float(value)`` if ``value`` is a real number, the library's one rule for numbers.
+
+    A real number is what ``float()`` converts, text and bytes aside: int, bool, float,
+    Fraction, Decimal, numpy's scalars. A complex number (also one with a zero imaginary
+    part), a string, bytes, None and an int beyond the float range are refused. The slow
+    path of every function: its fast path computes with the values as given and comes
+    here only when that raised.
+
+    >>> real(10 ** 3, 'angle')
+    1000.0
+
+    :raises RotationError: naming ``field`` if ``value`` is not a real number
+    """
+    try:
+        return _to_float(value)
+    except OverflowError:
+        raise RotationError(field, f'must be a number {_FLOAT_RANGE}, got '
+                            f'{short_repr(value)}') from None
+    except TypeError:
+        raise number_error(field, value) from None
+
+
+def floats(value, field, length):
+    """
+    Return the ``length`` numbers of ``value`` as floats, or raise the RotationError saying why.
+
+    The slow path of the functions that take vectors and quaternions (see :func:`real`).
+    An iterator is read once: one the fast path already read from cannot be read again,
+    so its error says what was left.
+
+    >>> floats([1, 2, 3], 'axis', 3)
+    (1.0, 2.0, 3.0)
+
+    :raises RotationError: naming ``field`` if ``value`` is not ``length`` real numbers
+    """
+    if isinstance(value, _NOT_SEQUENCES):
+        raise RotationError(field, f'must be a sequence of {length} numbers, got '
+                            f'{short_repr(value)}')
+    try:
+        iterator = iter(value) is value
+        items = tuple(value)
+    except TypeError:
+        raise RotationError(field, f'must be a sequence of {length} numbers, got '
+                            f'{short_repr(value)}') from None
+    if len(items) != length:
+        if iterator:
+            raise RotationError(field, f'must be {length} numbers, got an iterator that held '
+                                'another count or a value that is not a number (an iterator '
+                                'cannot be read again to say which)')
+        raise RotationError(field, f'must have {length} elements, got {len(items)}')
+    try:
+        return tuple([_to_float(v) for v in items])
+    except OverflowError:
+        raise RotationError(field, f'must hold numbers {_FLOAT_RANGE}, got '
+                            f'{short_repr(items)}') from None
+    except TypeError:
+        if length == 4:
+            raise RotationError(field, 'must hold numbers only, got {}', quoted=[items]) from None
+        raise RotationError(field, f'must hold numbers only, got {items!r}') from None
+
+
+def given(value):
+    """
+    Return ``value`` for an error message: its short repr, or what an iterator was.
+
+    >>> given(iter([1.0, 2.0]))
+    'an iterator (read once: what it held cannot be shown again)'
+    """
+    try:
+        if iter(value) is value:
+            return 'an iterator (read once: what it held cannot be shown again)'
+    except TypeError:
+        pass
+    return short_repr(value)
 
 
 def number_error(field, value):
@@ -320,7 +407,7 @@ def number_error(field, value):
 
 def finite_number(a, field):
     """
-    Return ``a`` if it is a finite real number.
+    Return ``a`` as a float if it is a finite real number (see :func:`real`).
 
     >>> finite_number(0.5, 'angle')
     0.5
@@ -328,12 +415,12 @@ def finite_number(a, field):
     :raises RotationError: if ``a`` is not a finite number
     """
     try:
-        ok = a - a == 0.0
-    except TypeError:
-        raise number_error(field, a) from None
-    if not ok:
-        raise RotationError(field, f'{a!r} is not finite')
-    return a
+        f = a * 1.0   # a float (a Decimal raises; numpy's keep their type)
+        if f - f <= 0.0:   # an ordering, which complex values do not have
+            return f
+    except (TypeError, OverflowError):
+        return finite_number(real(a, field), field)
+    raise RotationError(field, f'{a!r} is not finite')
 
 
 def canonical(q):
@@ -358,8 +445,8 @@ def canonical(q):
         if w < 0.0 or (w == 0.0 and flip_at_pi(x, y, z)):
             return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
         return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
+    except (TypeError, ValueError, OverflowError):
+        return canonical(floats(q, 'quaternion', 4))
 
 
 def flip_at_pi(x, y, z):

@@ -27,10 +27,9 @@ vector is ``axis * angle``.
 
 import math
 
-from ._base import (_fmt, _length_error, _norm_error, _scaled_norm, finite3,
-                    finite_number, flip_at_pi, IDENTITY_AXIS, number_error,
-                    ORTHONORMAL_TOLERANCE, RotationOverflowError, SAFE_NORM_MAX, SAFE_NORM_MIN,
-                    unit3)
+from ._base import (_fmt, _norm_error, _scaled_norm, finite_number, flip_at_pi, floats,
+                    IDENTITY_AXIS, ORTHONORMAL_TOLERANCE, real, RotationError,
+                    RotationOverflowError, SAFE_NORM_MAX, SAFE_NORM_MIN, unit3)
 from .matrix import matrix_to_quaternion
 
 __all__ = [
@@ -45,6 +44,7 @@ _sin = math.sin
 _cos = math.cos
 _atan2 = math.atan2
 _PI = math.pi
+_isfinite = math.isfinite
 
 
 def axis_angle_to_matrix(axis, angle):
@@ -104,22 +104,23 @@ def axis_angle_to_quaternion(axis, angle):
     # the components once they were read and their norm taken (``axis`` may be an
     # iterator that reading used up), else with ``axis`` itself, whose len() and repr()
     # are all unit3's error then quotes
+    # (an int beyond the float range, a Decimal or a complex raises in the try: the same)
     n = -1.0
     try:
         x, y, z = axis
         n = _hypot(x, y, z)
         ok = SAFE_NORM_MIN < n < SAFE_NORM_MAX and angle - angle == 0.0
-    except (TypeError, ValueError):
+        if ok:
+            x, y, z = x / n, y / n, z / n   # all three or none: the slow path reads them
+            h = 0.5 * angle
+            w = _cos(h)
+    except (TypeError, ValueError, OverflowError):
         ok = False
-    if ok:
-        x = x / n
-        y = y / n
-        z = z / n
-    else:
+    if not ok:
         x, y, z = unit3(axis if n < 0.0 else (x, y, z), 'axis')
         angle = finite_number(angle, 'angle')
-    h = 0.5 * angle
-    w = _cos(h)
+        h = 0.5 * angle
+        w = _cos(h)
     s = _sin(h)
     if w < 0.0:
         w = -w
@@ -150,24 +151,26 @@ def quaternion_to_axis_angle(q):
         w, x, y, z = q
         n = _hypot(x, y, z)
         t = w + n
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if not (t - t == 0.0):
+        finite = t - t == 0.0
+        if finite and SAFE_NORM_MIN < n < SAFE_NORM_MAX:
+            if w < 0.0:   # in the try: a complex w has no order
+                w = -w
+                n = -n
+            angle = 2.0 * _atan2(abs(n), w)
+            # The tie-break is decided on the returned angle, not on w == 0: every |w|
+            # below ~1e-16 |v| already rounds the angle to math.pi. It goes by the returned
+            # components: one that underflows to 0.0 there (5e-324 / 10) leaves the sign
+            # to the next.
+            if angle == _PI and flip_at_pi(x / n, y / n, z / n):
+                n = -n
+            return (x / n + 0.0, y / n + 0.0, z / n + 0.0), angle
+    except (TypeError, ValueError, OverflowError):
+        return quaternion_to_axis_angle(floats(q, 'quaternion', 4))
+    w, x, y, z = floats((w, x, y, z), 'quaternion', 4)
+    if not finite:
         # a non-finite component, or finite ones whose sum overflowed: rescale those
         scale, _ = _scaled_norm('quaternion', (w, x, y, z))
         return quaternion_to_axis_angle((w * scale, x * scale, y * scale, z * scale))
-    if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
-        if w < 0.0:
-            w = -w
-            n = -n
-        angle = 2.0 * _atan2(abs(n), w)
-        # The tie-break is decided on the returned angle, not on w == 0: every |w|
-        # below ~1e-16 |v| already rounds the angle to math.pi. It goes by the returned
-        # components: one that underflows to 0.0 there (5e-324 / 10) leaves the sign
-        # to the next.
-        if angle == _PI and flip_at_pi(x / n, y / n, z / n):
-            n = -n
-        return (x / n + 0.0, y / n + 0.0, z / n + 0.0), angle
     if n == 0.0:
         if w == 0.0:
             raise _norm_error('quaternion', (w, x, y, z))
@@ -221,16 +224,17 @@ def rotation_vector_to_quaternion(v):
     try:
         x, y, z = v
         angle = _hypot(x, y, z)
-    except (TypeError, ValueError):
-        raise _length_error('rotation_vector', v, 3) from None
-    if SAFE_NORM_MIN < angle < SAFE_NORM_MAX:
-        h = 0.5 * angle
-        w = _cos(h)
-        s = _sin(h) / angle
-        if w < 0.0:
-            w = -w
-            s = -s
-        return (w, x * s + 0.0, y * s + 0.0, z * s + 0.0)
+        if SAFE_NORM_MIN < angle < SAFE_NORM_MAX:
+            h = 0.5 * angle
+            w = _cos(h)
+            s = _sin(h) / angle
+            if w < 0.0:
+                w = -w
+                s = -s
+            return (w, x * s + 0.0, y * s + 0.0, z * s + 0.0)
+    except (TypeError, ValueError, OverflowError):
+        return rotation_vector_to_quaternion(floats(v, 'rotation_vector', 3))
+    x, y, z = floats((x, y, z), 'rotation_vector', 3)
     if angle == 0.0:
         return (1.0, 0.0, 0.0, 0.0)
     if not angle < math.inf:
@@ -273,10 +277,16 @@ def axis_angle_to_rotation_vector(axis, angle):
     try:
         x, y, z = axis
         v = (x * angle, y * angle, z * angle)
-        finite = (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) == 0.0
-    except (TypeError, ValueError):
-        finite3(axis, 'axis')
-        raise number_error('angle', angle) from None
-    if finite:
-        return v
-    raise RotationOverflowError('axis', f'{_fmt(axis)} times angle {angle!r} is not finite')
+        # an ordering, which complex values do not have
+        if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) <= 0.0:
+            return v
+    except (TypeError, ValueError, OverflowError):
+        return axis_angle_to_rotation_vector(floats(axis, 'axis', 3), real(angle, 'angle'))
+    x, y, z = floats((x, y, z), 'axis', 3)   # Decimals: the message quotes floats
+    angle = real(angle, 'angle')
+    for c in (x, y, z):
+        if not _isfinite(c):
+            raise RotationError('axis', f'{_fmt((x, y, z))} is not finite')
+    if not _isfinite(angle):
+        raise RotationError('angle', f'{angle!r} is not finite')
+    raise RotationOverflowError('axis', f'{_fmt((x, y, z))} times angle {angle!r} is not finite')

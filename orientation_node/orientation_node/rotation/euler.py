@@ -46,8 +46,8 @@ Methods as published:
 
 import math
 
-from ._base import (_length_error, _norm_error, canonical, GIMBAL_LOCK_TOLERANCE,
-                    number_error, RotationError, short_repr, unit4)
+from ._base import (_norm_error, canonical, floats, GIMBAL_LOCK_TOLERANCE,
+                    real, RotationError, short_repr, unit4)
 
 __all__ = ['euler_to_quaternion', 'quaternion_to_euler', 'check_sequence', 'SEQUENCES']
 
@@ -146,56 +146,58 @@ def euler_to_quaternion(angles, sequence='xyz', signed=False):
             a0, a1, a2 = angles
         t = a0 + a1 + a2
         t = t - t   # in the try: strings add up, but do not subtract
-    except (TypeError, ValueError):
-        raise _length_error('angles', angles, 3) from None
-    if not t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):
-        raise _norm_error('angles', tuple(angles))
-    if proper:
-        h1 = 0.5 * a1
-        c1 = _cos(h1)
-        s1 = _sin(h1)
-        # halves first: (a0 ± a2) / 2 without overflow for angles near the float limit
-        hp = 0.5 * a0 + 0.5 * a2
-        hm = 0.5 * a0 - 0.5 * a2
-        w = c1 * _cos(hp)
-        vi = c1 * _sin(hp)
-        vj = s1 * _cos(hm)
-        vk = eps * s1 * _sin(hm)
-    else:
-        h = 0.5 * a0
-        c0 = _cos(h)
-        s0 = _sin(h)
-        h = 0.5 * a1
-        c1 = _cos(h)
-        s1 = _sin(h)
-        h = 0.5 * a2
-        c2 = _cos(h)
-        s2 = _sin(h)
-        c0c1 = c0 * c1
-        s0s1 = s0 * s1
-        c0s1 = c0 * s1
-        s0c1 = s0 * c1
-        if eps > 0:
-            w = c0c1 * c2 - s0s1 * s2
-            vi = s0c1 * c2 + c0s1 * s2
-            vj = c0s1 * c2 - s0c1 * s2
-            vk = s0s1 * c2 + c0c1 * s2
+        if not t == 0.0 and not (_isfinite(a0) and _isfinite(a1) and _isfinite(a2)):
+            raise _norm_error('angles', tuple(angles))
+        if proper:
+            h1 = 0.5 * a1
+            c1 = _cos(h1)
+            s1 = _sin(h1)
+            # halves first: (a0 ± a2) / 2 without overflow for angles near the float limit
+            hp = 0.5 * a0 + 0.5 * a2
+            hm = 0.5 * a0 - 0.5 * a2
+            w = c1 * _cos(hp)
+            vi = c1 * _sin(hp)
+            vj = s1 * _cos(hm)
+            vk = eps * s1 * _sin(hm)
         else:
-            w = c0c1 * c2 + s0s1 * s2
-            vi = s0c1 * c2 - c0s1 * s2
-            vj = c0s1 * c2 + s0c1 * s2
-            vk = c0c1 * s2 - s0s1 * c2
-    q = [w, 0.0, 0.0, 0.0]
-    q[i] = vi
-    q[j] = vj
-    q[k] = vk
-    if signed:
-        return (w + 0.0, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
-    if w < 0.0:
-        return (-w, 0.0 - q[1], 0.0 - q[2], 0.0 - q[3])
-    if w == 0.0:
-        return canonical(q)
-    return (w, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
+            h = 0.5 * a0
+            c0 = _cos(h)
+            s0 = _sin(h)
+            h = 0.5 * a1
+            c1 = _cos(h)
+            s1 = _sin(h)
+            h = 0.5 * a2
+            c2 = _cos(h)
+            s2 = _sin(h)
+            c0c1 = c0 * c1
+            s0s1 = s0 * s1
+            c0s1 = c0 * s1
+            s0c1 = s0 * c1
+            if eps > 0:
+                w = c0c1 * c2 - s0s1 * s2
+                vi = s0c1 * c2 + c0s1 * s2
+                vj = c0s1 * c2 - s0c1 * s2
+                vk = s0s1 * c2 + c0c1 * s2
+            else:
+                w = c0c1 * c2 + s0s1 * s2
+                vi = s0c1 * c2 - c0s1 * s2
+                vj = c0s1 * c2 + s0c1 * s2
+                vk = c0c1 * s2 - s0s1 * c2
+        q = [w, 0.0, 0.0, 0.0]
+        q[i] = vi
+        q[j] = vj
+        q[k] = vk
+        if signed:
+            return (w + 0.0, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
+        if w < 0.0:
+            return (-w, 0.0 - q[1], 0.0 - q[2], 0.0 - q[3])
+        if w == 0.0:
+            return canonical(q)
+        return (w, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
+    except RotationError:
+        raise
+    except (TypeError, ValueError, OverflowError):
+        return euler_to_quaternion(floats(angles, 'angles', 3), sequence, signed)
 
 
 def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
@@ -221,64 +223,63 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
     try:
         w, x, y, z = q
         t = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if not 0.0 < t < _INF:
-        w, x, y, z = unit4(q)
-    qq = (w, x, y, z)
-    vi = qq[i]
-    vj = qq[j]
-    vk = qq[k]
-    if proper:
-        a = w
-        b = vi
-        c = vj
-        d = eps * vk
-    else:
-        ek = eps * vk
-        a = w - vj
-        b = vi - ek
-        c = w + vj
-        d = vi + ek
-    mag_ab = _hypot(a, b)
-    mag_cd = _hypot(c, d)
-    middle = 2.0 * _atan2(mag_cd, mag_ab)   # in [0, π]
-    # At a lock only a0 + a2 (middle 0) or a0 - a2 (middle π) is defined: the whole of
-    # it goes to the intrinsic first angle, or, for an extrinsic sequence, whose third
-    # angle is the intrinsic first, to the intrinsic third.
-    # The middle angle is set to its singular value: the angles then describe a
-    # rotation within the middle angle's distance from it (<= tol) of q, where
-    # keeping the middle angle and zeroing the third could miss by twice that.
-    lock = True
-    try:
-        locked_low = middle <= tol
-    except TypeError:
-        raise number_error('tol', tol) from None
-    if locked_low:
-        middle = 0.0
-        total = 2.0 * _atan2(b, a)
-        first, third = (0.0, total) if extrinsic else (total, 0.0)
-    elif middle >= _PI - tol:
-        middle = _PI
-        total = 2.0 * _atan2(d, c)
-        first, third = (0.0, -total) if extrinsic else (total, 0.0)
-    else:
-        lock = False
-        tp = _atan2(b, a)
-        tm = _atan2(d, c)
-        first = tp + tm
-        third = tp - tm
-    if not proper:
-        middle -= _HALF_PI
-        third = -eps * third
-    if first > _PI:
-        first -= _TWO_PI
-    elif first <= -_PI:
-        first += _TWO_PI
-    if third > _PI:
-        third -= _TWO_PI
-    elif third <= -_PI:
-        third += _TWO_PI
-    if extrinsic:
-        return (third + 0.0, middle, first + 0.0), lock
-    return (first + 0.0, middle, third + 0.0), lock
+        if not 0.0 < t < _INF:
+            w, x, y, z = unit4(q)
+        qq = (w, x, y, z)
+        vi = qq[i]
+        vj = qq[j]
+        vk = qq[k]
+        if proper:
+            a = w
+            b = vi
+            c = vj
+            d = eps * vk
+        else:
+            ek = eps * vk
+            a = w - vj
+            b = vi - ek
+            c = w + vj
+            d = vi + ek
+        mag_ab = _hypot(a, b)
+        mag_cd = _hypot(c, d)
+        middle = 2.0 * _atan2(mag_cd, mag_ab)   # in [0, π]
+        # At a lock only a0 + a2 (middle 0) or a0 - a2 (middle π) is defined: the whole of
+        # it goes to the intrinsic first angle, or, for an extrinsic sequence, whose third
+        # angle is the intrinsic first, to the intrinsic third.
+        # The middle angle is set to its singular value: the angles then describe a
+        # rotation within the middle angle's distance from it (<= tol) of q, where
+        # keeping the middle angle and zeroing the third could miss by twice that.
+        lock = True
+        locked_low = middle <= tol   # a tol that is not a number: the retry below names it
+        if locked_low:
+            middle = 0.0
+            total = 2.0 * _atan2(b, a)
+            first, third = (0.0, total) if extrinsic else (total, 0.0)
+        elif middle >= _PI - tol:
+            middle = _PI
+            total = 2.0 * _atan2(d, c)
+            first, third = (0.0, -total) if extrinsic else (total, 0.0)
+        else:
+            lock = False
+            tp = _atan2(b, a)
+            tm = _atan2(d, c)
+            first = tp + tm
+            third = tp - tm
+        if not proper:
+            middle -= _HALF_PI
+            third = -eps * third
+        if first > _PI:
+            first -= _TWO_PI
+        elif first <= -_PI:
+            first += _TWO_PI
+        if third > _PI:
+            third -= _TWO_PI
+        elif third <= -_PI:
+            third += _TWO_PI
+        if extrinsic:
+            return (third + 0.0, middle, first + 0.0), lock
+        return (first + 0.0, middle, third + 0.0), lock
+    except RotationError:
+        raise
+    except (TypeError, ValueError, OverflowError):
+        return quaternion_to_euler(floats(q, 'quaternion', 4), sequence, real(tol, 'tol'))

@@ -57,12 +57,14 @@ def slerp(q1, q2, t):
     :raises RotationError: if ``t`` is outside ``[0, 1]`` or an input is invalid
     """
     try:
-        inside = 0.0 <= t <= 1.0
-    except TypeError:   # not a number (None, a string): finite_number below names it
+        inside = 0.0 <= t * 1.0 <= 1.0   # * 1.0: a Decimal raises, and is converted below
+    except (TypeError, OverflowError):   # not a float (None, a string, a Decimal)
         inside = False
     if not inside:
-        finite_number(t, 't')
-        raise RotationError('t', f'{t!r} is outside [0, 1]')
+        t0 = t
+        t = finite_number(t, 't')
+        if not 0.0 <= t <= 1.0:
+            raise RotationError('t', f'{t0!r} is outside [0, 1]')
     w, x, y, z = slerp_arc(unit4(q1, 'q1'), unit4(q2, 'q2'), t)
     n = _hypot(w, x, y, z)
     return (w / n, x / n, y / n, z / n)

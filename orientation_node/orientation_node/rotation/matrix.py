@@ -24,7 +24,8 @@ Methods as published:
 
 import math
 
-from ._base import canonical, number_error, ORTHONORMAL_TOLERANCE, rotation_parts, RotationError
+from ._base import (_NOT_SEQUENCES, _to_float, canonical, floats, given,
+                    ORTHONORMAL_TOLERANCE, real, rotation_parts, RotationError)
 
 __all__ = ['quaternion_to_matrix', 'matrix_to_quaternion', 'check_matrix', 'IDENTITY_MATRIX']
 
@@ -50,8 +51,11 @@ def quaternion_to_matrix(q):
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
     w, x, y, z, n2 = rotation_parts(q)
-    s = 2.0 / n2
-    xs = x * s
+    try:
+        s = 2.0 / n2
+        xs = x * s
+    except (TypeError, OverflowError):   # all Decimals, which rotation_parts keeps
+        return quaternion_to_matrix(floats((w, x, y, z), 'quaternion', 4))
     ys = y * s
     zs = z * s
     wx = w * xs
@@ -75,10 +79,34 @@ def _unpack(m):
         d, e, f = r1
         g, h, i = r2
         a + b + c + d + e + f + g + h + i
-    except (TypeError, ValueError):
-        raise RotationError(
-            'matrix', f'must be 3 rows of 3 numbers, got {m!r}') from None
+    except (TypeError, ValueError, OverflowError):
+        return _floats_of(m)
     return a, b, c, d, e, f, g, h, i
+
+
+def _floats_of(m):
+    """Return the nine entries of ``m`` as floats, or raise the RotationError saying why."""
+    error = RotationError('matrix', f'must be 3 rows of 3 numbers, got {given(m)}')
+    if isinstance(m, _NOT_SEQUENCES):
+        raise error
+    try:
+        rows = tuple(m)
+        if len(rows) != 3:
+            raise error
+        out = []
+        for row in rows:
+            if isinstance(row, _NOT_SEQUENCES):
+                raise error
+            row = tuple(row)
+            if len(row) != 3:
+                raise error
+            out.extend(_to_float(v) for v in row)
+    except OverflowError:
+        raise RotationError('matrix', 'must hold numbers within the float range '
+                            f'(about ±1.8e308), got {m!r}') from None
+    except TypeError:
+        raise error from None
+    return tuple(out)
 
 
 def _measure(a, b, c, d, e, f, g, h, i):
@@ -95,6 +123,8 @@ def _measure(a, b, c, d, e, f, g, h, i):
 
 
 def _matrix_error(values, err, det, tol):
+    if not tol >= 0.0:
+        return RotationError('tol', f'must be a number >= 0, got {tol!r}')
     for v in values:
         if not _isfinite(v):
             return RotationError('matrix', f'has a non-finite entry {v!r}')
@@ -123,11 +153,12 @@ def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
     :raises RotationError: if ``error > tol``, ``det <= 0`` or an entry is not finite
     """
     values = _unpack(m)
-    err, det = _measure(*values)
     try:
+        err, det = _measure(*values)
         rotation = err <= tol and det > 0.0
-    except TypeError:
-        raise number_error('tol', tol) from None
+    except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
+        values = _floats_of(m)
+        return check_matrix((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if rotation:
         return err, det
     raise _matrix_error(values, err, det, tol)
@@ -154,11 +185,12 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
     """
     values = _unpack(m)
     a, b, c, d, e, f, g, h, i = values
-    err, det = _measure(a, b, c, d, e, f, g, h, i)
     try:
+        err, det = _measure(a, b, c, d, e, f, g, h, i)
         rotation = err <= tol and det > 0.0
-    except TypeError:
-        raise number_error('tol', tol) from None
+    except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
+        values = _floats_of(m)
+        return matrix_to_quaternion((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if not rotation:
         raise _matrix_error(values, err, det, tol)
     tr = a + e + i

@@ -10,7 +10,8 @@ orientations composed by :func:`~orientation_node.rotation.compose`.
 
 import math
 
-from ._base import _fmt, finite3, finite_number, RotationError, RotationOverflowError, unit4
+from ._base import (_fmt, finite3, finite_number, given, RotationError, RotationOverflowError,
+                    unit4)
 from .matrix import quaternion_to_matrix
 from .quaternion import check_frame, compose, conjugate, rotate
 
@@ -24,7 +25,7 @@ def _unpack(pose, field):
     try:
         p, q = pose
     except (TypeError, ValueError):
-        raise RotationError(field, f'must be (position, quaternion), got {pose!r}') from None
+        raise RotationError(field, f'must be (position, quaternion), got {given(pose)}') from None
     return finite3(p, field + '.position'), unit4(q, field + '.orientation')
 
 

@@ -19,7 +19,7 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import (_DOWN, _length_error, _norm_error, _scaled_norm, _UP, number_error,
+from ._base import (_DOWN, _norm_error, _scaled_norm, _UP, floats, real,
                     rotation_parts, RotationError, RotationOverflowError, SAFE_SQUARED_MAX,
                     SAFE_SQUARED_MIN, short_repr, UNIT_TOLERANCE, unit4)
 from .matrix import quaternion_to_matrix
@@ -89,15 +89,10 @@ def multiply(q1, q2):
         y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
         z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
         s = w + x + y + z
-    except (TypeError, ValueError):
-        try:
-            w1, x1, y1, z1 = q1
-            0.0 + w1 + x1 + y1 + z1   # 0.0 first: strings would add up
-        except (TypeError, ValueError):
-            raise _length_error('q1', q1, 4) from None
-        raise _length_error('q2', q2, 4) from None
-    if s - s == 0:
-        return (w, x, y, z)
+        if s - s <= 0:   # an ordering, which complex values do not have
+            return (w, x, y, z)
+    except (TypeError, ValueError, OverflowError):
+        return multiply(floats(q1, 'q1', 4), floats(q2, 'q2', 4))
     for name, q in (('q1', q1), ('q2', q2)):
         if not all(_isfinite(c) for c in q):
             raise RotationError(name, '{} is not finite', quoted=[q])
@@ -119,9 +114,10 @@ def conjugate(q):
         w, x, y, z = q
         s = w + x + y + z
         s = s - s   # in the try: strings add up, but do not subtract
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if s != 0 and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
+        finite = s <= 0   # an ordering, which complex values do not have
+    except (TypeError, ValueError, OverflowError):
+        return conjugate(floats(q, 'quaternion', 4))
+    if not finite and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
         raise _norm_error('quaternion', (w, x, y, z))
     return (w, -x, -y, -z)
 
@@ -140,10 +136,10 @@ def norm(q):
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if n < _INF:
-        return n
+        if n < _INF:
+            return n
+    except (TypeError, ValueError, OverflowError):
+        return norm(floats(q, 'quaternion', 4))
     raise _norm_error('quaternion', (w, x, y, z),
                       'has a norm above the largest float (about 1.8e308)',
                       RotationOverflowError)
@@ -180,8 +176,8 @@ def is_unit(q, tol=UNIT_TOLERANCE):
         return abs(norm(q) - 1.0) <= tol
     except RotationOverflowError:
         return False
-    except TypeError:
-        raise number_error('tol', tol) from None
+    except (TypeError, OverflowError):
+        return is_unit(q, real(tol, 'tol'))
 
 
 def inverse(q):
@@ -203,10 +199,11 @@ def inverse(q):
     try:
         w, x, y, z = q
         n2 = w * w + x * x + y * y + z * z
-    except (TypeError, ValueError):
-        raise _length_error('quaternion', q, 4) from None
-    if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
-        return (w / n2, -x / n2, -y / n2, -z / n2)
+        if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
+            return (w / n2, -x / n2, -y / n2, -z / n2)
+    except (TypeError, ValueError, OverflowError):
+        return inverse(floats(q, 'quaternion', 4))
+    w, x, y, z = floats((w, x, y, z), 'quaternion', 4)
     s, _ = _scaled_norm('quaternion', (w, x, y, z))
     ws, xs, ys, zs = w * s, x * s, y * s, z * s
     n2 = ws * ws + xs * xs + ys * ys + zs * zs
@@ -244,10 +241,10 @@ def rotate(q, p):
         ry = py + w * ty + z * tx - x * tz
         rz = pz + w * tz + x * ty - y * tx
         t = rx + ry + rz
-    except (TypeError, ValueError):
-        raise _length_error('point', p, 3) from None
-    if t - t == 0.0:
-        return (rx, ry, rz)
+        if t - t <= 0.0:   # an ordering, which complex values do not have
+            return (rx, ry, rz)
+    except (TypeError, ValueError, OverflowError):
+        return rotate(floats((w, x, y, z), 'quaternion', 4), floats(p, 'point', 3))
     return _rotate_scaled(q, (px, py, pz), 'point')
 
 
@@ -285,23 +282,26 @@ def rotate_many(q, points):
     try:
         out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
                for x, y, z in points]
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         try:
             listed = list(points)
         except TypeError:
             raise RotationError(
                 'points', f'must be a sequence of points, got {short_repr(points)}') from None
         for index, p in enumerate(listed):
-            try:
-                x, y, z = p
-                0.0 + x + y + z   # 0.0 first: strings would add up
-            except (TypeError, ValueError):
-                raise _length_error(f'points[{index}]', p, 3) from None
+            floats(p, f'points[{index}]', 3)
+        if iter(points) is not points:
+            # real numbers a float does not compute with (Decimals): as floats
+            return rotate_many(q, [floats(p, f'points[{i}]', 3) for i, p in enumerate(listed)])
         # a one-shot iterator: what is left to read again holds no bad point
         raise RotationError('points', 'hold a point that is not three numbers (points given '
                             'as an iterator cannot be read again to say which)') from None
     total = sum(map(sum, out))
-    if total - total != 0.0:
+    try:
+        finite = total - total <= 0.0   # an ordering, which complex values do not have
+    except TypeError:
+        return rotate_many(q, [floats(p, f'points[{i}]', 3) for i, p in enumerate(points)])
+    if not finite:
         # a non-finite input, a point whose rotation overflowed on the way, or only the
         # total overflowed: redo the points that did not come out finite
         for index, (x, y, z) in enumerate(out):
