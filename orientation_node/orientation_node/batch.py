@@ -32,6 +32,7 @@ set of objects: a request of n points takes about half the memory it took before
 
 import gc
 import threading
+import time
 
 import numpy
 import rclpy
@@ -52,6 +53,10 @@ from orientation_node import unlocked
 __all__ = ['Worker', 'WorkerGroup', 'rotate_in_place']
 
 _LOGGER = get_logger('orientation_node.batch')
+#: How long a stop waits for a call in progress [s] (README, "Stopping").
+STOP_TIMEOUT_SEC = 5.0
+#: How long the participant stays after a call answered during a stop [s].
+ANSWER_GRACE_SEC = 1.0
 
 
 class WorkerGroup(CallbackGroup):
@@ -60,6 +65,8 @@ class WorkerGroup(CallbackGroup):
     def __init__(self):
         super().__init__()
         self.thread_id = None
+        #: responses the worker thread has sent
+        self.answers = 0
 
     def can_execute(self, entity):
         return threading.get_ident() == self.thread_id
@@ -116,8 +123,14 @@ class _GroupExecutor(SingleThreadedExecutor):
             # exactly the type: the generated C conversion asserts it (a subclass too)
             if type(response) is not srv.srv_type.Response:
                 raise TypeError(f'{srv.srv_name}: the callback returned {type(response)!r}')
-            with srv.handle:
-                io.send(srv.handle, response, request_id)
+            try:
+                with srv.handle:
+                    io.send(srv.handle, response, request_id)
+            except InvalidHandle:
+                # the service was destroyed meanwhile: a stop abandoned this call (and
+                # said so); rclpy's own send would raise the same
+                return
+            self._group.answers += 1
             unlocked.release(request, response)
         return _execute
 
@@ -162,6 +175,8 @@ class Worker:
         self._stopping = False
         self._executor = None
         self._thread = None
+        #: the name of the service whose call the thread is executing, or None
+        self.busy = None
 
     def create_service(self, srv_type, name, callback):
         """
@@ -192,7 +207,7 @@ class Worker:
         nodes = [_GroupView(self._serving, self.group)]
         while not self._stopping:
             try:
-                handler, _, _ = self._executor.wait_for_ready_callbacks(
+                handler, entity, _ = self._executor.wait_for_ready_callbacks(
                     None, nodes, self._stopped)
             except (ConditionReachedException, ShutdownException, TimeoutException):
                 continue
@@ -201,20 +216,54 @@ class Worker:
             # rclpy takes the request and sends the response inside handler(): with the
             # cyclic collector off meanwhile, (de)serializing a million Point objects
             # does not trigger collections that rescan them (40 % of the time here)
+            try:
+                self.busy = entity.service_name     # resolved, as a user names it
+            except InvalidHandle:   # destroyed: only a stop does that
+                return
+            _LOGGER.debug(f'{self.busy}: serving a call')
             gc.disable()
             try:
                 handler()
             finally:
                 gc.enable()
-            if handler.exception() is not None:   # the services answer their own errors
-                self.node.get_logger().error(f'{self.name}: {handler.exception()!r}')
+                self.busy = None
+            error = handler.exception()
+            if isinstance(error, InvalidHandle) and self._stopping:
+                continue    # rclpy's send of a call a stop abandoned (and reported)
+            if error is not None:   # the services answer their own errors
+                self.node.get_logger().error(f'{self.name}: {error!r}')
 
-    def stop(self, timeout=5.0):
-        """Let a call in progress finish (up to ``timeout`` s), then end the thread."""
+    def stop(self, timeout=STOP_TIMEOUT_SEC):
+        """
+        Let a call in progress finish (up to ``timeout`` s), then end the thread.
+
+        A call in progress is named in one line; answered meanwhile, it gets
+        :data:`ANSWER_GRACE_SEC` more for its answer to leave the participant. Calls not
+        yet taken are not answered. A call still in progress after ``timeout`` is
+        abandoned, with one warning naming its service: its client gets no answer, and
+        the thread, a daemon, ends with the process (a send it reaches after the service
+        is destroyed is dropped quietly).
+        """
         self._stopping = True
         if self._thread is not None:
             self._executor.wake()
+            busy = self.busy
+            if busy is not None:
+                self.node.get_logger().info(
+                    f'stopping: waiting up to {timeout:g} s for the call in progress on {busy}')
+            answers = self.group.answers
             self._thread.join(timeout)
+            if self.group.answers != answers:
+                # rcl has no way to wait until a client took its answer, and closing the
+                # participant drops what it has not delivered yet: a 1 000 000-point
+                # answer sent during the stop was lost so every time here, and arrived
+                # with this pause
+                time.sleep(ANSWER_GRACE_SEC)
+            busy = self.busy or busy
+            if self._thread.is_alive() and busy is not None:
+                self.node.get_logger().warning(
+                    f'stopping: abandoned the call in progress on {busy} after {timeout:g} s; '
+                    'its client gets no answer')
             self._executor.shutdown(0)
         if self._own is not None:
             self._own.close()     # and the participant of its own, if any

@@ -80,3 +80,60 @@ def test_only_the_worker_thread_executes_the_worker_group():
     thread.join()
     assert seen == [(True, True)]
     assert not group.can_execute(None) and not group.beginning_execution(None)
+
+
+@pytest.mark.dds
+def test_a_stop_abandons_a_call_past_its_timeout_in_one_line_and_the_late_send_is_quiet(capfd):
+    # The worker's thread in a context of this test's own, its one service stuck in its
+    # callback until the test lets it go: a stop with a short timeout must abandon it
+    # with one warning, and the send the thread reaches after the node is destroyed
+    # must not log an error (the real node in its own process: test_node_signals.py).
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from std_srvs.srv import Trigger
+
+    context = Context()
+    rclpy.init(context=context)
+    entered, release = threading.Event(), threading.Event()
+
+    def stuck(request, response):
+        entered.set()
+        release.wait(30.0)
+        response.success = True
+        return response
+
+    try:
+        node = rclpy.create_node('worker_stop_test', context=context)
+        worker = batch.Worker(node, 'stop-test-worker')
+        worker.create_service(Trigger, '~/stuck', stuck)
+        worker.start()
+        caller = rclpy.create_node('worker_stop_caller', context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(caller)
+        client = caller.create_client(Trigger, '/worker_stop_test/stuck')
+        assert client.wait_for_service(timeout_sec=10.0)
+        future = client.call_async(Trigger.Request())
+        while not entered.is_set():
+            assert not future.done()
+            executor.spin_once(timeout_sec=0.05)
+        assert worker.busy == '/worker_stop_test/stuck'
+        worker.stop(timeout=0.1)
+        node.destroy_node()       # as OrientationNode.destroy_node does after the stop
+        release.set()
+        worker._thread.join(10.0)
+        assert not worker._thread.is_alive()
+        err = capfd.readouterr().err
+        lines = [line for line in err.splitlines() if '[worker_stop_test]' in line]
+        assert [line.split(']: ', 1)[1] for line in lines] == [
+            'stopping: waiting up to 0.1 s for the call in progress on /worker_stop_test/stuck',
+            'stopping: abandoned the call in progress on /worker_stop_test/stuck after 0.1 s; '
+            'its client gets no answer'], err
+        assert 'Error' not in err and 'Traceback' not in err, err
+        executor.spin_once(timeout_sec=0.2)
+        assert not future.done()
+        executor.shutdown()
+        caller.destroy_node()
+    finally:
+        release.set()
+        context.try_shutdown()

@@ -4,7 +4,9 @@ Signals to the real node process.
 Ctrl-C under ``ros2 launch`` delivers two SIGINTs a few ms apart; any number of
 SIGINT/SIGTERM at any moment (loading, start-up, running, tear-down) must end the
 node with exit code 0 and no traceback. (Start-ups that cannot go on, DDS security
-among them: test_node_startup.py.)
+among them: test_node_startup.py.) A signal during a big call on one of the array
+services waits for it (up to batch.STOP_TIMEOUT_SEC) and says so in one line; a call
+still running then is abandoned with one warning.
 """
 
 import random
@@ -12,7 +14,10 @@ import signal
 import subprocess
 import time
 
-from ros_harness import catches_sigterm, default_params_file, executable
+from geometry_msgs.msg import Point, Quaternion
+from orientation_interfaces.srv import RotatePoints
+import pytest
+from ros_harness import catches_sigterm, default_params_file, executable, NodeProcess
 
 SEED = 20261214
 BAD_OUTPUT = ('Traceback', 'terminate called', 'Fatal Python error', 'KeyboardInterrupt',
@@ -90,3 +95,53 @@ def test_signals_during_tear_down_exit_0():
     code, out = finish(proc)
     assert code == 0, out
     assert not any(text in out for text in BAD_OUTPUT), out
+
+
+SERVING = '[orientation_node.batch]: /orientation_node/rotate_points: serving a call'
+WAITING = ('[orientation_node]: stopping: waiting up to 5 s for the call in progress on '
+           '/orientation_node/rotate_points')
+ABANDONED = ('[orientation_node]: stopping: abandoned the call in progress on '
+             '/orientation_node/rotate_points after 5 s; its client gets no answer')
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(harness, sig):
+    # Two calls of 1 000 000 points (the default max_request_elements) queued on
+    # ~/rotate_points: the node logs (at debug level) when its worker starts on one, and
+    # each takes seconds, so one is in progress when the signal comes; the other is
+    # either done or not taken yet (and then never answered).
+    n = 1_000_000
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess('--log-level', 'orientation_node.batch:=debug')
+    try:
+        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+        # answered once first: a fresh client's first answer can be lost to discovery
+        assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
+            rotation=Quaternion(w=1.0), points=[Point()])).success
+        served = proc.output().count(SERVING)
+        client = harness.client(RotatePoints, 'rotate_points')
+        request = RotatePoints.Request(rotation=Quaternion(w=1.0),
+                                       points=[Point(x=float(i)) for i in range(n)])
+        futures = [client.call_async(request) for _ in range(2)]
+        assert harness.spin_until(lambda: proc.output().count(SERVING) > served, 60.0), \
+            proc.output()
+        proc.proc.send_signal(sig)
+        assert harness.spin_until(lambda: not proc.alive(), 60.0), \
+            'the node did not stop:\n' + proc.output()
+        code = proc.stop()
+    finally:
+        proc.stop()
+    out = proc.output()
+    assert code == 0, out
+    assert not any(text in out for text in BAD_OUTPUT), out
+    lines = out.splitlines()
+    assert any(line.endswith(WAITING) for line in lines), out
+    expected = ('ready: ', SERVING, WAITING, ABANDONED)
+    assert all(any(text in line for text in expected) for line in lines), out
+    # whatever reached the client is the whole answer (one may be lost in transit)
+    for future in futures:
+        if future.done():
+            res = future.result()
+            assert res.success and len(res.points) == n
+            assert (res.points[7].x, res.points[7].y) == (7.0, 0.0)
+    harness.wait_gone()
