@@ -68,10 +68,19 @@ def check_frame_id(name, value):
     """
     Return the frame id ``value`` of parameter ``name``: not empty, no leading '/'.
 
+    Nor only whitespace (it reads as empty wherever it is printed), nor whitespace at
+    either end: tf2 compares frame ids exactly, so ``'map '`` would be another frame
+    than the ``'map'`` a user sees in a log. Spaces inside are kept, as tf2 keeps them.
+
     :raises ValueError: naming the parameter
     """
     if not value:
         raise ValueError(f'{name} must not be empty')
+    if not value.strip():
+        raise ValueError(f'{name} {value!r} is only whitespace: give a frame name')
+    if value != value.strip():
+        raise ValueError(f'{name} {value!r} must not start or end with whitespace (tf2 '
+                         f'compares frame ids exactly; write {value.strip()!r})')
     if value.startswith('/'):
         # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
         # '/map' and 'map' would be one frame to tf2 and two to us
@@ -120,7 +129,8 @@ def _orientation(spec, value):
 PARAMETERS = (
     Spec('frame_id', 'world',
          'header.frame_id of the published pose, markers and /tf transform; not empty, no '
-         "leading '/' (tf2 refuses it), not equal to child_frame_id.", check=_frame),
+         "whitespace at either end, no leading '/' (tf2 refuses it), not equal to "
+         'child_frame_id.', check=_frame),
     Spec('composition', 'fixed',
          "How input rotations compose into the pose: 'fixed' (q = q_new q, about the world "
          "axes), 'moving' (q = q q_new, about the pose's own axes) or 'replace' (follow mode: "
@@ -161,7 +171,8 @@ PARAMETERS = (
          'child_frame_id: at start, on every change, and re-stamped at tf_rate.'),
     Spec('child_frame_id', 'orientation',
          'child_frame_id of the broadcast transform (the frame of the composed pose); not '
-         "empty, no leading '/' (tf2 refuses it), not equal to frame_id.", check=_frame),
+         "empty, no whitespace at either end, no leading '/' (tf2 refuses it), not equal to "
+         'frame_id.', check=_frame),
     Spec('tf_rate', 20.0,
          'Rate [Hz] at which the transform on /tf is re-stamped with the current time: the '
          'newest one is at most 1/tf_rate old, so a tf2 lookup at "now" succeeds with a '

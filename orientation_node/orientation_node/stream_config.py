@@ -70,7 +70,7 @@ STREAM_PARAMETERS = (
     Spec('output', '', 'Topic the re-framed messages go to; not the input. Read-only.',
          read_only=True),
     Spec('frame_id', '', 'The target frame: header.frame_id of the re-framed messages; not '
-         "empty, no leading '/' (tf2 refuses it)."),
+         "empty, no whitespace at either end, no leading '/' (tf2 refuses it)."),
     Spec('preset', '', "A convention change instead of a mount: 'ned_to_enu' (world NED to "
          "ENU and body FRD to FLU, as MAVROS converts), 'enu_to_ned' (the way back) or "
          "'frd_to_flu' (the body only); empty = the mount.* parameters.",
@@ -95,7 +95,7 @@ STREAM_PARAMETERS = (
     Spec('mount.sensor_frame', '',
          'If set, the mount is read from /tf_static instead: the static chain from frame_id '
          "to this frame (input is dropped, with a throttled warning, until it is known); no "
-         "leading '/'."),
+         "whitespace at either end, no leading '/'."),
     Spec('reliability', 'reliable',
          "QoS reliability of the input and output: 'reliable' or 'best_effort' (what many "
          'sensor drivers publish). Read-only.', read_only=True,

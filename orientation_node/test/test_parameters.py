@@ -147,6 +147,30 @@ def test_a_leading_slash_is_refused_as_tf2_does(name):
     assert getattr(validate(Settings(), name, 'arm/base'), name) == 'arm/base'   # inner '/'
 
 
+@pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
+@pytest.mark.parametrize('value', [' ', '\t', '  \t ', '\n'])
+def test_a_frame_id_of_only_whitespace_is_refused_as_empty_to_the_eye(name, value):
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), name, value)
+    assert str(caught.value) == f'{name} {value!r} is only whitespace: give a frame name'
+
+
+@pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
+@pytest.mark.parametrize('value,meant', [(' map', 'map'), ('map ', 'map'), ('\tmap', 'map'),
+                                         (' /map', '/map'), ('base link ', 'base link')])
+def test_whitespace_at_either_end_of_a_frame_id_is_refused(name, value, meant):
+    with pytest.raises(ValueError) as caught:
+        validate(Settings(), name, value)
+    assert str(caught.value) == (f'{name} {value!r} must not start or end with whitespace '
+                                 f'(tf2 compares frame ids exactly; write {meant!r})')
+
+
+@pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
+def test_spaces_inside_a_frame_id_are_kept_as_tf2_keeps_them(name):
+    assert getattr(validate(Settings(), name, 'base link'), name) == 'base link'
+    assert getattr(validate(Settings(), name, 'a\tb'), name) == 'a\tb'
+
+
 @pytest.mark.parametrize('bad', [math.nan, math.inf, -math.inf])
 @pytest.mark.parametrize('index', [0, 1, 2])
 def test_a_non_finite_initial_position_is_refused(bad, index):

@@ -74,6 +74,11 @@ def test_presets_and_sensor_frames():
     # tf2 strips the '/' of a frame on /tf_static: a stream's '/imu_link' would never match
     ({'frame_id': '/base_link'}, "imu0.frame_id '/base_link' must not start with '/' (tf2 "
                                  "refuses such frame ids; write 'base_link')"),
+    ({'frame_id': ' '}, "imu0.frame_id ' ' is only whitespace: give a frame name"),
+    ({'frame_id': 'base_link '}, "imu0.frame_id 'base_link ' must not start or end with "
+                                 "whitespace (tf2 compares frame ids exactly; write 'base_link')"),
+    ({'mount__sensor_frame': '\t'}, "imu0.mount.sensor_frame '\\t' is only whitespace: give a "
+                                    'frame name'),
     ({'mount__sensor_frame': '/imu_link'}, "imu0.mount.sensor_frame '/imu_link' must not start "
                                            "with '/' (tf2 refuses such frame ids; write "
                                            "'imu_link')"),
