@@ -42,7 +42,8 @@ from rclpy.exceptions import InvalidHandle
 from rclpy.executors import (ConditionReachedException, ExternalShutdownException,
                              ShutdownException, SingleThreadedExecutor, TimeoutException,
                              await_or_execute)
-from rclpy.logging import get_logger
+from rclpy import logging
+from rclpy.logging import get_logger, LoggingSeverity
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
@@ -294,9 +295,20 @@ class _Participant:
 
     def __init__(self, node, args):
         self.context = Context()
-        rclpy.init(args=args, context=self.context,
-                   domain_id=node.context.get_domain_id(),
-                   signal_handler_options=SignalHandlerOptions.NO)
+        # With DDS security on, rcl's init logs 'Found security directory: <enclave>'
+        # (INFO, logger rcl) for each context: the node's has said it for the same
+        # command line and environment, so this context's INFO lines of rcl would only
+        # repeat it. Its warnings and errors still show, and all of it with a
+        # --log-level that asks rcl for debug lines.
+        level = logging.get_logger_level('rcl')
+        if logging.get_logger_effective_level('rcl') == LoggingSeverity.INFO:
+            logging.set_logger_level('rcl', LoggingSeverity.WARN)
+        try:
+            rclpy.init(args=args, context=self.context,
+                       domain_id=node.context.get_domain_id(),
+                       signal_handler_options=SignalHandlerOptions.NO)
+        finally:
+            logging.set_logger_level('rcl', level)
         try:
             self.node = rclpy.create_node(
                 f'_{node.get_name()}_arrays', namespace=node.get_namespace(),

@@ -1,5 +1,8 @@
 """
-orientation_node.batch without DDS: the numpy batch rotation and the worker's group.
+orientation_node.batch: the numpy batch rotation, the worker's group, stop and init.
+
+The worker's stop and the hidden participant's init run in rclpy contexts of the tests'
+own (marked dds); the rest needs no DDS.
 
 The batch rotation must give exactly what the library's rotate_many gives (the same
 floats), change the request's own messages only when every point is fine, and keep
@@ -137,3 +140,42 @@ def test_a_stop_abandons_a_call_past_its_timeout_in_one_line_and_the_late_send_i
     finally:
         release.set()
         context.try_shutdown()
+
+
+@pytest.mark.dds
+def test_the_hidden_participant_does_not_repeat_the_security_directory_line(
+        tmp_path, monkeypatch, capfd):
+    # rcl logs 'Found security directory' at each context's init; the node's context has
+    # said it. This Fast DDS has no DDS Security, so the hidden node itself cannot be
+    # created here: its init is what is checked, then its refusal.
+    import rclpy
+    from rclpy import logging
+    from rclpy.context import Context
+
+    plain = Context()
+    rclpy.init(context=plain)
+    try:
+        node = rclpy.create_node('security_line_test', context=plain)
+        enclave = tmp_path / 'keystore' / 'enclaves' / 'orientation_node'
+        enclave.mkdir(parents=True)
+        for name in ('cert.pem', 'governance.p7s', 'identity_ca.cert.pem', 'key.pem',
+                     'permissions.p7s', 'permissions_ca.cert.pem'):
+            (enclave / name).write_text('not a certificate\n')
+        monkeypatch.setenv('ROS_SECURITY_ENABLE', 'true')
+        monkeypatch.setenv('ROS_SECURITY_STRATEGY', 'Enforce')
+        monkeypatch.setenv('ROS_SECURITY_KEYSTORE', str(tmp_path / 'keystore'))
+        args = ['--ros-args', '--enclave', '/orientation_node']
+        level = logging.get_logger_level('rcl')
+        capfd.readouterr()
+        shown = Context()                  # as the node's own context logs it: once
+        rclpy.init(args=args, context=shown)
+        shown.try_shutdown()
+        assert capfd.readouterr().err.count('Found security directory') == 1
+        with pytest.raises(Exception):     # no secure participant with this Fast DDS
+            batch._Participant(node, args)
+        err = capfd.readouterr().err
+        assert 'Found security directory' not in err, err
+        assert logging.get_logger_level('rcl') == level
+        node.destroy_node()
+    finally:
+        plain.try_shutdown()
