@@ -1030,9 +1030,9 @@ def test_overflows_are_their_own_type_in_full(call, text):
      'quaternion (w=1.7e+308, x=1.7e+308, y=0.0, z=0.0) has a norm above the largest float '
      '(about 1.8e308)'),
     (lambda: rot.rotate_many(Q45, 5), 'points must be a sequence of points, got 5'),
+    # an iterator of points is read into a list first, so the bad point can be named
     (lambda: rot.rotate_many(Q45, iter([(1.0, 2.0, 3.0), (1.0, 2.0)])),
-     'points hold a point that is not three numbers (points given as an iterator cannot be '
-     'read again to say which)'),
+     'points[1] must have 3 elements, got 2'),
     (lambda: rot.quaternion_to_euler((1.0, 0.0, 0.0, 0.0), 'xyz', 'abc'),
      "tol must be a number, got 'abc'"),
     (lambda: rot.check_matrix(((1, 0, 0), (0, 1, 0), (0, 0, 1)), 'abc'),

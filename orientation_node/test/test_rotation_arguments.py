@@ -6,7 +6,10 @@ string, a tuple of the wrong length and a tuple of strings (the other parameters
 valid); each call must raise RotationError (never TypeError, IndexError or
 AttributeError) whose field names that parameter. Also what axis_angle_to_quaternion's
 inlined fast path (unit3 and finite_number written out) must keep: an iterator axis read
-once, the inputs it takes exactly those unit3 divides directly, the same results. No ROS.
+once, the inputs it takes exactly those unit3 divides directly, the same results. And the
+container gate of every fast path: a tuple or a list is computed with as it is, anything
+else (a tuple subclass, an iterator, a numpy array) is converted by the general path first.
+No ROS.
 """
 
 import inspect
@@ -92,6 +95,10 @@ def test_rotate_many_refuses_a_bad_point_of_an_iterator(points):
     assert caught.value.field.startswith('points')
 
 
+class _Tuple(tuple):
+    """A tuple subclass (a namedtuple is one): not a plain tuple, so the general path's."""
+
+
 def _outcome(call):
     try:
         return call()
@@ -134,6 +141,7 @@ def _checks_called(monkeypatch, axis, angle):
 
 @pytest.mark.parametrize('axis, angle', [
     ((0.3, -1.2, 0.8), 1.1),
+    ([0.3, -1.2, 0.8], 1.1),                          # a list: the fast path too
     ((1, 2, 2), 3),                                   # ints
     ((math.nextafter(LOW, 1.0), 0.0, 0.0), 1.0),      # norms just inside the bounds
     ((0.0, -math.nextafter(HIGH, 0.0), 0.0), 1.0),
@@ -158,6 +166,7 @@ def test_axis_angle_to_quaternion_takes_its_fast_path_for_a_finite_axis_of_safe_
     ((0.0, 0.0, 1.0), float('-inf'), ['unit3', 'finite_number']),
     ((0.0, 0.0, 1.0), 'half', ['unit3', 'finite_number']),
     ((0.0, 0.0, 1.0), None, ['unit3', 'finite_number']),
+    (_Tuple((0.3, -1.2, 0.8)), 1.1, ['unit3', 'finite_number']),   # not a tuple or list
 ])
 def test_axis_angle_to_quaternion_leaves_the_rest_to_unit3_and_finite_number(
         monkeypatch, axis, angle, called):
@@ -175,3 +184,87 @@ def test_axis_angle_to_quaternion_at_the_safe_norms_is_that_of_unit3s_axis(norm)
         for angle in (1.0, -2.5):
             assert rot.axis_angle_to_quaternion(axis, angle) == \
                 rot.axis_angle_to_quaternion(rot.unit3(axis), angle), (axis, angle)
+
+
+#: The modules whose functions convert through ``floats`` (each imports it by name) and
+#: the matrix module's own general path for a matrix.
+_GENERAL = [(module, 'floats') for module in
+            (rot._base, rot.quaternion, rot.axis_angle, rot.euler)] + [(rot.matrix, '_floats_of')]
+#: The parameters that hold a flat vector or quaternion, and the matrix.
+_FLAT = {p for p, v in VALID.items() if isinstance(v, tuple) and
+         all(isinstance(c, float) for c in v)}
+#: Values every fast path computes with, none at a special value (the identity's zero
+#: vector part goes to quaternion_to_axis_angle's slow path, whatever its container).
+_QF = (0.5, 0.5, -0.5, 0.5)
+FAST = {**VALID, **{p: _QF for p in ('q', 'q1', 'q2')},
+        **{p: (0.3, -1.2, 0.8) for p in ('axis', 'angles', 'p', 'a', 'v')},
+        'b': (1.0, 0.2, -0.4), 'm': rot.quaternion_to_matrix(_QF)}
+
+
+def _general_calls(monkeypatch, call):
+    """Return ``call()``'s outcome and the values the general path was given, in order."""
+    given = []
+    for module, name in _GENERAL:
+        def spy(value, *args, _real=getattr(module, name)):
+            given.append(value)
+            return _real(value, *args)
+        monkeypatch.setattr(module, name, spy)
+    return _outcome(call), given
+
+
+def _cases_by_param():
+    for name, function in _functions():
+        for param in inspect.signature(function).parameters:
+            if param in _FLAT or param == 'm':
+                yield pytest.param(function, param, id=f'{name}-{param}')
+
+
+def _as(kind, value):
+    """Return ``value`` (nested tuples) with every tuple made a ``kind``."""
+    return kind(_as(kind, v) if isinstance(v, tuple) else v for v in value)
+
+
+@pytest.mark.parametrize('kind', [tuple, list])
+@pytest.mark.parametrize('function, param', list(_cases_by_param()))
+def test_a_tuple_or_list_takes_the_fast_path(monkeypatch, function, param, kind):
+    kwargs = {p: FAST[p] for p in inspect.signature(function).parameters}
+    kwargs[param] = _as(kind, FAST[param])
+    expected = _outcome(lambda: function(**{**kwargs, param: FAST[param]}))
+    assert _general_calls(monkeypatch, lambda: function(**kwargs)) == (expected, [])
+
+
+@pytest.mark.parametrize('kind', [_Tuple, iter, 'numpy'])
+@pytest.mark.parametrize('function, param', list(_cases_by_param()))
+def test_any_other_container_takes_the_general_path(monkeypatch, function, param, kind):
+    numpy = pytest.importorskip('numpy') if kind == 'numpy' else None
+    value = FAST[param]
+    given = (numpy.array(value) if numpy else
+             kind(kind(row) for row in value) if param == 'm' and kind is _Tuple else
+             kind(value))
+    kwargs = {p: FAST[p] for p in inspect.signature(function).parameters}
+    expected = _outcome(lambda: function(**kwargs))
+    kwargs[param] = given
+    outcome, calls = _general_calls(monkeypatch, lambda: function(**kwargs))
+    assert outcome == expected   # an iterator too: nothing read it before the conversion
+    assert any(value is given for value in calls), calls
+
+
+@pytest.mark.parametrize('points, general', [
+    ([V, list(V)], []),                      # tuples and lists: the fast path
+    ((V, V), []),
+    (iter([V, V]), []),                      # an iterator of tuples: listed, then fast
+    ([V, iter(V)], ['points[1]']),           # a point of another type: all converted
+    ([V, _Tuple(V)], ['points[1]']),
+])
+def test_rotate_many_takes_the_fast_path_for_tuple_and_list_points(monkeypatch, points,
+                                                                   general):
+    fields = []
+    real = rot.quaternion.floats
+
+    def spy(value, field, length):
+        fields.append(field)
+        return real(value, field, length)
+    monkeypatch.setattr(rot.quaternion, 'floats', spy)
+    assert rot.rotate_many(Q, points) == [V, V]
+    assert [f for f in fields if f in general] == general
+    assert bool(fields) == bool(general)

@@ -5,8 +5,10 @@ test_rotation_arguments.py gives each parameter a few wrong arguments as a whole
 value that can stand where a number belongs (an int too large for a float, a Decimal, a
 complex, None, a string, bytes, nan, inf) goes in as the parameter itself when it is a
 number, and as each component, row entry and part when it is a vector, quaternion,
-matrix, pose or list, and each wrong container (a dict, a set, bytes, a string, the wrong
-length, an iterator) as the parameter. Every call of ``rotation.__all__``'s functions
+matrix, pose or list, and each other container as the parameter: the wrong ones (a dict,
+a set, bytes, a string, the wrong length) refused, the others (an iterator, a list, a tuple
+subclass, a Sequence of the user's own, numpy float64 and float32 arrays) giving the
+tuple's answer. Every call of ``rotation.__all__``'s functions
 must end in a valid answer or a RotationError whose field names the parameter, never in
 another exception. The library's rule for numbers (README, "The math module"): a real
 number ``float()`` converts (int, float, bool, Fraction, Decimal, numpy's) is accepted,
@@ -15,11 +17,14 @@ are refused, and so are ints beyond the float range wherever they meet a float. 
 Decimal or Fraction gives what its float gives. No ROS.
 """
 
+from collections.abc import Sequence
 from decimal import Decimal
 from fractions import Fraction
 import inspect
+import itertools
 import math
 
+import numpy
 import pytest
 
 import orientation_node.rotation as rot
@@ -43,15 +48,37 @@ NUMBERS = [
 ]
 #: Where each parameter's value holds numbers: a path of indices to each number in it.
 NUMBER_PARAMS = {'angle', 't', 'tol', 'length'}
-#: Known, not yet refused (strict: a fix makes these fail, to be removed from here). A
-#: vector or quaternion given as a mapping (unpacking reads its keys), a set (no order) or
-#: bytes (unpacking reads ints) goes through the fast paths, which do not look at the
-#: type: refusing them costs a type check on every call (measured about 13 ns with
-#: ``value.__class__``, 4 % of axis_angle_to_quaternion). And canonical's fast path adds
-#: 0.0 to x, y, z without an ordering test, so a complex x, y or z comes back as complex.
-FAST_PATH_CONTAINERS = {'dict', 'set', 'frozenset', 'bytes', 'bytearray'}
-KNOWN_GAP = pytest.mark.xfail(strict=True, reason='known gap, see FAST_PATH_CONTAINERS')
 TEXT_PARAMS = {'frame', 'sequence'}
+
+
+class _Tuple(tuple):
+    """A tuple subclass (a namedtuple is one): not a plain tuple, so the general path's."""
+
+
+class _Sequence(Sequence):
+    """A sequence type of the user's own: the general path's."""
+
+    def __init__(self, items):
+        self._items = tuple(items)
+
+    def __len__(self):
+        return len(self._items)
+
+    def __getitem__(self, index):
+        return self._items[index]
+
+    def __repr__(self):
+        return f'_Sequence({self._items!r})'
+
+
+def _arrays(valid):
+    """Yield (id, array) for ``valid`` as numpy arrays of float64 and float32, if it is one."""
+    try:
+        array = numpy.array(valid, dtype=numpy.float64)
+    except ValueError:   # ragged: a pose
+        return
+    yield 'array', array
+    yield 'float32-array', array.astype(numpy.float32)
 
 
 def _paths(value):
@@ -84,6 +111,10 @@ def _containers(valid):
         yield 'short-iterator', iter(tuple(valid)[:-1]), 'refused'
     yield 'iterator', iter(valid), 'same'
     yield 'list', list(valid), 'same'
+    yield 'tuple-subclass', _Tuple(valid), 'same'
+    yield 'sequence', _Sequence(valid), 'same'
+    for label, array in _arrays(valid):   # the valid values are exact in float32
+        yield label, array, 'same'
     yield 'dict', {i + 1: v for i, v in enumerate(valid)}, 'refused'
     yield 'str', 'xyzw'[:n] if n <= 4 else 'x' * n, 'refused'
     if numbers:
@@ -104,17 +135,13 @@ def _cases():
                     yield pytest.param(function, param, (), bad, expect,
                                        id=f'{name}-{param}-{label}')
                 continue
-            flat = all(isinstance(v, (int, float)) for v in valid)
             for label, bad, expect in _containers(valid):
-                marks = [KNOWN_GAP] if flat and label in FAST_PATH_CONTAINERS else []
-                yield pytest.param(function, param, None, bad, expect, marks=marks,
+                yield pytest.param(function, param, None, bad, expect,
                                    id=f'{name}-{param}-{label}')
             for path in _paths(valid):
                 where = ''.join(f'[{i}]' for i in path)
                 for label, bad, expect in NUMBERS:
-                    known = name == 'canonical' and path != (0,) and 'complex' in label
                     yield pytest.param(function, param, path, bad, expect,
-                                       marks=[KNOWN_GAP] if known else [],
                                        id=f'{name}-{param}{where}-{label}')
 
 
@@ -197,3 +224,55 @@ def test_a_decimal_gives_what_its_float_gives():
     m = ((Decimal(0), Decimal(-1), 0), (1, 0, 0), (0, 0, 1))
     plain = ((0, -1, 0), (1, 0, 0), (0, 0, 1))
     assert rot.matrix_to_quaternion(m) == rot.matrix_to_quaternion(plain)
+
+
+def test_a_float32_array_axis_gives_a_unit_quaternion_of_python_floats():
+    # a float32 array is converted to floats first; the same values as Python floats
+    axis = numpy.array((0.3, -1.2, 0.8), dtype=numpy.float32)
+    q = rot.axis_angle_to_quaternion(axis, 1.1)
+    assert q == rot.axis_angle_to_quaternion(tuple(float(c) for c in axis), 1.1)
+    assert all(type(c) is float for c in q)
+    assert rot.is_unit(q)
+    assert rot.unit3(axis) == rot.unit3(axis.tolist())
+    m = numpy.array(rot.quaternion_to_matrix(q), dtype=numpy.float32)
+    assert all(type(c) is float for c in rot.matrix_to_quaternion(m))
+
+
+def test_float32_scalars_in_a_list_are_computed_in_float32_as_the_readme_says():
+    # the README's one exception: the fast path takes a list's numbers as they are
+    axis = list(numpy.array((0.3, -1.2, 0.8), dtype=numpy.float32))
+    with numpy.errstate(all='ignore'):
+        q = rot.axis_angle_to_quaternion(axis, 1.1)
+        assert [type(c) for c in q[1:]] == [numpy.float32] * 3
+        assert not rot.is_unit(q)
+
+
+def _canonical_by_definition(q):
+    """Return canonical(q) by its rule: negated if w < 0, or if w == 0 and flip_at_pi."""
+    w, x, y, z = q
+    if w < 0.0 or (w == 0.0 and rot._base.flip_at_pi(x, y, z)):
+        return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
+    return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+
+
+def test_canonical_is_its_rule_for_every_mix_of_signs_zeros_and_non_finite_values():
+    # canonical's fast branches (w > 0, w < 0 with x, y, z below inf) and the rest
+    values = [-1.0, -0.0, 0.0, 2.5, 3, -2, math.inf, -math.inf, math.nan]
+    for q in itertools.product(values, repeat=4):
+        got = rot.canonical(q)
+        assert _same(got, _canonical_by_definition(q)), q
+        assert all(type(c) is float for c in got), q
+        assert rot.canonical(list(q)) == got or not all(c == c for c in got)
+
+
+@pytest.mark.parametrize('w', [0.5, -0.5, 0.0, -0.0, math.nan])
+@pytest.mark.parametrize('other', [0.0, -1.0, math.inf, math.nan])
+@pytest.mark.parametrize('index', [1, 2, 3])
+def test_canonical_refuses_a_complex_x_y_or_z_whatever_the_other_components(w, other,
+                                                                            index):
+    q = [w, other, other, other]
+    q[index] = complex(0.5, 0.0)
+    for given in (q, tuple(q)):
+        with pytest.raises(rot.RotationError) as caught:
+            rot.canonical(given)
+        assert caught.value.field == 'quaternion'

@@ -7,7 +7,11 @@ function uses live here.
 The checks are written for speed: a value is validated through the arithmetic the
 function needs anyway (a norm that is ``0 < n < inf`` proves the components are
 finite and not all zero), and only when that fast test fails does the slow path
-work out which value was wrong and say so.
+work out which value was wrong and say so. The fast paths take a vector, quaternion
+or matrix row only as a tuple or a list (``type(v) is tuple or type(v) is list``, the
+cheapest test measured): anything else (a numpy array, an iterator, a mapping, a set,
+bytes, a string, another sequence type) goes to the general path, :func:`floats`,
+which converts the numbers to floats or refuses the value naming the argument.
 """
 
 from collections.abc import Mapping, Set
@@ -198,6 +202,8 @@ def rotation_parts(q):
 
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
+    if type(q) is not tuple and type(q) is not list:
+        return rotation_parts(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
         n2 = w * w + x * x + y * y + z * z
@@ -244,6 +250,8 @@ def unit3(v, field='vector'):
     :returns: ``(x, y, z)`` with norm 1
     :raises RotationError: if ``v`` is not three numbers, is zero or is not finite
     """
+    if type(v) is not tuple and type(v) is not list:
+        return unit3(floats(v, field, 3), field)
     try:
         x, y, z = v
         n = _hypot(x, y, z)
@@ -268,6 +276,8 @@ def unit4(q, field='quaternion'):
     :returns: ``(w, x, y, z)`` with norm 1 (the sign is kept)
     :raises RotationError: if ``q`` is not four numbers, is zero or is not finite
     """
+    if type(q) is not tuple and type(q) is not list:
+        return unit4(floats(q, field, 4), field)
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
@@ -289,6 +299,8 @@ def finite3(v, field='vector'):
 
     :raises RotationError: if ``v`` is not three finite numbers
     """
+    if type(v) is not tuple and type(v) is not list:
+        return finite3(floats(v, field, 3), field)
     try:
         x, y, z = v
         s = x + y + z
@@ -440,8 +452,20 @@ def canonical(q):
 
     :raises RotationError: if ``q`` is not four numbers
     """
+    if type(q) is not tuple and type(q) is not list:
+        return canonical(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
+        # x, y, z are compared, an ordering, which complex values do not have (it raises);
+        # the literal 1e999 is the float inf (a constant loads faster than a global)
+        if w > 0.0:
+            if x < 1e999 and y < 1e999 and z < 1e999:
+                return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+        elif w < 0.0:
+            if x < 1e999 and y < 1e999 and z < 1e999:
+                return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
+        # w is 0 or nan, or one of x, y, z is not finite: each is still compared
+        min(x, y, z)
         if w < 0.0 or (w == 0.0 and flip_at_pi(x, y, z)):
             return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
         return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)

@@ -104,18 +104,21 @@ def axis_angle_to_quaternion(axis, angle):
     # the components once they were read and their norm taken (``axis`` may be an
     # iterator that reading used up), else with ``axis`` itself, whose len() and repr()
     # are all unit3's error then quotes
-    # (an int beyond the float range, a Decimal or a complex raises in the try: the same)
+    # (an int beyond the float range, a Decimal or a complex raises in the try: the same;
+    # an axis that is not a tuple or list goes to unit3 as it is)
     n = -1.0
-    try:
-        x, y, z = axis
-        n = _hypot(x, y, z)
-        ok = SAFE_NORM_MIN < n < SAFE_NORM_MAX and angle - angle == 0.0
-        if ok:
-            x, y, z = x / n, y / n, z / n   # all three or none: the slow path reads them
-            h = 0.5 * angle
-            w = _cos(h)
-    except (TypeError, ValueError, OverflowError):
-        ok = False
+    ok = type(axis) is tuple or type(axis) is list
+    if ok:
+        try:
+            x, y, z = axis
+            n = _hypot(x, y, z)
+            ok = SAFE_NORM_MIN < n < SAFE_NORM_MAX and angle - angle == 0.0
+            if ok:
+                x, y, z = x / n, y / n, z / n   # all three or none: the slow path reads them
+                h = 0.5 * angle
+                w = _cos(h)
+        except (TypeError, ValueError, OverflowError):
+            ok = False
     if not ok:
         x, y, z = unit3(axis if n < 0.0 else (x, y, z), 'axis')
         angle = finite_number(angle, 'angle')
@@ -147,6 +150,8 @@ def quaternion_to_axis_angle(q):
     :param q: quaternion ``(w, x, y, z)``, non-zero
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
+    if type(q) is not tuple and type(q) is not list:
+        return quaternion_to_axis_angle(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
         n = _hypot(x, y, z)
@@ -221,6 +226,8 @@ def rotation_vector_to_quaternion(v):
     :raises RotationError: if ``v`` is not three finite numbers
     :raises RotationOverflowError: if its length (the angle) exceeds the largest float
     """
+    if type(v) is not tuple and type(v) is not list:
+        return rotation_vector_to_quaternion(floats(v, 'rotation_vector', 3))
     try:
         x, y, z = v
         angle = _hypot(x, y, z)
@@ -274,6 +281,8 @@ def axis_angle_to_rotation_vector(axis, angle):
     :raises RotationError: if ``axis`` is not three numbers or ``angle`` not a number
     :raises RotationOverflowError: if a component of the product exceeds the largest float
     """
+    if type(axis) is not tuple and type(axis) is not list:
+        return axis_angle_to_rotation_vector(floats(axis, 'axis', 3), real(angle, 'angle'))
     try:
         x, y, z = axis
         v = (x * angle, y * angle, z * angle)

@@ -139,6 +139,8 @@ def euler_to_quaternion(angles, sequence='xyz', signed=False):
         finite numbers
     """
     i, j, k, eps, proper, extrinsic = _lookup(sequence)
+    if type(angles) is not tuple and type(angles) is not list:
+        return euler_to_quaternion(floats(angles, 'angles', 3), sequence, signed)
     try:
         if extrinsic:
             a2, a1, a0 = angles
@@ -220,6 +222,8 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
     :raises RotationError: for an unknown sequence or a zero or non-finite ``q``
     """
     i, j, k, eps, proper, extrinsic = _lookup(sequence)
+    if type(q) is not tuple and type(q) is not list:
+        return quaternion_to_euler(floats(q, 'quaternion', 4), sequence, tol)
     try:
         w, x, y, z = q
         t = w * w + x * x + y * y + z * z

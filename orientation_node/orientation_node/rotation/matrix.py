@@ -73,15 +73,20 @@ def quaternion_to_matrix(q):
 
 
 def _unpack(m):
-    try:
-        r0, r1, r2 = m
-        a, b, c = r0
-        d, e, f = r1
-        g, h, i = r2
-        a + b + c + d + e + f + g + h + i
-    except (TypeError, ValueError, OverflowError):
-        return _floats_of(m)
-    return a, b, c, d, e, f, g, h, i
+    """Return the nine entries of ``m``: as they are from a tuple or list of tuples or lists."""
+    if type(m) is tuple or type(m) is list:
+        try:
+            r0, r1, r2 = m
+            if ((type(r0) is tuple or type(r0) is list) and (type(r1) is tuple or type(r1) is list)
+                    and (type(r2) is tuple or type(r2) is list)):
+                a, b, c = r0
+                d, e, f = r1
+                g, h, i = r2
+                a + b + c + d + e + f + g + h + i
+                return a, b, c, d, e, f, g, h, i
+        except (TypeError, ValueError, OverflowError):
+            pass
+    return _floats_of(m)
 
 
 def _floats_of(m):

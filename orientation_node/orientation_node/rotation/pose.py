@@ -10,8 +10,8 @@ orientations composed by :func:`~orientation_node.rotation.compose`.
 
 import math
 
-from ._base import (_fmt, finite3, finite_number, given, RotationError, RotationOverflowError,
-                    unit4)
+from ._base import (_fmt, _NOT_SEQUENCES, finite3, finite_number, given, RotationError,
+                    RotationOverflowError, short_repr, unit4)
 from .matrix import quaternion_to_matrix
 from .quaternion import check_frame, compose, conjugate, rotate
 
@@ -23,6 +23,8 @@ IDENTITY_POSE = ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
 
 def _unpack(pose, field):
     try:
+        if type(pose) is not tuple and type(pose) is not list and isinstance(pose, _NOT_SEQUENCES):
+            raise TypeError(pose)   # a mapping (unpacking reads its keys), a set, text, bytes
         p, q = pose
     except (TypeError, ValueError):
         raise RotationError(field, f'must be (position, quaternion), got {given(pose)}') from None
@@ -75,9 +77,13 @@ def compose_pose_list(poses, frame='fixed'):
     check_frame(frame)
     p, q = IDENTITY_POSE
     try:
+        if (type(poses) is not list and type(poses) is not tuple
+                and isinstance(poses, _NOT_SEQUENCES)):
+            raise TypeError(poses)   # a mapping (iterating reads its keys), a set, text, bytes
         poses = enumerate(poses)
     except TypeError:
-        raise RotationError('poses', f'must be a sequence of poses, got {poses!r}') from None
+        raise RotationError(
+            'poses', f'must be a sequence of poses, got {short_repr(poses)}') from None
     for index, pose in poses:
         p2, q2 = _unpack(pose, f'poses[{index}]')
         try:

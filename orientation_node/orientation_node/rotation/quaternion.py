@@ -19,7 +19,7 @@ direction; the algebra (``multiply``, ``conjugate``) works on any finite one.
 
 import math
 
-from ._base import (_DOWN, _norm_error, _scaled_norm, _UP, floats, real,
+from ._base import (_DOWN, _norm_error, _NOT_SEQUENCES, _scaled_norm, _UP, floats, real,
                     rotation_parts, RotationError, RotationOverflowError, SAFE_SQUARED_MAX,
                     SAFE_SQUARED_MIN, short_repr, UNIT_TOLERANCE, unit4)
 from .matrix import quaternion_to_matrix
@@ -36,7 +36,6 @@ _hypot = math.hypot
 _atan2 = math.atan2
 _sqrt = math.sqrt
 _isfinite = math.isfinite
-_INF = math.inf
 #: compose renormalizes by the series ``1 - d/2 + 3d²/8`` of ``1/sqrt(1 + d)`` when
 #: ``|d| = ||q|² - 1|`` is below this; its error ``5|d|³/16`` is then below 1e-18.
 _NEWTON_RANGE = 1e-6
@@ -81,6 +80,8 @@ def multiply(q1, q2):
     :raises RotationError: if an input is not four finite numbers
     :raises RotationOverflowError: if the product of finite inputs overflows
     """
+    if not ((type(q1) is tuple or type(q1) is list) and (type(q2) is tuple or type(q2) is list)):
+        return multiply(floats(q1, 'q1', 4), floats(q2, 'q2', 4))
     try:
         w1, x1, y1, z1 = q1
         w2, x2, y2, z2 = q2
@@ -110,6 +111,8 @@ def conjugate(q):
 
     :raises RotationError: if ``q`` is not four finite numbers
     """
+    if type(q) is not tuple and type(q) is not list:
+        return conjugate(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
         s = w + x + y + z
@@ -133,10 +136,12 @@ def norm(q):
     :raises RotationOverflowError: if the norm of finite components exceeds the
         largest float (about 1.8e308), e.g. ``(1.7e308, 1.7e308, 0, 0)``
     """
+    if type(q) is not tuple and type(q) is not list:
+        return norm(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
         n = _hypot(w, x, y, z)
-        if n < _INF:
+        if n < 1e999:   # the float inf, as a constant (it loads faster than a global)
             return n
     except (TypeError, ValueError, OverflowError):
         return norm(floats(q, 'quaternion', 4))
@@ -196,6 +201,8 @@ def inverse(q):
     :raises RotationOverflowError: if the inverse exceeds the float range (``|q|``
         below about 5.6e-309)
     """
+    if type(q) is not tuple and type(q) is not list:
+        return inverse(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
         n2 = w * w + x * x + y * y + z * z
@@ -231,6 +238,8 @@ def rotate(q, p):
     :raises RotationError: if ``q`` is zero or not finite, or ``p`` is not finite
     """
     w, x, y, z, n2 = rotation_parts(q)
+    if type(p) is not tuple and type(p) is not list:
+        return rotate((w, x, y, z), floats(p, 'point', 3))
     try:
         px, py, pz = p
         s = 2.0 / n2
@@ -275,32 +284,27 @@ def rotate_many(q, points):
     [(-1.0, -2.0, 3.0)]
 
     :param q: rotation ``(w, x, y, z)``, non-zero
-    :param points: iterable of 3-sequences
+    :param points: a list, tuple or other iterable (read once) of points, each three
+        numbers; not a mapping, set, string or bytes
     :raises RotationError: naming ``points[i]`` for the first invalid point
     """
     (a, b, c), (d, e, f), (g, h, i) = quaternion_to_matrix(q)
+    if type(points) is not list and type(points) is not tuple:
+        points = _listed(points)
+    if not _SEQUENCE_TYPES.issuperset(map(type, points)):
+        # a point that is not a tuple or list (an array row, an iterator, a mapping, ...)
+        return rotate_many(q, _points_as_floats(points))
     try:
         out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
                for x, y, z in points]
     except (TypeError, ValueError, OverflowError):
-        try:
-            listed = list(points)
-        except TypeError:
-            raise RotationError(
-                'points', f'must be a sequence of points, got {short_repr(points)}') from None
-        for index, p in enumerate(listed):
-            floats(p, f'points[{index}]', 3)
-        if iter(points) is not points:
-            # real numbers a float does not compute with (Decimals): as floats
-            return rotate_many(q, [floats(p, f'points[{i}]', 3) for i, p in enumerate(listed)])
-        # a one-shot iterator: what is left to read again holds no bad point
-        raise RotationError('points', 'hold a point that is not three numbers (points given '
-                            'as an iterator cannot be read again to say which)') from None
+        # a point that is not three numbers, or numbers a float does not compute with
+        return rotate_many(q, _points_as_floats(points))
     total = sum(map(sum, out))
     try:
         finite = total - total <= 0.0   # an ordering, which complex values do not have
     except TypeError:
-        return rotate_many(q, [floats(p, f'points[{i}]', 3) for i, p in enumerate(points)])
+        return rotate_many(q, _points_as_floats(points))
     if not finite:
         # a non-finite input, a point whose rotation overflowed on the way, or only the
         # total overflowed: redo the points that did not come out finite
@@ -308,6 +312,25 @@ def rotate_many(q, points):
             if (x - x) + (y - y) + (z - z) != 0.0:
                 out[index] = _rotate_scaled(q, tuple(points[index]), f'points[{index}]')
     return out
+
+
+#: The types of point the fast path of :func:`rotate_many` unpacks.
+_SEQUENCE_TYPES = frozenset((tuple, list))
+
+
+def _listed(points):
+    """Return the points of an iterable that is not a list or tuple, as a list (read once)."""
+    if not isinstance(points, _NOT_SEQUENCES):
+        try:
+            return list(points)
+        except TypeError:
+            pass
+    raise RotationError('points', f'must be a sequence of points, got {short_repr(points)}')
+
+
+def _points_as_floats(points):
+    """Return a list or tuple of points as tuples of floats; raise naming the first bad one."""
+    return [floats(p, f'points[{index}]', 3) for index, p in enumerate(points)]
 
 
 def compose(q1, q2, frame='fixed'):
