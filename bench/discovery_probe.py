@@ -9,6 +9,8 @@ orientation_node. It records, per service, the time from the child's start to
 ``service_is_ready`` on the client, and when the client saw it relative to the client's
 own participant announcements (Fast DDS announces a participant every 3 s by default,
 counted from the client's start). Starts of each K are interleaved.
+Run it on a domain nothing else uses (``ROS_DOMAIN_ID``, default 0): other participants
+on the domain change what it measures.
 
 Written to tell the node's start-up from Fast DDS's discovery (bench/where_the_time_goes.md):
 a start whose service comes late comes at one phase of the client's announcement cycle.
