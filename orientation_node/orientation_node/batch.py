@@ -66,8 +66,8 @@ class WorkerGroup(CallbackGroup):
     def __init__(self):
         super().__init__()
         self.thread_id = None
-        #: responses the worker thread has sent
-        self.answers = 0
+        #: when the worker thread last sent a response (time.monotonic()), or None
+        self.sent_at = None
 
     def can_execute(self, entity):
         return threading.get_ident() == self.thread_id
@@ -124,14 +124,11 @@ class _GroupExecutor(SingleThreadedExecutor):
             # exactly the type: the generated C conversion asserts it (a subclass too)
             if type(response) is not srv.srv_type.Response:
                 raise TypeError(f'{srv.srv_name}: the callback returned {type(response)!r}')
-            try:
-                with srv.handle:
-                    io.send(srv.handle, response, request_id)
-            except InvalidHandle:
-                # the service was destroyed meanwhile: a stop abandoned this call (and
-                # said so); rclpy's own send would raise the same
-                return
-            self._group.answers += 1
+            # destroyed meanwhile (a stop abandoned this call, and said so): InvalidHandle,
+            # as from rclpy's own send; the worker's loop drops it
+            with srv.handle:
+                io.send(srv.handle, response, request_id)
+            self._group.sent_at = time.monotonic()
             unlocked.release(request, response)
         return _execute
 
@@ -160,7 +157,8 @@ class Worker:
 
         Not ``enabled`` (the node on rclpy's EventsExecutor, which runs every entity of
         a node whatever its group), :attr:`group` is None, the node's default group,
-        the services are the node's own, and start and stop do nothing.
+        the services are the node's own, start does nothing and stop only gives an
+        answer sent just before it its grace (see :meth:`stepped`).
 
         ``participant``, when enabled: the command-line arguments the process was
         started with. The services are then served from a DDS participant of their own
@@ -178,6 +176,10 @@ class Worker:
         self._thread = None
         #: the name of the service whose call the thread is executing, or None
         self.busy = None
+        # not enabled: whether a callback returned during the executor's current step
+        self._returned = False
+        #: not enabled: when a step that answered a call ended (time.monotonic()), or None
+        self.sent_at = None
 
     def create_service(self, srv_type, name, callback):
         """
@@ -189,8 +191,33 @@ class Worker:
         """
         if self._own is not None:   # the node's rules, not the hidden node's (it has none)
             name = self.node.resolve_service_name(name)
-        return self._serving.create_service(srv_type, name, callback,
-                                            callback_group=self.group)
+        srv = self._serving.create_service(srv_type, name, callback,
+                                           callback_group=self.group)
+        if self.group is None:
+            srv.callback = self._noting(srv.service_name, callback)
+        return srv
+
+    def _noting(self, name, callback):
+        # not enabled: the node's executor runs the callback and sends its response in
+        # one step (see stepped); the debug line is the thread's
+        def noted(request, response):
+            _LOGGER.debug(f'{name}: serving a call')
+            response = callback(request, response)
+            self._returned = True
+            return response
+        return noted
+
+    def stepped(self):
+        """
+        Not enabled: note that the node's executor ended a step (call after each one).
+
+        A step in which one of the services returned has sent its response by now: a
+        stop right after it gives that answer :data:`ANSWER_GRACE_SEC`, as the thread's
+        answers get.
+        """
+        if self._returned:
+            self._returned = False
+            self.sent_at = time.monotonic()
 
     def start(self):
         """Start serving the group's entities on a thread of their own."""
@@ -230,7 +257,7 @@ class Worker:
                 self.busy = None
             error = handler.exception()
             if isinstance(error, InvalidHandle) and self._stopping:
-                continue    # rclpy's send of a call a stop abandoned (and reported)
+                continue    # the send of a call a stop abandoned (and reported)
             if error is not None:   # the services answer their own errors
                 self.node.get_logger().error(f'{self.name}: {error!r}')
 
@@ -238,28 +265,25 @@ class Worker:
         """
         Let a call in progress finish (up to ``timeout`` s), then end the thread.
 
-        A call in progress is named in one line; answered meanwhile, it gets
-        :data:`ANSWER_GRACE_SEC` more for its answer to leave the participant. Calls not
-        yet taken are not answered. A call still in progress after ``timeout`` is
+        A call in progress is named in one line. An answer sent less than
+        :data:`ANSWER_GRACE_SEC` before the end of the wait (during it, or just before the
+        stop) gets the rest of that time to leave the participant. Calls not yet taken
+        are not answered. A call still in progress after ``timeout`` is
         abandoned, with one warning naming its service: its client gets no answer, and
         the thread, a daemon, ends with the process (a send it reaches after the service
         is destroyed is dropped quietly).
         """
         self._stopping = True
-        if self._thread is not None:
+        if self._thread is None:
+            self._grace(self.sent_at)
+        else:
             self._executor.wake()
             busy = self.busy
             if busy is not None:
                 self.node.get_logger().info(
                     f'stopping: waiting up to {timeout:g} s for the call in progress on {busy}')
-            answers = self.group.answers
             self._thread.join(timeout)
-            if self.group.answers != answers:
-                # rcl has no way to wait until a client took its answer, and closing the
-                # participant drops what it has not delivered yet: a 1 000 000-point
-                # answer sent during the stop was lost so every time here, and arrived
-                # with this pause
-                time.sleep(ANSWER_GRACE_SEC)
+            self._grace(self.group.sent_at)
             busy = self.busy or busy
             if self._thread.is_alive() and busy is not None:
                 self.node.get_logger().warning(
@@ -269,6 +293,16 @@ class Worker:
         if self._own is not None:
             self._own.close()     # and the participant of its own, if any
             self._own = None
+
+    @staticmethod
+    def _grace(sent_at):
+        # rcl has no way to wait until a client took its answer, and closing the
+        # participant drops what it has not delivered yet: a 1 000 000-point answer sent
+        # during the stop was lost so every time here, and arrived with this pause
+        if sent_at is not None:
+            left = sent_at + ANSWER_GRACE_SEC - time.monotonic()
+            if left > 0:
+                time.sleep(left)
 
 
 class _Participant:

@@ -606,6 +606,10 @@ def spin(node):
 
         def step():
             executor.spin_once(timeout_sec=0.1)
+            # the services run in this step too (no threads): a stop after a step that
+            # answered one gives the answer time to leave (batch.Worker.stepped)
+            node.converter.stepped()
+            node.worker.stepped()
     else:
         # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
         # A signal triggers a guard condition instead, whose (empty) callback ends

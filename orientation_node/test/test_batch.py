@@ -179,3 +179,64 @@ def test_the_hidden_participant_does_not_repeat_the_security_directory_line(
         node.destroy_node()
     finally:
         plain.try_shutdown()
+
+
+@pytest.mark.dds
+@pytest.mark.parametrize('enabled', [True, False])
+def test_an_answer_sent_just_before_a_stop_gets_the_grace(monkeypatch, enabled):
+    # A call answered (and received) before the stop begins: its answer may still be on
+    # its way to other readers, so the stop waits until ANSWER_GRACE_SEC after the send,
+    # whether the answer came from the worker's thread or (not enabled, the node on the
+    # EventsExecutor) from a step of the node's executor. A worker that answered
+    # nothing stops without waiting. The grace is made long and the sleep recorded, so
+    # nothing here depends on how fast the machine is.
+    import types
+
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from std_srvs.srv import Trigger
+
+    slept = []
+    monkeypatch.setattr(batch, 'time', types.SimpleNamespace(
+        monotonic=batch.time.monotonic, sleep=slept.append))
+    monkeypatch.setattr(batch, 'ANSWER_GRACE_SEC', 600.0)
+
+    def quick(request, response):
+        response.success = True
+        return response
+
+    context = Context()
+    rclpy.init(context=context)
+    try:
+        node = rclpy.create_node('worker_grace_test', context=context)
+        worker = batch.Worker(node, 'grace-test-worker', enabled=enabled)
+        idle = batch.Worker(node, 'idle-test-worker', enabled=enabled)
+        worker.create_service(Trigger, '~/quick', quick)
+        idle.create_service(Trigger, '~/idle', quick)
+        worker.start()
+        idle.start()
+        caller = rclpy.create_node('worker_grace_caller', context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(caller)
+        if not enabled:
+            executor.add_node(node)   # the services are the node's own
+        client = caller.create_client(Trigger, '/worker_grace_test/quick')
+        assert client.wait_for_service(timeout_sec=10.0)
+        future = client.call_async(Trigger.Request())
+        for _ in range(400):
+            if future.done():
+                break
+            executor.spin_once(timeout_sec=0.05)
+            worker.stepped()      # as the node's events loop does after each step
+            idle.stepped()
+        assert future.done() and future.result().success
+        idle.stop()
+        assert slept == []
+        worker.stop()
+        assert len(slept) == 1 and 500.0 < slept[0] <= 600.0, slept
+        executor.shutdown()
+        caller.destroy_node()
+        node.destroy_node()
+    finally:
+        context.try_shutdown()

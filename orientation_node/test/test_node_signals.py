@@ -145,3 +145,47 @@ def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(har
             assert res.success and len(res.points) == n
             assert (res.points[7].x, res.points[7].y) == (7.0, 0.0)
     harness.wait_gone()
+
+
+@pytest.mark.parametrize('executor', ['single_threaded', 'events'])
+def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
+        harness, executor):
+    # One call of 1 000 000 points and none behind it, SIGINT while the node serves it
+    # (its debug line; with executor:=events the call runs in the spin loop, with no
+    # thread, and logs the same line): the call ends, its answer is sent during the
+    # stop, and the node must stay long enough (batch.ANSWER_GRACE_SEC) for those 24 MB
+    # to reach the client: closing at once lost them every time.
+    n = 1_000_000
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    proc = NodeProcess('-p', f'executor:={executor}',
+                       '--log-level', 'orientation_node.batch:=debug')
+    try:
+        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+        # answered once first: a fresh client's first answer can be lost to discovery
+        assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
+            rotation=Quaternion(w=1.0), points=[Point()])).success
+        served = proc.output().count(SERVING)
+        client = harness.client(RotatePoints, 'rotate_points')
+        future = client.call_async(RotatePoints.Request(
+            rotation=Quaternion(x=0.0, y=0.0, z=1.0, w=0.0),
+            points=[Point(x=float(i), y=1.0) for i in range(n)]))
+        assert harness.spin_until(lambda: proc.output().count(SERVING) > served, 60.0), \
+            proc.output()
+        assert not future.done(), 'answered before the signal: nothing tested'
+        proc.proc.send_signal(signal.SIGINT)
+        assert harness.spin_until(lambda: not proc.alive(), 60.0), \
+            'the node did not stop:\n' + proc.output()
+        code = proc.stop()
+        # what the node sent before it went may still be read here
+        assert harness.spin_until(future.done, 10.0), 'the answer was lost\n' + proc.output()
+    finally:
+        proc.stop()
+    out = proc.output()
+    assert code == 0, out
+    assert not any(text in out for text in BAD_OUTPUT), out
+    res = future.result()
+    assert res.success and len(res.points) == n, res.message
+    # rotated by pi about z: (x, y) becomes (-x, -1)
+    assert [(p.x, p.y) for p in (res.points[0], res.points[7], res.points[-1])] == [
+        (0.0, -1.0), (-7.0, -1.0), (-(n - 1.0), -1.0)]
+    harness.wait_gone()
