@@ -171,7 +171,12 @@ def test_the_hidden_participant_does_not_repeat_the_security_directory_line(
         rclpy.init(args=args, context=shown)
         shown.try_shutdown()
         assert capfd.readouterr().err.count('Found security directory') == 1
-        with pytest.raises(Exception):     # no secure participant with this Fast DDS
+        # rcl's init passed (its line is what is checked); the node's creation after it
+        # is refused for want of DDS Security: that refusal, not any earlier error
+        from rclpy.impl.implementation_singleton import rclpy_implementation
+        with pytest.raises(rclpy_implementation.RCLError,
+                           match="^error creating node: This Fast DDS version doesn't have "
+                                 'the security libraries'):
             batch._Participant(node, args)
         err = capfd.readouterr().err
         assert 'Found security directory' not in err, err
