@@ -80,13 +80,22 @@ def check_frame_id(name, value):
         raise ValueError(f'{name} {value!r} is only whitespace: give a frame name')
     if value != value.strip():
         raise ValueError(f'{name} {value!r} must not start or end with whitespace (tf2 '
-                         f'compares frame ids exactly; write {value.strip()!r})')
+                         f'compares frame ids exactly; {_frame_hint(value)})')
     if value.startswith('/'):
         # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
         # '/map' and 'map' would be one frame to tf2 and two to us
         raise ValueError(f'{name} {value!r} must not start with \'/\' (tf2 refuses such '
-                         f'frame ids; write {value.lstrip("/")!r})')
+                         f'frame ids; {_frame_hint(value)})')
     return value
+
+
+def _frame_hint(value):
+    # what to write instead: a value these rules accept (' /map' is 'map', not '/map')
+    start = 0
+    while start < len(value) and (value[start] == '/' or value[start].isspace()):
+        start += 1
+    meant = value[start:].rstrip()
+    return f'write {meant!r}' if meant else 'give a frame name'
 
 
 def _frame(spec, value):

@@ -7,6 +7,7 @@ validation agree on each range. No ROS graph needed.
 """
 
 import array
+import ast
 import math
 from pathlib import Path
 import re
@@ -18,9 +19,9 @@ import yaml
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw
-from orientation_node.parameters import (check_type, DEFAULTS, descriptor, PARAMETERS,
-                                         range_text, rclpy_refusal, Settings, validate,
-                                         validate_all)
+from orientation_node.parameters import (check_frame_id, check_type, DEFAULTS, descriptor,
+                                         PARAMETERS, range_text, rclpy_refusal, Settings,
+                                         validate, validate_all)
 
 PKG = Path(__file__).resolve().parents[1]
 README = (PKG.parent / 'README.md').read_text()
@@ -157,12 +158,30 @@ def test_a_frame_id_of_only_whitespace_is_refused_as_empty_to_the_eye(name, valu
 
 @pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
 @pytest.mark.parametrize('value,meant', [(' map', 'map'), ('map ', 'map'), ('\tmap', 'map'),
-                                         (' /map', '/map'), ('base link ', 'base link')])
+                                         (' /map', 'map'), ('base link ', 'base link')])
 def test_whitespace_at_either_end_of_a_frame_id_is_refused(name, value, meant):
     with pytest.raises(ValueError) as caught:
         validate(Settings(), name, value)
     assert str(caught.value) == (f'{name} {value!r} must not start or end with whitespace '
                                  f'(tf2 compares frame ids exactly; write {meant!r})')
+
+
+@pytest.mark.parametrize('value', [' /map', '/ map', ' / /map ', '//\tmap', '/map ', ' map\n',
+                                   'a b ', '/a/b', ' /a /b '])
+def test_the_value_a_refusal_suggests_is_itself_accepted(value):
+    with pytest.raises(ValueError) as caught:
+        check_frame_id('frame_id', value)
+    suggested = re.fullmatch(r".*; write ('.*')\)", str(caught.value))
+    assert suggested, str(caught.value)
+    meant = ast.literal_eval(suggested.group(1))
+    assert check_frame_id('frame_id', meant) == meant
+
+
+@pytest.mark.parametrize('value', ['/', ' /', '/ ', '// \t/'])
+def test_a_frame_id_of_only_slashes_and_whitespace_gets_no_value_to_write(value):
+    with pytest.raises(ValueError) as caught:
+        check_frame_id('frame_id', value)
+    assert str(caught.value).endswith('; give a frame name)'), str(caught.value)
 
 
 @pytest.mark.parametrize('name', ['frame_id', 'child_frame_id'])
