@@ -249,15 +249,16 @@ def test_any_other_container_takes_the_general_path(monkeypatch, function, param
     assert any(value is given for value in calls), calls
 
 
-@pytest.mark.parametrize('points, general', [
-    ([V, list(V)], []),                      # tuples and lists: the fast path
-    ((V, V), []),
-    (iter([V, V]), []),                      # an iterator of tuples: listed, then fast
-    ([V, iter(V)], ['points[1]']),           # a point of another type: all converted
-    ([V, _Tuple(V)], ['points[1]']),
+@pytest.mark.parametrize('make, general', [   # made in the test: an iterator is read once
+    (lambda: [V, list(V)], []),              # tuples and lists: the fast path
+    (lambda: (V, V), []),
+    (lambda: iter([V, V]), []),              # an iterator of tuples: listed, then fast
+    (lambda: [V, iter(V)], ['points[1]']),   # a point of another type: all converted
+    (lambda: [V, _Tuple(V)], ['points[1]']),
 ])
-def test_rotate_many_takes_the_fast_path_for_tuple_and_list_points(monkeypatch, points,
+def test_rotate_many_takes_the_fast_path_for_tuple_and_list_points(monkeypatch, make,
                                                                    general):
+    points = make()
     fields = []
     real = rot.quaternion.floats
 
@@ -268,3 +269,18 @@ def test_rotate_many_takes_the_fast_path_for_tuple_and_list_points(monkeypatch, 
     assert rot.rotate_many(Q, points) == [V, V]
     assert [f for f in fields if f in general] == general
     assert bool(fields) == bool(general)
+
+
+@pytest.mark.parametrize('function', [rot.matrix_to_quaternion, rot.matrix_to_axis_angle,
+                                      rot.check_matrix])
+@pytest.mark.parametrize('row', [0, 1, 2])
+@pytest.mark.parametrize('outer', [tuple, list])
+def test_a_matrix_with_one_row_not_a_tuple_or_list_takes_the_general_path(
+        monkeypatch, function, row, outer):
+    rows = [tuple(r) for r in FAST['m']]
+    rows[row] = _Tuple(rows[row])
+    given = outer(rows)
+    expected = _outcome(lambda: function(FAST['m']))
+    outcome, calls = _general_calls(monkeypatch, lambda: function(given))
+    assert outcome == expected
+    assert any(value is given for value in calls), calls

@@ -81,6 +81,19 @@ def _arrays(valid):
     yield 'float32-array', array.astype(numpy.float32)
 
 
+class _Fresh:
+    """An iterator made anew each time the test runs (a parameter is made once)."""
+
+    def __init__(self, items):
+        self.items = tuple(items)
+
+    def make(self):
+        return iter(self.items)
+
+    def __repr__(self):
+        return f'iter({self.items!r})'
+
+
 def _paths(value):
     """Yield the index path of every number inside ``value`` (nested tuples/lists)."""
     if isinstance(value, (tuple, list)):
@@ -108,8 +121,8 @@ def _containers(valid):
     if not lists:
         yield 'short', tuple(valid)[:-1], 'refused'
         yield 'long', tuple(valid) + (first,), 'refused'
-        yield 'short-iterator', iter(tuple(valid)[:-1]), 'refused'
-    yield 'iterator', iter(valid), 'same'
+        yield 'short-iterator', _Fresh(tuple(valid)[:-1]), 'refused'
+    yield 'iterator', _Fresh(valid), 'same'
     yield 'list', list(valid), 'same'
     yield 'tuple-subclass', _Tuple(valid), 'same'
     yield 'sequence', _Sequence(valid), 'same'
@@ -167,6 +180,7 @@ def _same(a, b):
 def test_a_bad_value_anywhere_is_refused_naming_the_argument(function, param, path, bad,
                                                              expect):
     kwargs = {p: VALID[p] for p in inspect.signature(function).parameters}
+    bad = bad.make() if isinstance(bad, _Fresh) else bad
     given = bad if path is None else _replace(VALID[param], path, bad)
     kwargs[param] = given
     outcome, result = _call(function, kwargs)
