@@ -316,6 +316,97 @@ _MORE_NODE_MODULES = [
      'why': "astype(None) is numpy's default float type, float64"},
 ]
 
+# The container gates (f2a8b61's number rule, then the tuple-or-list gate) and the
+# finiteness tests f2a8b61 made orderings (`<= 0`, which complex values do not have).
+_PRE_FILTER = ('the type tests only spare a tuple or a list the isinstance test, which '
+               'neither passes (they are no mapping, set, text or bytes): what raises is '
+               'decided by isinstance alone')
+_UNUSED_ARGUMENT = ('the TypeError is caught a few lines below and replaced by the '
+                    "RotationError naming the argument; its own argument is never read")
+_ORDERING_SUM = ('each term is 0.0 for a finite value and nan otherwise (or the sum is inf or '
+                 'nan); a sum or difference of such terms, and 0.0 compared by <= 0, < 1 or '
+                 '<= 1, decide alike, and a finite value sent to the per-component check '
+                 'comes back unchanged; a complex one raises in the comparison either way')
+_CHECKED_BEFORE = ('the fast path above already computed with these values, so each is a real '
+                   'number float() converts within range: floats/real cannot raise here and '
+                   'the field name they would report is never used')
+_POSE_GATE = 'if type(pose) is not tuple and type(pose) is not list and isinstance(pose, ' \
+             '_NOT_SEQUENCES):'
+_POSES_GATE = 'if (type(poses) is not list and type(poses) is not tuple'
+_GATES = [
+    *({'file': _R + 'pose.py', 'function': 'x__unpack', 'before': [_POSE_GATE],
+       'after': [after], 'why': _PRE_FILTER}
+      for after in (_POSE_GATE.replace('type(pose) is not tuple', 'type(None) is not tuple'),
+                    _POSE_GATE.replace('type(pose) is not tuple', 'type(pose) is tuple'),
+                    _POSE_GATE.replace('type(pose) is not list', 'type(None) is not list'),
+                    _POSE_GATE.replace('type(pose) is not list', 'type(pose) is list'))),
+    {'file': _R + 'pose.py', 'function': 'x__unpack',
+     'before': ['raise TypeError(pose)   # a mapping (unpacking reads its keys), a set, text, '
+                'bytes'],
+     'after': ['raise TypeError(None)   # a mapping (unpacking reads its keys), a set, text, '
+               'bytes'], 'why': _UNUSED_ARGUMENT},
+    *({'file': _R + 'pose.py', 'function': 'x_compose_pose_list', 'before': [_POSES_GATE],
+       'after': [after], 'why': _PRE_FILTER}
+      for after in (_POSES_GATE.replace('type(poses) is not list', 'type(None) is not list'),
+                    _POSES_GATE.replace('type(poses) is not list', 'type(poses) is list'),
+                    _POSES_GATE.replace('type(poses) is not tuple', 'type(None) is not tuple'),
+                    _POSES_GATE.replace('type(poses) is not tuple', 'type(poses) is tuple'))),
+    {'file': _R + 'pose.py', 'function': 'x_compose_pose_list',
+     'before': ['raise TypeError(poses)   # a mapping (iterating reads its keys), a set, text, '
+                'bytes'],
+     'after': ['raise TypeError(None)   # a mapping (iterating reads its keys), a set, text, '
+               'bytes'], 'why': _UNUSED_ARGUMENT},
+    *({'file': _R + 'quaternion.py', 'function': 'x_rotate_many',
+       'before': ['return rotate_many(q, _points_as_floats(points))'], 'after': [after],
+       'why': "after the total's ordering raised (a complex component), _points_as_floats "
+              'raises naming that point before the call runs, so the call never happens'}
+      for after in ('return rotate_many(None, _points_as_floats(points))',
+                    'return rotate_many(q, None)',
+                    'return rotate_many(_points_as_floats(points))')),
+    *({'file': _R + 'quaternion.py', 'function': 'x_rotate_many',
+       'before': ['finite = total - total <= 0.0   # an ordering, which complex values do '
+                  'not have'],
+       'after': [after + '   # an ordering, which complex values do not have'],
+       'why': 'it only decides whether to look at the points one by one; a finite point is '
+              'then kept as it is, so looking more often changes nothing'}
+      for after in ('finite = total + total <= 0.0', 'finite = total - total < 0.0',
+                    'finite = total - total <= 1.0')),
+    *({'file': _R + '_base.py', 'function': 'x_finite3', 'before': [before], 'after': [after],
+       'why': _ORDERING_SUM}
+      for before, after in (
+          ('s = x + y + z', 's = x + y - z'), ('s = x + y + z', 's = x - y + z'),
+          ('if s - s <= 0.0:   # an ordering, which complex values do not have',
+           'if s - s < 0.0:   # an ordering, which complex values do not have'),
+          ('if s - s <= 0.0:   # an ordering, which complex values do not have',
+           'if s - s <= 1.0:   # an ordering, which complex values do not have'))),
+    *({'file': _R + 'quaternion.py', 'function': 'x_conjugate', 'before': [before],
+       'after': [after], 'why': _ORDERING_SUM}
+      for before, after in (
+          *(('s = w + x + y + z', a) for a in _sign_flips('s = w + x + y + z')),
+          ('finite = s <= 0   # an ordering, which complex values do not have',
+           'finite = s < 0   # an ordering, which complex values do not have'),
+          ('finite = s <= 0   # an ordering, which complex values do not have',
+           'finite = s <= 1   # an ordering, which complex values do not have'))),
+    *({'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_rotation_vector',
+       'before': ['if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) <= 0.0:'], 'after': [after],
+       'why': _ORDERING_SUM}
+      for after in ('if (v[0] - v[0]) + (v[1] - v[1]) - (v[2] - v[2]) <= 0.0:',
+                    'if (v[0] - v[0]) - (v[1] - v[1]) + (v[2] - v[2]) <= 0.0:',
+                    'if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) <= 1.0:')),
+    *({'file': _R + 'axis_angle.py', 'function': 'x_axis_angle_to_rotation_vector',
+       'before': [before], 'after': [before.replace(f"'{name}'", repl)],
+       'why': _CHECKED_BEFORE}
+      for before, name in (
+          ("x, y, z = floats((x, y, z), 'axis', 3)   # Decimals: the message quotes floats",
+           'axis'),
+          ("angle = real(angle, 'angle')", 'angle'))
+      for repl in ('None', f"'XX{name}XX'", f"'{name.upper()}'")),
+    *({'file': _R + 'quaternion.py', 'function': 'x_inverse',
+       'before': ["w, x, y, z = floats((w, x, y, z), 'quaternion', 4)"],
+       'after': [f"w, x, y, z = floats((w, x, y, z), {repl}, 4)"], 'why': _CHECKED_BEFORE}
+      for repl in ('None', "'XXquaternionXX'", "'QUATERNION'")),
+]
+
 EQUIVALENT = [
     # policy.py
     {'file': 'orientation_node/policy.py', 'function': 'x_compose',
@@ -584,6 +675,7 @@ EQUIVALENT = [
       for after in ('if abs(theta) >= 1.0 and abs(s) < _HALF_TURNS_SIN:',
                     'if abs(theta) > 2.0 and abs(s) < _HALF_TURNS_SIN:')),
     *_MORE_ROTATION,
+    *_GATES,
     *_MORE_TF,
     *_MORE_NODE_MODULES,
 ]

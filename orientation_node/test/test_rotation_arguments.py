@@ -224,8 +224,18 @@ def _as(kind, value):
     return kind(_as(kind, v) if isinstance(v, tuple) else v for v in value)
 
 
+_POSES = ('pose', 'pose1', 'pose2', 'poses')
+
+
+def _pose_cases():
+    for name, function in _functions():
+        for param in inspect.signature(function).parameters:
+            if param in _POSES:
+                yield pytest.param(function, param, id=f'{name}-{param}')
+
+
 @pytest.mark.parametrize('kind', [tuple, list])
-@pytest.mark.parametrize('function, param', list(_cases_by_param()))
+@pytest.mark.parametrize('function, param', list(_cases_by_param()) + list(_pose_cases()))
 def test_a_tuple_or_list_takes_the_fast_path(monkeypatch, function, param, kind):
     kwargs = {p: FAST[p] for p in inspect.signature(function).parameters}
     kwargs[param] = _as(kind, FAST[param])
@@ -266,9 +276,18 @@ def test_rotate_many_takes_the_fast_path_for_tuple_and_list_points(monkeypatch, 
         fields.append(field)
         return real(value, field, length)
     monkeypatch.setattr(rot.quaternion, 'floats', spy)
+    listed = []
+    real_listed = rot.quaternion._listed
+
+    def listed_spy(points):
+        listed.append(points)
+        return real_listed(points)
+    monkeypatch.setattr(rot.quaternion, '_listed', listed_spy)
+    container = type(points)
     assert rot.rotate_many(Q, points) == [V, V]
     assert [f for f in fields if f in general] == general
     assert bool(fields) == bool(general)
+    assert bool(listed) == (container not in (list, tuple))   # only an iterator is listed
 
 
 @pytest.mark.parametrize('function', [rot.matrix_to_quaternion, rot.matrix_to_axis_angle,
@@ -282,5 +301,19 @@ def test_a_matrix_with_one_row_not_a_tuple_or_list_takes_the_general_path(
     given = outer(rows)
     expected = _outcome(lambda: function(FAST['m']))
     outcome, calls = _general_calls(monkeypatch, lambda: function(given))
+    assert outcome == expected
+    assert any(value is given for value in calls), calls
+
+
+@pytest.mark.parametrize('part', [0, 1])   # the position, the orientation
+@pytest.mark.parametrize('function, param', list(_pose_cases()))
+def test_a_pose_part_not_a_tuple_or_list_takes_the_general_path(monkeypatch, function, param,
+                                                                part):
+    pose = list(POSE)
+    pose[part] = given = _Tuple(POSE[part])
+    kwargs = {p: VALID[p] for p in inspect.signature(function).parameters}
+    expected = _outcome(lambda: function(**kwargs))
+    kwargs[param] = [tuple(pose)] if param == 'poses' else tuple(pose)
+    outcome, calls = _general_calls(monkeypatch, lambda: function(**kwargs))
     assert outcome == expected
     assert any(value is given for value in calls), calls

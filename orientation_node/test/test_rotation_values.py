@@ -290,3 +290,44 @@ def test_canonical_refuses_a_complex_x_y_or_z_whatever_the_other_components(w, o
         with pytest.raises(rot.RotationError) as caught:
             rot.canonical(given)
         assert caught.value.field == 'quaternion'
+
+
+class _FloatOnly:
+    """A number ``float()`` converts that does not compare with a float."""
+
+    def __float__(self):
+        return 1e-9
+
+
+def test_is_unit_converts_a_tol_that_only_float_reads():
+    assert rot.is_unit((1.0, 0.0, 0.0, 1e-6), _FloatOnly())
+    assert not rot.is_unit((1.0, 0.0, 0.0, 1e-4), _FloatOnly())
+
+
+def test_a_decimal_matrix_is_checked_as_its_floats():
+    m = rot.quaternion_to_matrix((0.5, 0.5, -0.5, 0.5))
+    decimals = tuple(tuple(Decimal(v) for v in row) for row in m)
+    assert rot.check_matrix(decimals) == rot.check_matrix(m)
+    assert rot.check_matrix(decimals, Decimal('1e-6')) == rot.check_matrix(m)
+
+
+@pytest.mark.parametrize('call, field, text', [
+    (lambda: rot.axis_angle_to_quaternion((1, 0, 0), HUGE), 'angle',
+     f'angle must be a number within the float range (about ±1.8e308), got {str(HUGE)[:37]}...'),
+    (lambda: rot.matrix_to_quaternion(((HUGE, 0, 0), (0, 1, 0), (0, 0, 1))), 'matrix',
+     'matrix must hold numbers within the float range (about ±1.8e308), got ((1000'),
+    (lambda: rot.check_matrix(rot.IDENTITY_MATRIX, -1.0), 'tol',
+     'tol must be a number >= 0, got -1.0'),
+    (lambda: rot.axis_angle_to_rotation_vector(iter((1.0, 0.0, 0.0)), 'x'), 'angle',
+     "angle must be a number, got 'x'"),
+    # the position's general path (not a tuple or list; a Decimal in a tuple)
+    (lambda: rot.compose_poses((iter((1.0, math.inf, 0.0)), rot.IDENTITY), rot.IDENTITY_POSE),
+     'pose1.position', 'pose1.position (1.0, inf, 0.0) is not finite'),
+    (lambda: rot.compose_poses(((Decimal(1), math.inf, 0.0), rot.IDENTITY), rot.IDENTITY_POSE),
+     'pose1.position', 'pose1.position (1.0, inf, 0.0) is not finite'),
+])
+def test_the_general_paths_name_the_argument_in_full(call, field, text):
+    with pytest.raises(rot.RotationError) as caught:
+        call()
+    assert caught.value.field == field
+    assert str(caught.value).startswith(text), str(caught.value)
