@@ -70,10 +70,24 @@ def probe(clients, contexts, born):
     return seen
 
 
+def positive(text):
+    """argparse type: an integer of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f'{text!r} is not a whole number of at least 1')
+    return value
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0].strip())
-    parser.add_argument('--starts', type=int, default=12, help='starts of each kind')
-    parser.add_argument('--contexts', type=int, nargs='+', default=[1, 2])
+    parser.add_argument('--starts', type=positive, default=12,
+                        help='starts of each kind of process, interleaved (default 12)')
+    parser.add_argument('--contexts', type=positive, nargs='+', default=[1, 2],
+                        help='the kinds of process: how many contexts (participants) each '
+                             'starts, one service in each (default: 1 2)')
     parser.add_argument('--serve', type=int, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.serve:
