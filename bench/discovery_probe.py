@@ -71,7 +71,7 @@ def probe(clients, contexts, born):
 
 
 def positive(text):
-    """argparse type: an integer of at least 1."""
+    """Return the whole number ``text`` names, if at least 1 (an argparse type)."""
     try:
         value = int(text)
     except ValueError:
