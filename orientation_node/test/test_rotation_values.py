@@ -133,6 +133,7 @@ def _containers(valid):
     if numbers:
         yield 'bytes', bytes(range(1, n + 1)), 'refused'
         yield 'bytearray', bytearray(range(1, n + 1)), 'refused'
+        yield 'memoryview', memoryview(bytes(range(1, n + 1))), 'refused'
         yield 'set', set(range(1, n + 1)), 'refused'
         yield 'frozenset', frozenset(range(1, n + 1)), 'refused'
 
@@ -331,3 +332,53 @@ def test_the_general_paths_name_the_argument_in_full(call, field, text):
         call()
     assert caught.value.field == field
     assert str(caught.value).startswith(text), str(caught.value)
+
+
+def _fresh_iterators():
+    """Yield (id, a way to make the value) for iterators and generators of the identity."""
+    q = (0.9, 0.1, 0.2, 0.3)
+    yield 'iterator', lambda: iter(q)
+    yield 'generator', lambda: (c for c in q)
+
+
+@pytest.mark.parametrize('make', [m for _, m in _fresh_iterators()],
+                         ids=[i for i, _ in _fresh_iterators()])
+def test_rotate_many_reads_an_iterator_quaternion_once(make):
+    # the retry of the general path used q again: an iterator was empty by then
+    points = [(1.0, 2.0, 3.0), [1, 2, 3], iter((1.0, 2.0, 3.0))]
+    assert rot.rotate_many(make(), points) == rot.rotate_many((0.9, 0.1, 0.2, 0.3),
+                                                              [(1.0, 2.0, 3.0)] * 3)
+    with pytest.raises(rot.RotationError) as caught:
+        rot.rotate_many(make(), [(1.0, 2.0, 'a')])
+    assert caught.value.field == 'points[0]'
+
+
+@pytest.mark.parametrize('function', [rot.check_matrix, rot.matrix_to_quaternion,
+                                      rot.matrix_to_axis_angle])
+@pytest.mark.parametrize('kind', ['iterator', 'generator'])
+@pytest.mark.parametrize('tol', [None, 'x', 1j])
+def test_a_matrix_iterator_with_a_bad_tol_blames_tol(function, kind, tol):
+    # the except path read the matrix a second time and blamed it
+    rows = rot.IDENTITY_MATRIX
+    m = iter(rows) if kind == 'iterator' else (r for r in rows)
+    with pytest.raises(rot.RotationError) as caught:
+        function(m, tol=tol)
+    assert caught.value.field == 'tol', str(caught.value)
+
+
+def _endless_cases():
+    yield 'axis', lambda c: rot.axis_angle_to_quaternion(c, 1.0), 'axis'
+    yield 'quaternion', lambda c: rot.normalize(c), 'quaternion'
+    yield 'point', lambda c: rot.rotate(rot.IDENTITY, c), 'point'
+    yield 'matrix', lambda c: rot.matrix_to_quaternion(c), 'matrix'
+    yield 'matrix-row', lambda c: rot.check_matrix((c, c, c)), 'matrix'
+
+
+@pytest.mark.parametrize('call, field', [(c, f) for _, c, f in _endless_cases()],
+                         ids=[i for i, _, _ in _endless_cases()])
+def test_an_endless_iterator_is_refused_after_one_item_too_many(call, field):
+    counter = itertools.count()
+    with pytest.raises(rot.RotationError) as caught:
+        call(counter)
+    assert caught.value.field == field
+    assert next(counter) <= 5   # read at most n + 1 items (4 for a row), never to the end

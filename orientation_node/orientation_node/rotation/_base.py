@@ -15,6 +15,7 @@ which converts the numbers to floats or refuses the value naming the argument.
 """
 
 from collections.abc import Mapping, Set
+from itertools import islice as _islice
 import math
 import numbers
 
@@ -156,7 +157,7 @@ def short_repr(value, limit=40):
     >>> short_repr('x' * 100)
     "'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx..."
     """
-    text = repr(value)
+    text = f'memoryview({value.tobytes()!r})' if isinstance(value, memoryview) else repr(value)
     if len(text) > limit:
         text = text[:limit - 3] + '...'
     return text
@@ -318,8 +319,8 @@ def finite3(v, field='vector'):
 #: What is never a number nor a sequence of numbers, though ``float()`` or unpacking
 #: reads it: text and bytes (and, as sequences, mappings, whose keys unpacking reads, and
 #: sets, which have no order).
-_TEXT = (str, bytes, bytearray)
-_NOT_SEQUENCES = (str, bytes, bytearray, Mapping, Set)
+_TEXT = (str, bytes, bytearray, memoryview)
+_NOT_SEQUENCES = (str, bytes, bytearray, memoryview, Mapping, Set)
 _FLOAT_RANGE = 'within the float range (about ±1.8e308)'
 
 
@@ -358,6 +359,18 @@ def real(value, field):
         raise number_error(field, value) from None
 
 
+def _at_most(value, length):
+    """
+    Return the items of ``value`` as a tuple; of one without a length, at most ``length + 1``.
+
+    An iterator may never end (``itertools.count()``): one item past ``length`` is enough to
+    refuse it.
+    """
+    if hasattr(value, '__len__'):
+        return tuple(value)
+    return tuple(_islice(value, length + 1))
+
+
 def floats(value, field, length):
     """
     Return the ``length`` numbers of ``value`` as floats, or raise the RotationError saying why.
@@ -376,11 +389,14 @@ def floats(value, field, length):
                             f'{short_repr(value)}')
     try:
         iterator = iter(value) is value
-        items = tuple(value)
+        items = _at_most(value, length)
     except TypeError:
         raise RotationError(field, f'must be a sequence of {length} numbers, got '
                             f'{short_repr(value)}') from None
     if len(items) != length:
+        if len(items) > length and not hasattr(value, '__len__'):
+            raise RotationError(field, f'must be a sequence of {length} numbers, got more '
+                                f'than {length}')
         if iterator:
             raise RotationError(field, f'must be {length} numbers, got an iterator that held '
                                 'another count or a value that is not a number (an iterator '

@@ -24,7 +24,7 @@ Methods as published:
 
 import math
 
-from ._base import (_NOT_SEQUENCES, _to_float, canonical, floats, given,
+from ._base import (_at_most, _NOT_SEQUENCES, _to_float, canonical, floats, given,
                     ORTHONORMAL_TOLERANCE, real, rotation_parts, RotationError)
 
 __all__ = ['quaternion_to_matrix', 'matrix_to_quaternion', 'check_matrix', 'IDENTITY_MATRIX']
@@ -89,20 +89,27 @@ def _unpack(m):
     return _floats_of(m)
 
 
+def _rows(m, values):
+    """Return ``m`` to convert again: itself if a tuple or list, else its nine read entries."""
+    if type(m) is tuple or type(m) is list:
+        return m
+    return (values[0:3], values[3:6], values[6:9])   # an iterator cannot be read again
+
+
 def _floats_of(m):
     """Return the nine entries of ``m`` as floats, or raise the RotationError saying why."""
     error = RotationError('matrix', f'must be 3 rows of 3 numbers, got {given(m)}')
     if isinstance(m, _NOT_SEQUENCES):
         raise error
     try:
-        rows = tuple(m)
+        rows = _at_most(m, 3)
         if len(rows) != 3:
             raise error
         out = []
         for row in rows:
             if isinstance(row, _NOT_SEQUENCES):
                 raise error
-            row = tuple(row)
+            row = _at_most(row, 3)
             if len(row) != 3:
                 raise error
             out.extend(_to_float(v) for v in row)
@@ -162,7 +169,7 @@ def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
         err, det = _measure(*values)
         rotation = err <= tol and det > 0.0
     except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
-        values = _floats_of(m)
+        values = _floats_of(_rows(m, values))
         return check_matrix((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if rotation:
         return err, det
@@ -194,7 +201,7 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
         err, det = _measure(a, b, c, d, e, f, g, h, i)
         rotation = err <= tol and det > 0.0
     except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
-        values = _floats_of(m)
+        values = _floats_of(_rows(m, values))
         return matrix_to_quaternion((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if not rotation:
         raise _matrix_error(values, err, det, tol)

@@ -288,6 +288,8 @@ def rotate_many(q, points):
         numbers; not a mapping, set, string or bytes
     :raises RotationError: naming ``points[i]`` for the first invalid point
     """
+    if type(q) is not tuple and type(q) is not list:
+        q = floats(q, 'quaternion', 4)   # read once: the retries below use q again
     (a, b, c), (d, e, f), (g, h, i) = quaternion_to_matrix(q)
     if type(points) is not list and type(points) is not tuple:
         points = _listed(points)
