@@ -45,6 +45,10 @@ NUMBERS = [
     ('bytes', b'1', 'refused'),
     ('nan', math.nan, 'either'),
     ('inf', -math.inf, 'either'),
+    ('decimal-nan', Decimal('NaN'), 'either'),
+    ('decimal-inf', Decimal('-Infinity'), 'either'),
+    ('decimal-snan', Decimal('sNaN'), 'either'),
+    ('array', numpy.array([0.25, 0.5]), 'refused'),
 ]
 #: Where each parameter's value holds numbers: a path of indices to each number in it.
 NUMBER_PARAMS = {'angle', 't', 'tol', 'length'}
@@ -105,6 +109,10 @@ def _paths(value):
 
 
 def _replace(value, path, new):
+    if path == 'all':   # every number inside value
+        for each in list(_paths(value)):
+            value = _replace(value, each, new)
+        return value
     if not path:
         return new
     items = list(value)
@@ -157,6 +165,10 @@ def _cases():
                 for label, bad, expect in NUMBERS:
                     yield pytest.param(function, param, path, bad, expect,
                                        id=f'{name}-{param}{where}-{label}')
+            # every number bad at once: all ints, all Decimals (no float among them)
+            for label, bad, expect in NUMBERS:
+                yield pytest.param(function, param, 'all', bad, expect,
+                                   id=f'{name}-{param}[all]-{label}')
 
 
 def _call(function, kwargs):
@@ -382,3 +394,29 @@ def test_an_endless_iterator_is_refused_after_one_item_too_many(call, field):
         call(counter)
     assert caught.value.field == field
     assert next(counter) <= 5   # read at most n + 1 items (4 for a row), never to the end
+
+
+@pytest.mark.parametrize('call, field', [
+    (lambda: rot.finite_number(numpy.array([1.0]), 'angle'), 'angle'),
+    (lambda: rot.axis_angle_to_quaternion((1, 0, 0), numpy.array([0.5, 0.6])), 'angle'),
+    (lambda: rot.slerp(rot.IDENTITY, rot.IDENTITY, numpy.array([0.5, 0.6])), 't'),
+    (lambda: rot.check_matrix(rot.IDENTITY_MATRIX, numpy.array([0.5, 0.6])), 'tol'),
+    (lambda: rot.is_unit(rot.IDENTITY, numpy.array([0.5, 0.6])), 'tol'),
+    (lambda: rot.is_unit(rot.IDENTITY, Decimal('sNaN')), 'tol'),
+    (lambda: rot.invert_pose(((HUGE, 0, 0), rot.IDENTITY)), 'pose.position'),
+    (lambda: rot.compose((HUGE, 0, 0, 0), (1, 0, 0, 0)), 'q1'),
+])
+def test_an_array_or_huge_int_where_a_number_belongs_is_refused_naming_it(call, field):
+    with pytest.raises(rot.RotationError) as caught:
+        call()
+    assert caught.value.field == field, str(caught.value)
+
+
+def test_all_decimal_quaternions_give_what_their_floats_give():
+    qd = (Decimal('0.5'), Decimal('0.5'), Decimal('0.5'), Decimal('0.5'))
+    qf = (0.5, 0.5, 0.5, 0.5)
+    assert rot.compose(qd, qd) == rot.compose(qf, qf)
+    assert rot.representations(qd) == rot.representations(qf)
+    pose_d = ((Decimal(1), Decimal(2), Decimal(3)), qd)
+    pose_f = ((1.0, 2.0, 3.0), qf)
+    assert rot.pose_axes(pose_d) == rot.pose_axes(pose_f)

@@ -207,10 +207,10 @@ def rotation_parts(q):
         return rotation_parts(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
-        n2 = w * w + x * x + y * y + z * z
+        n2 = 0.0 + w * w + x * x + y * y + z * z   # 0.0 first: a Decimal raises here
         if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
             return w, x, y, z, n2
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return rotation_parts(floats(q, 'quaternion', 4))
     w, x, y, z = unit4((w, x, y, z))
     return w, x, y, z, 1.0
@@ -258,7 +258,7 @@ def unit3(v, field='vector'):
         n = _hypot(x, y, z)
         if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
             return (x / n, y / n, z / n)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return unit3(floats(v, field, 3), field)
     x, y, z = floats((x, y, z), field, 3)   # Decimals: the scaled path computes with floats
     scale, n = _scaled_norm(field, (x, y, z))
@@ -284,7 +284,7 @@ def unit4(q, field='quaternion'):
         n = _hypot(w, x, y, z)
         if SAFE_NORM_MIN < n < SAFE_NORM_MAX:
             return (w / n, x / n, y / n, z / n)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return unit4(floats(q, field, 4), field)
     w, x, y, z = floats((w, x, y, z), field, 4)   # Decimals: the scaled path computes with floats
     scale, n = _scaled_norm(field, (w, x, y, z))
@@ -304,10 +304,10 @@ def finite3(v, field='vector'):
         return finite3(floats(v, field, 3), field)
     try:
         x, y, z = v
-        s = x + y + z
+        s = 0.0 + x + y + z   # 0.0 first: a huge int or a Decimal raises here
         if s - s <= 0.0:   # an ordering, which complex values do not have
             return (x, y, z)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return finite3(floats(v, field, 3), field)
     # inf - inf or nan: some component is not finite (or the sum overflowed).
     for c in (x, y, z):
@@ -326,9 +326,9 @@ _FLOAT_RANGE = 'within the float range (about ±1.8e308)'
 
 def _to_float(value):
     """Return ``float(value)`` of a real number; raise TypeError, or OverflowError if too large."""
-    if isinstance(value, _TEXT) or (
+    if isinstance(value, _TEXT) or getattr(value, 'ndim', 0) or (
             isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real)):
-        raise TypeError(value)
+        raise TypeError(value)   # text, an array (also of one number), a complex
     try:
         return float(value)
     except ValueError:   # a Decimal signalling NaN
@@ -445,8 +445,10 @@ def finite_number(a, field):
     try:
         f = a * 1.0   # a float (a Decimal raises; numpy's keep their type)
         if f - f <= 0.0:   # an ordering, which complex values do not have
-            return f
-    except (TypeError, OverflowError):
+            if type(f) is float or not getattr(f, 'ndim', 0):   # not an array of numbers
+                return f
+            return finite_number(real(a, field), field)
+    except (TypeError, ValueError, ArithmeticError):
         return finite_number(real(a, field), field)
     raise RotationError(field, f'{a!r} is not finite')
 
@@ -485,7 +487,7 @@ def canonical(q):
         if w < 0.0 or (w == 0.0 and flip_at_pi(x, y, z)):
             return (0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z)
         return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return canonical(floats(q, 'quaternion', 4))
 
 

@@ -117,7 +117,7 @@ def axis_angle_to_quaternion(axis, angle):
                 x, y, z = x / n, y / n, z / n   # all three or none: the slow path reads them
                 h = 0.5 * angle
                 w = _cos(h)
-        except (TypeError, ValueError, OverflowError):
+        except (TypeError, ValueError, ArithmeticError):
             ok = False
     if not ok:
         x, y, z = unit3(axis if n < 0.0 else (x, y, z), 'axis')
@@ -169,7 +169,7 @@ def quaternion_to_axis_angle(q):
             if angle == _PI and flip_at_pi(x / n, y / n, z / n):
                 n = -n
             return (x / n + 0.0, y / n + 0.0, z / n + 0.0), angle
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return quaternion_to_axis_angle(floats(q, 'quaternion', 4))
     w, x, y, z = floats((w, x, y, z), 'quaternion', 4)
     if not finite:
@@ -239,7 +239,7 @@ def rotation_vector_to_quaternion(v):
                 w = -w
                 s = -s
             return (w, x * s + 0.0, y * s + 0.0, z * s + 0.0)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return rotation_vector_to_quaternion(floats(v, 'rotation_vector', 3))
     x, y, z = floats((x, y, z), 'rotation_vector', 3)
     if angle == 0.0:
@@ -289,7 +289,7 @@ def axis_angle_to_rotation_vector(axis, angle):
         # an ordering, which complex values do not have
         if (v[0] - v[0]) + (v[1] - v[1]) + (v[2] - v[2]) <= 0.0:
             return v
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return axis_angle_to_rotation_vector(floats(axis, 'axis', 3), real(angle, 'angle'))
     x, y, z = floats((x, y, z), 'axis', 3)   # Decimals: the message quotes floats
     angle = real(angle, 'angle')

@@ -198,7 +198,7 @@ def euler_to_quaternion(angles, sequence='xyz', signed=False):
         return (w, q[1] + 0.0, q[2] + 0.0, q[3] + 0.0)
     except RotationError:
         raise
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return euler_to_quaternion(floats(angles, 'angles', 3), sequence, signed)
 
 
@@ -285,5 +285,5 @@ def quaternion_to_euler(q, sequence='xyz', tol=GIMBAL_LOCK_TOLERANCE):
         return (first + 0.0, middle, third + 0.0), lock
     except RotationError:
         raise
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return quaternion_to_euler(floats(q, 'quaternion', 4), sequence, real(tol, 'tol'))

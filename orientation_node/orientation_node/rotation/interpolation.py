@@ -58,7 +58,7 @@ def slerp(q1, q2, t):
     """
     try:
         inside = 0.0 <= t * 1.0 <= 1.0   # * 1.0: a Decimal raises, and is converted below
-    except (TypeError, OverflowError):   # not a float (None, a string, a Decimal)
+    except (TypeError, ValueError, ArithmeticError):   # not a float (None, a string, a Decimal)
         inside = False
     if not inside:
         t0 = t

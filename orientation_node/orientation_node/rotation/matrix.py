@@ -54,7 +54,7 @@ def quaternion_to_matrix(q):
     try:
         s = 2.0 / n2
         xs = x * s
-    except (TypeError, OverflowError):   # all Decimals, which rotation_parts keeps
+    except (TypeError, ValueError, ArithmeticError):   # all Decimals, which rotation_parts keeps
         return quaternion_to_matrix(floats((w, x, y, z), 'quaternion', 4))
     ys = y * s
     zs = z * s
@@ -84,7 +84,7 @@ def _unpack(m):
                 g, h, i = r2
                 a + b + c + d + e + f + g + h + i
                 return a, b, c, d, e, f, g, h, i
-        except (TypeError, ValueError, OverflowError):
+        except (TypeError, ValueError, ArithmeticError):
             pass
     return _floats_of(m)
 
@@ -135,6 +135,7 @@ def _measure(a, b, c, d, e, f, g, h, i):
 
 
 def _matrix_error(values, err, det, tol):
+    det = float(det)   # a matrix of Fractions has an exact det, which '{:g}' does not format
     if not tol >= 0.0:
         return RotationError('tol', f'must be a number >= 0, got {tol!r}')
     for v in values:
@@ -168,7 +169,7 @@ def check_matrix(m, tol=ORTHONORMAL_TOLERANCE):
     try:
         err, det = _measure(*values)
         rotation = err <= tol and det > 0.0
-    except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
+    except (TypeError, ValueError, ArithmeticError):   # Decimals, a complex, a huge int, a bad tol
         values = _floats_of(_rows(m, values))
         return check_matrix((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if rotation:
@@ -200,7 +201,7 @@ def matrix_to_quaternion(m, tol=ORTHONORMAL_TOLERANCE):
     try:
         err, det = _measure(a, b, c, d, e, f, g, h, i)
         rotation = err <= tol and det > 0.0
-    except (TypeError, OverflowError):   # all Decimals, a complex, a huge int, a bad tol
+    except (TypeError, ValueError, ArithmeticError):   # Decimals, a complex, a huge int, a bad tol
         values = _floats_of(_rows(m, values))
         return matrix_to_quaternion((values[0:3], values[3:6], values[6:9]), real(tol, 'tol'))
     if not rotation:

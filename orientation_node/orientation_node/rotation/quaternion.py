@@ -89,10 +89,10 @@ def multiply(q1, q2):
         x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
         y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
         z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
-        s = w + x + y + z
+        s = 0.0 + w + x + y + z   # 0.0 first: a huge int or a Decimal raises here
         if s - s <= 0:   # an ordering, which complex values do not have
             return (w, x, y, z)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return multiply(floats(q1, 'q1', 4), floats(q2, 'q2', 4))
     for name, q in (('q1', q1), ('q2', q2)):
         if not all(_isfinite(c) for c in q):
@@ -115,14 +115,15 @@ def conjugate(q):
         return conjugate(floats(q, 'quaternion', 4))
     try:
         w, x, y, z = q
-        s = w + x + y + z
+        s = 0.0 + w + x + y + z   # 0.0 first: a huge int or a Decimal raises here
         s = s - s   # in the try: strings add up, but do not subtract
-        finite = s <= 0   # an ordering, which complex values do not have
-    except (TypeError, ValueError, OverflowError):
+        if s <= 0:   # an ordering, which complex values do not have (an array raises)
+            return (w, -x, -y, -z)
+    except (TypeError, ValueError, ArithmeticError):
         return conjugate(floats(q, 'quaternion', 4))
-    if not finite and not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
+    if not (_isfinite(w) and _isfinite(x) and _isfinite(y) and _isfinite(z)):
         raise _norm_error('quaternion', (w, x, y, z))
-    return (w, -x, -y, -z)
+    return (w, -x, -y, -z)   # only the check's sum overflowed
 
 
 def norm(q):
@@ -143,7 +144,7 @@ def norm(q):
         n = _hypot(w, x, y, z)
         if n < 1e999:   # the float inf, as a constant (it loads faster than a global)
             return n
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return norm(floats(q, 'quaternion', 4))
     raise _norm_error('quaternion', (w, x, y, z),
                       'has a norm above the largest float (about 1.8e308)',
@@ -178,10 +179,14 @@ def is_unit(q, tol=UNIT_TOLERANCE):
     :raises RotationError: if ``q`` is not four finite numbers
     """
     try:
-        return abs(norm(q) - 1.0) <= tol
+        if abs(norm(q) - 1.0) <= tol:   # an array tol raises here, as the truth of many
+            return True
+        return False
     except RotationOverflowError:
         return False
-    except (TypeError, OverflowError):
+    except RotationError:   # a ValueError, which the next clause would take for tol's
+        raise
+    except (TypeError, ValueError, ArithmeticError):   # tol: an array, a Decimal NaN, ...
         return is_unit(q, real(tol, 'tol'))
 
 
@@ -208,7 +213,7 @@ def inverse(q):
         n2 = w * w + x * x + y * y + z * z
         if SAFE_SQUARED_MIN < n2 < SAFE_SQUARED_MAX:
             return (w / n2, -x / n2, -y / n2, -z / n2)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return inverse(floats(q, 'quaternion', 4))
     w, x, y, z = floats((w, x, y, z), 'quaternion', 4)
     s, _ = _scaled_norm('quaternion', (w, x, y, z))
@@ -252,7 +257,7 @@ def rotate(q, p):
         t = rx + ry + rz
         if t - t <= 0.0:   # an ordering, which complex values do not have
             return (rx, ry, rz)
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         return rotate(floats((w, x, y, z), 'quaternion', 4), floats(p, 'point', 3))
     return _rotate_scaled(q, (px, py, pz), 'point')
 
@@ -299,20 +304,20 @@ def rotate_many(q, points):
     try:
         out = [(a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
                for x, y, z in points]
-    except (TypeError, ValueError, OverflowError):
+    except (TypeError, ValueError, ArithmeticError):
         # a point that is not three numbers, or numbers a float does not compute with
         return rotate_many(q, _points_as_floats(points))
-    total = sum(map(sum, out))
     try:
-        finite = total - total <= 0.0   # an ordering, which complex values do not have
-    except TypeError:
+        total = sum(map(sum, out))
+        if total - total <= 0.0:   # an ordering, which complex values do not have
+            return out
+    except (TypeError, ValueError):   # a complex, an array's truth
         return rotate_many(q, _points_as_floats(points))
-    if not finite:
-        # a non-finite input, a point whose rotation overflowed on the way, or only the
-        # total overflowed: redo the points that did not come out finite
-        for index, (x, y, z) in enumerate(out):
-            if (x - x) + (y - y) + (z - z) != 0.0:
-                out[index] = _rotate_scaled(q, tuple(points[index]), f'points[{index}]')
+    # a non-finite input, a point whose rotation overflowed on the way, or only the
+    # total overflowed: redo the points that did not come out finite
+    for index, (x, y, z) in enumerate(out):
+        if (x - x) + (y - y) + (z - z) != 0.0:
+            out[index] = _rotate_scaled(q, tuple(points[index]), f'points[{index}]')
     return out
 
 

@@ -26,7 +26,7 @@ turns it by about ``1e-16 / |â + b̂|``, in any double-precision method.
 
 import math
 
-from ._base import ANTIPARALLEL_TOLERANCE, canonical, number_error, unit3
+from ._base import ANTIPARALLEL_TOLERANCE, canonical, real, unit3
 
 __all__ = ['rotation_between']
 
@@ -54,9 +54,9 @@ def rotation_between(a, b, tol=ANTIPARALLEL_TOLERANCE):
     hx, hy, hz = ax + bx, ay + by, az + bz
     h = _hypot(hx, hy, hz)
     try:
-        apart = h > tol
-    except TypeError:
-        raise number_error('tol', tol) from None
+        apart = True if h > tol else False   # an array tol raises here, as the truth of many
+    except (TypeError, ValueError, ArithmeticError):   # also a Decimal NaN
+        apart = h > real(tol, 'tol')
     if apart:
         dx, dy, dz = ax - bx, ay - by, az - bz
         if _hypot(dx, dy, dz) < h:
