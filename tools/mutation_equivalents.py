@@ -333,29 +333,34 @@ _CHECKED_BEFORE = ('the fast path above already computed with these values, so e
 _POSE_GATE = 'if type(pose) is not tuple and type(pose) is not list and isinstance(pose, ' \
              '_NOT_SEQUENCES):'
 _POSES_GATE = 'if (type(poses) is not list and type(poses) is not tuple'
+
+
+def _type_gate(function, gate, name, raise_line):
+    """
+    Reasons for a tuple-or-list gate's mutants in ``function`` and for its ``raise_line``.
+
+    Each ``type(name) is not tuple`` / ``is not list`` test of ``gate`` turned into
+    ``type(None) ...`` or ``is ...`` only sends more or fewer inputs to the check that
+    follows (:data:`_PRE_FILTER`); the raised argument is never read (:data:`_UNUSED_ARGUMENT`).
+    """
+    return [
+        *({'file': _R + 'pose.py', 'function': function, 'before': [gate], 'after': [after],
+           'why': _PRE_FILTER}
+          for kind in sorted(('tuple', 'list'), key=lambda kind: gate.index(f'is not {kind}'))
+          for after in (gate.replace(f'type({name}) is not {kind}', f'type(None) is not {kind}'),
+                        gate.replace(f'type({name}) is not {kind}', f'type({name}) is {kind}'))),
+        {'file': _R + 'pose.py', 'function': function, 'before': [raise_line],
+         'after': [raise_line.replace(f'TypeError({name})', 'TypeError(None)')],
+         'why': _UNUSED_ARGUMENT}]
+
+
 _GATES = [
-    *({'file': _R + 'pose.py', 'function': 'x__unpack', 'before': [_POSE_GATE],
-       'after': [after], 'why': _PRE_FILTER}
-      for after in (_POSE_GATE.replace('type(pose) is not tuple', 'type(None) is not tuple'),
-                    _POSE_GATE.replace('type(pose) is not tuple', 'type(pose) is tuple'),
-                    _POSE_GATE.replace('type(pose) is not list', 'type(None) is not list'),
-                    _POSE_GATE.replace('type(pose) is not list', 'type(pose) is list'))),
-    {'file': _R + 'pose.py', 'function': 'x__unpack',
-     'before': ['raise TypeError(pose)   # a mapping (unpacking reads its keys), a set, text, '
-                'bytes'],
-     'after': ['raise TypeError(None)   # a mapping (unpacking reads its keys), a set, text, '
-               'bytes'], 'why': _UNUSED_ARGUMENT},
-    *({'file': _R + 'pose.py', 'function': 'x_compose_pose_list', 'before': [_POSES_GATE],
-       'after': [after], 'why': _PRE_FILTER}
-      for after in (_POSES_GATE.replace('type(poses) is not list', 'type(None) is not list'),
-                    _POSES_GATE.replace('type(poses) is not list', 'type(poses) is list'),
-                    _POSES_GATE.replace('type(poses) is not tuple', 'type(None) is not tuple'),
-                    _POSES_GATE.replace('type(poses) is not tuple', 'type(poses) is tuple'))),
-    {'file': _R + 'pose.py', 'function': 'x_compose_pose_list',
-     'before': ['raise TypeError(poses)   # a mapping (iterating reads its keys), a set, text, '
-                'bytes'],
-     'after': ['raise TypeError(None)   # a mapping (iterating reads its keys), a set, text, '
-               'bytes'], 'why': _UNUSED_ARGUMENT},
+    *_type_gate('x__unpack', _POSE_GATE, 'pose',
+                'raise TypeError(pose)   # a mapping (unpacking reads its keys), a set, text, '
+                'bytes'),
+    *_type_gate('x_compose_pose_list', _POSES_GATE, 'poses',
+                'raise TypeError(poses)   # a mapping (iterating reads its keys), a set, text, '
+                'bytes'),
     *({'file': _R + 'quaternion.py', 'function': 'x_rotate_many',
        'before': ['return rotate_many(q, _points_as_floats(points))'], 'after': [after],
        'why': "after the total's ordering raised (a complex component), _points_as_floats "
