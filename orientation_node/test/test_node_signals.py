@@ -104,6 +104,29 @@ ABANDONED = ('[orientation_node]: stopping: abandoned the call in progress on '
              '/orientation_node/rotate_points after 5 s; its client gets no answer')
 
 
+def _up_and_answering(harness, proc):
+    """Wait for the node on the graph and one small answer; return its calls served so far."""
+    assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
+    # answered once first: a fresh client's first answer can be lost to discovery
+    assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
+        rotation=Quaternion(w=1.0), points=[Point()])).success
+    return proc.output().count(SERVING)
+
+
+def _wait_serving(harness, proc, served):
+    """Wait until the node's debug line says it serves one more call than ``served``."""
+    assert harness.spin_until(lambda: proc.output().count(SERVING) > served, 60.0), \
+        proc.output()
+
+
+def _signal_and_wait_stop(harness, proc, sig):
+    """Send ``sig``, wait until the node is gone; return its exit code."""
+    proc.proc.send_signal(sig)
+    assert harness.spin_until(lambda: not proc.alive(), 60.0), \
+        'the node did not stop:\n' + proc.output()
+    return proc.stop()
+
+
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(harness, sig):
     # Two calls of 1 000 000 points (the default max_request_elements) queued on
@@ -114,21 +137,13 @@ def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(har
     assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess('--log-level', 'orientation_node.batch:=debug')
     try:
-        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
-        # answered once first: a fresh client's first answer can be lost to discovery
-        assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
-            rotation=Quaternion(w=1.0), points=[Point()])).success
-        served = proc.output().count(SERVING)
+        served = _up_and_answering(harness, proc)
         client = harness.client(RotatePoints, 'rotate_points')
         request = RotatePoints.Request(rotation=Quaternion(w=1.0),
                                        points=[Point(x=float(i)) for i in range(n)])
         futures = [client.call_async(request) for _ in range(2)]
-        assert harness.spin_until(lambda: proc.output().count(SERVING) > served, 60.0), \
-            proc.output()
-        proc.proc.send_signal(sig)
-        assert harness.spin_until(lambda: not proc.alive(), 60.0), \
-            'the node did not stop:\n' + proc.output()
-        code = proc.stop()
+        _wait_serving(harness, proc, served)
+        code = _signal_and_wait_stop(harness, proc, sig)
     finally:
         proc.stop()
     out = proc.output()
@@ -160,22 +175,14 @@ def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
     proc = NodeProcess('-p', f'executor:={executor}',
                        '--log-level', 'orientation_node.batch:=debug')
     try:
-        assert harness.wait_for_graph(30.0), 'node did not come up:\n' + proc.output()
-        # answered once first: a fresh client's first answer can be lost to discovery
-        assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
-            rotation=Quaternion(w=1.0), points=[Point()])).success
-        served = proc.output().count(SERVING)
+        served = _up_and_answering(harness, proc)
         client = harness.client(RotatePoints, 'rotate_points')
         future = client.call_async(RotatePoints.Request(
             rotation=Quaternion(x=0.0, y=0.0, z=1.0, w=0.0),
             points=[Point(x=float(i), y=1.0) for i in range(n)]))
-        assert harness.spin_until(lambda: proc.output().count(SERVING) > served, 60.0), \
-            proc.output()
+        _wait_serving(harness, proc, served)
         assert not future.done(), 'answered before the signal: nothing tested'
-        proc.proc.send_signal(signal.SIGINT)
-        assert harness.spin_until(lambda: not proc.alive(), 60.0), \
-            'the node did not stop:\n' + proc.output()
-        code = proc.stop()
+        code = _signal_and_wait_stop(harness, proc, signal.SIGINT)
         # what the node sent before it went may still be read here
         assert harness.spin_until(future.done, 10.0), 'the answer was lost\n' + proc.output()
     finally:
