@@ -23,6 +23,10 @@ PYTEST_ARGS ?=
 PKG_SOURCES := $(shell find orientation_interfaces orientation_node \
 	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
 	-name '*.egg-info' -prune -o -type f -print 2>/dev/null)
+# and their folders, whose times change when a file is deleted or renamed
+PKG_DIRS := $(shell find orientation_interfaces orientation_node \
+	-path orientation_node/test -prune -o -name '.*' -prune -o -name __pycache__ -prune -o \
+	-name '*.egg-info' -prune -o -type d -print 2>/dev/null)
 
 .PHONY: venv build run test test-fast bench bench-docs mutation clean distclean
 
@@ -43,7 +47,10 @@ build: $(BUILD_STAMP)
 #   stderr output; the install is byte-compiled as colcon does by default.
 COLCON_ENV := COLCON_EXTENSION_BLOCKLIST=colcon_core.prefix_path.ament PYTHONDONTWRITEBYTECODE=
 
-$(BUILD_STAMP): $(VENV_STAMP) $(PKG_SOURCES) tools/tf2_msgs_fallback.sh
+# setuptools never removes what a source no longer has: a module deleted from the tree
+# would stay installed, so the Python package is installed anew on every build.
+$(BUILD_STAMP): $(VENV_STAMP) $(PKG_SOURCES) $(PKG_DIRS) tools/tf2_msgs_fallback.sh
+	rm -rf build/orientation_node/build install/orientation_node/lib/python3*/site-packages/orientation_node
 	extra=$$(tools/tf2_msgs_fallback.sh $(VENV)) && . ./env.sh && $(COLCON_ENV) colcon build \
 		--base-paths orientation_interfaces orientation_node $$extra \
 		--cmake-args -DPython3_EXECUTABLE="$(CURDIR)/$(VENV)/bin/python" -DBUILD_TESTING=OFF

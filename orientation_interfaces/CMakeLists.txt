@@ -4,6 +4,7 @@ project(orientation_interfaces)
 find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(geometry_msgs REQUIRED)
+find_package(sensor_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/AxisAngle.msg"
@@ -19,7 +20,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/ComposePoses.srv"
   "srv/RotatePoints.srv"
   "srv/Interpolate.srv"
-  DEPENDENCIES geometry_msgs
+  "srv/RotateCloud.srv"
+  DEPENDENCIES geometry_msgs sensor_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

@@ -6,7 +6,8 @@
   <description>
     Messages and services of orientation_node: one rotation as axis-angle, Euler
     parameters, Euler angles, quaternion, rotation vector and rotation matrix, and
-    the services that convert, compose, rotate and interpolate them.
+    the services that convert, compose, rotate and interpolate them and re-frame
+    point clouds.
   </description>
   <maintainer email="dev@orientation-node.invalid">orientation_node developers</maintainer>
   <license>Apache-2.0</license>
@@ -19,6 +20,7 @@
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
 
   <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
 

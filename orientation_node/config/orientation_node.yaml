@@ -11,13 +11,12 @@
     normalize_tolerance: 1.0e-6   # |norm - 1| above this: normalized and reported
     strict: false                 # true: refuse such inputs instead
     qos_depth: 10                 # history depth of topics
-    max_request_elements: 1000000 # most points/poses/fractions in one request
+    max_request_elements: 100000  # most points/poses/fractions in one request
     publish_markers: true         # RViz MarkerArray on markers
     publish_tf: true              # composed pose on /tf: frame_id -> child_frame_id
     child_frame_id: orientation   # frame of the composed pose in the tf tree
     tf_rate: 20.0                 # [Hz] re-stamp rate of the transform (0 = only on change)
     executor: single_threaded     # single_threaded | events (experimental; read-only)
     input_history: keep_all       # keep_all | keep_last (read-only)
-    arrays_participant: own       # own | node: the services with arrays' participant (read-only)
     publish_euler: true           # Euler angles on euler and <stream output>/euler
     publish_diagnostics: true     # health on /diagnostics at 1 Hz

@@ -26,7 +26,7 @@ import numpy
 
 from orientation_node.policy import InputError
 
-__all__ = ['Layout', 'layout', 'transform', 'transform_into', 'FLOAT32', 'FLOAT64']
+__all__ = ['Layout', 'layout', 'transform', 'transform_into', 'CHUNK', 'FLOAT32', 'FLOAT64']
 
 #: sensor_msgs/PointField datatypes of the coordinates.
 FLOAT32 = 7
@@ -87,6 +87,11 @@ def _view(buffer, dtype, offset, grid):
                          offset=offset, strides=(grid.row_step, grid.point_step))
 
 
+#: Points re-framed per numpy pass: bounds the float64 temporaries (about 100 B per point
+#: of a pass) whatever the size of the cloud.
+CHUNK = 65536
+
+
 def transform_into(buffer, grid, matrix, translation):
     """
     Turn and move every point of the writable cloud buffer ``buffer`` in place.
@@ -100,13 +105,18 @@ def transform_into(buffer, grid, matrix, translation):
     if grid.width * grid.height == 0:
         return buffer
     views = [_view(buffer, d, o, grid) for d, o in zip(grid.dtypes, grid.offsets)]
-    x, y, z = (v.astype(numpy.float64) for v in views)
+    rows = max(1, CHUNK // grid.width)
+    columns = min(grid.width, CHUNK)
     # an infinite coordinate (0 · inf) or a result beyond FLOAT32 comes out as the module
     # docstring says, not with a numpy RuntimeWarning on the node's stderr
     with numpy.errstate(over='ignore', invalid='ignore'):
-        for view, row, t in zip(views, matrix, translation):
-            a, b, c = row
-            view[...] = a * x + b * y + c * z + t
+        for row in range(0, grid.height, rows):
+            for column in range(0, grid.width, columns):
+                part = [v[row:row + rows, column:column + columns] for v in views]
+                x, y, z = (p.astype(numpy.float64) for p in part)
+                for view, line, t in zip(part, matrix, translation):
+                    a, b, c = line
+                    view[...] = a * x + b * y + c * z + t
     return buffer
 
 

@@ -75,7 +75,7 @@ class Health:
         self.last_refusal = ''
         self._since = clock()
         self._at_last = ({}, {}, 0)
-        # the services are answered on two threads of their own (orientation_node.batch)
+        # the services with arrays are answered on a thread of their own (orientation_node.batch)
         self._refusals = threading.Lock()
 
     def input(self, topic):

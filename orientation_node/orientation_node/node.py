@@ -20,6 +20,7 @@ import functools
 import gc
 import os
 import sys
+import time
 import traceback
 import warnings
 
@@ -28,9 +29,8 @@ from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, 
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertEulerParameters, ConvertQuaternion,
                                         ConvertRotationMatrix, ConvertRotationVector,
-                                        Interpolate, RotatePoints)
+                                        Interpolate, RotateCloud, RotatePoints)
 import rclpy
-from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.exceptions import NameValidationException, ParameterException
 from rclpy.signals import SignalHandlerOptions
@@ -54,7 +54,7 @@ from orientation_node import stop
 from orientation_node.euler_streams import EulerStreams
 from orientation_node.parameters import given_parameters, NodeParameters, rclpy_refusal
 from orientation_node.policy import InputError
-from orientation_node.streams import SensorStreams
+from orientation_node.streams import reframe_cloud, SensorStreams
 
 #: Seconds between two warnings from the same place about bad topic input.
 WARN_THROTTLE_SEC = 1.0
@@ -91,6 +91,9 @@ def _guarded_service(callback):
             response.success = False
             response.message = f'internal error: {error!r}'
             return response
+        finally:
+            # a stop right after this gives the answer time to leave (destroy_node)
+            self.answered_at = time.monotonic()
     return wrapper
 
 
@@ -123,26 +126,19 @@ def _guarded_topic(callback):
 class OrientationNode(Node):
     """Convert, compose, rotate and interpolate rotations over topics and services."""
 
-    def __init__(self, process_args=None, **kwargs):
+    def __init__(self, **kwargs):
         """
         Declare the parameters, create every entity, and only then watch parameter changes.
 
-        ``process_args``: the command line rclpy was initialized with (None: sys.argv,
-        as for rclpy.init); the services with arrays are served from a participant of
-        their own initialized with it (orientation_node.batch).
-
         One order: the values given at start are checked as a whole and declared; the
-        publishers, subscriptions, the node's own services and the first pose follow,
-        then the participant of the services with arrays and those services; the
-        parameter services and the change callback come last, so a change only ever
-        meets a complete node.
+        publishers, subscriptions, services and the first pose follow; the parameter
+        services and the change callback come last, so a change only ever meets a
+        complete node.
 
         :raises orientation_node.startup.StartupError: if a value given at start is invalid
         """
-        # one thread executes the node's callbacks (the worker's have their own group),
-        # so they need no mutual exclusion: a reentrant group is the cheaper one to ask
-        # on each of the executor's wake-ups
-        self._main_group = ReentrantCallbackGroup()
+        #: when a service last answered (time.monotonic()), or None
+        self.answered_at = None
         super().__init__('orientation_node', start_parameter_services=False, **kwargs)
         self.parameter_state = NodeParameters(self)
         s = self.settings
@@ -200,51 +196,33 @@ class OrientationNode(Node):
         # Euler angles of the inputs and of the Imu streams, for plotting
         self.euler_streams = EulerStreams(self, self.health, self.sensor_streams)
 
-        # the services are served beside the executor, on two threads of their own
-        # (orientation_node.batch): the conversions, and the ones with arrays (a big
-        # request is read and answered there without holding up anything else, and
-        # from a DDS participant of its own, so its megabytes never delay /tf)
-        threads = s.executor == 'single_threaded'
-        own = s.arrays_participant == 'own'
-        self.converter = batch.Worker(self, 'orientation-services', threads)
-        try:
-            convert = self.converter
-            self.service_handles = [
-                convert.create_service(ConvertAxisAngle, '~/convert_axis_angle',
-                                       self.convert_axis_angle_callback),
-                convert.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
-                                       self.convert_euler_parameters_callback),
-                convert.create_service(ConvertQuaternion, '~/convert_quaternion',
-                                       self.convert_quaternion_callback),
-                convert.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
-                                       self.convert_rotation_matrix_callback),
-                convert.create_service(ConvertRotationVector, '~/convert_rotation_vector',
-                                       self.convert_rotation_vector_callback),
-                convert.create_service(ConvertEulerAngles, '~/convert_euler_angles',
-                                       self.convert_euler_angles_callback),
-                self.create_service(Trigger, '~/reset', self.reset_callback),
-            ]
-            self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
-            self.publish_pose()
-            # the participant of the services with arrays comes last, so that making it
-            # does not hold back the node's own entities and their announcement
-            self.worker = arrays = batch.Worker(
-                self, 'orientation-batch', threads,
-                participant=(sys.argv if process_args is None else process_args) if own else None)
-            self.service_handles += [
-                arrays.create_service(ComposePoses, '~/compose_poses',
-                                      self.compose_poses_callback),
-                arrays.create_service(RotatePoints, '~/rotate_points',
-                                      self.rotate_points_callback),
-                arrays.create_service(Interpolate, '~/interpolate',
-                                      self.interpolate_callback),
-            ]
-            self.parameter_state.watch(self._on_settings_changed)
-            self.worker.start()
-            self.converter.start()
-        except BaseException:   # e.g. a service name too long: the worker's context too
-            self._stop_workers()
-            raise
+        # the services with arrays are served beside the executor, on a thread of their
+        # own (orientation_node.batch), so a big request never holds up /tf and the inputs
+        self.worker = arrays = batch.Worker(self, 'orientation-arrays',
+                                            s.executor == 'single_threaded')
+        self.service_handles = [
+            self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
+                                self.convert_axis_angle_callback),
+            self.create_service(ConvertEulerParameters, '~/convert_euler_parameters',
+                                self.convert_euler_parameters_callback),
+            self.create_service(ConvertQuaternion, '~/convert_quaternion',
+                                self.convert_quaternion_callback),
+            self.create_service(ConvertRotationMatrix, '~/convert_rotation_matrix',
+                                self.convert_rotation_matrix_callback),
+            self.create_service(ConvertRotationVector, '~/convert_rotation_vector',
+                                self.convert_rotation_vector_callback),
+            self.create_service(ConvertEulerAngles, '~/convert_euler_angles',
+                                self.convert_euler_angles_callback),
+            self.create_service(Trigger, '~/reset', self.reset_callback),
+            arrays.create_service(ComposePoses, '~/compose_poses', self.compose_poses_callback),
+            arrays.create_service(RotatePoints, '~/rotate_points', self.rotate_points_callback),
+            arrays.create_service(Interpolate, '~/interpolate', self.interpolate_callback),
+            arrays.create_service(RotateCloud, '~/rotate_cloud', self.rotate_cloud_callback),
+        ]
+        self.diagnostics = diagnostics.Diagnostics(self, self.health, s.publish_diagnostics)
+        self.publish_pose()
+        self.parameter_state.watch(self._on_settings_changed)
+        self.worker.start()
         self.get_logger().info(
             f'ready: composition={s.composition} euler_sequence={s.euler_sequence} '
             f'frame_id={s.frame_id}')
@@ -272,21 +250,12 @@ class OrientationNode(Node):
             event_callbacks = SubscriptionEventCallbacks(use_default_callbacks=False)
         return super().create_subscription(*args, event_callbacks=event_callbacks, **kwargs)
 
-    @property
-    def default_callback_group(self):
-        """Return the group of every entity not on the worker thread (reentrant)."""
-        return self._main_group
-
     def destroy_node(self):
-        """Stop the service threads (a call in progress ends first), then destroy the node."""
-        self._stop_workers()
+        """Stop the service thread (a call in progress ends first), then destroy the node."""
+        self.worker.stop()
+        # an answer sent just before the stop gets its time to reach the client
+        batch.grace(self.answered_at)
         return super().destroy_node()
-
-    def _stop_workers(self):
-        for name in ('converter', 'worker'):
-            worker = getattr(self, name, None)
-            if worker is not None:
-                worker.stop()
 
     # ------------------------------------------------------------------ settings
 
@@ -472,9 +441,25 @@ class OrientationNode(Node):
     def rotate_points_callback(self, request, response):
         """Serve ``~/rotate_points``."""
         s = self.settings
-        policy.check_size(len(request.points), 'points', s)
+        policy.check_size(len(request.points), 'points', s,
+                          'send a sensor_msgs/PointCloud2 to ~/rotate_cloud instead')
         q, note = policy.unit(conv.quaternion_from_msg(request.rotation), 'rotation', s)
         response.points = policy.rotate_points(q, request.points, batch.rotate_in_place)
+        response.success = True
+        response.message = note
+        return response
+
+    @_guarded_service
+    def rotate_cloud_callback(self, request, response):
+        """Serve ``~/rotate_cloud``: the cloud re-framed in its own buffer, p' = R p + t."""
+        q, note = policy.unit(conv.quaternion_from_msg(request.rotation), 'rotation',
+                              self.settings)
+        t = policy.translation(conv.vector3_from_msg(request.translation), 'translation')
+        frame = policy.cloud_frame(request.frame_id, 'frame_id')
+        cloud = reframe_cloud(request.cloud, rot.quaternion_to_matrix(q), t, 'cloud')
+        if frame:
+            cloud.header.frame_id = frame
+        response.cloud = cloud
         response.success = True
         response.message = note
         return response
@@ -570,7 +555,7 @@ def _start(args):
             # create (e.g. no DDS security); the error itself is reported below
             warnings.filterwarnings('ignore', 'Failed to fini rosout publisher')
             try:
-                node = OrientationNode(process_args=args)
+                node = OrientationNode()
             except ParameterException as error:   # rclpy refused its own (use_sim_time:=5)
                 raise startup.StartupError(rclpy_refusal(error)) from None
             except NameValidationException as error:   # -r __node:= too long for its services
@@ -606,10 +591,6 @@ def spin(node):
 
         def step():
             executor.spin_once(timeout_sec=0.1)
-            # the services run in this step too (no threads): a stop after a step that
-            # answered one gives the answer time to leave (batch.Worker.stepped)
-            node.converter.stepped()
-            node.worker.stepped()
     else:
         # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
         # A signal triggers a guard condition instead, whose (empty) callback ends

@@ -35,13 +35,16 @@ from rclpy.parameter_service import ParameterService
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw, XYZW
-from orientation_node.policy import COMPOSITIONS, NORMALIZE_TOLERANCE
+from orientation_node.policy import check_frame_id, COMPOSITIONS, NORMALIZE_TOLERANCE
 from orientation_node.startup import StartupError, with_closest
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
            'PARAMETERS', 'Spec', 'DEFAULTS', 'EXECUTORS', 'check_frame_id',
            'check_type', 'rclpy_refusal']
 
+#: The default of max_request_elements: the largest object-array request whose take and
+#: send keep /tf's largest gap within 2/tf_rate at the default rate (docs/benchmarks.md).
+MAX_REQUEST_ELEMENTS = 100_000
 #: The accepted values of the executor parameter.
 EXECUTORS = ('single_threaded', 'events')
 
@@ -62,40 +65,6 @@ class Spec:
     constraints: str = ''
     #: ``check(spec, value) -> {Settings field: value}``; None: store as is
     check: object = None
-
-
-def check_frame_id(name, value):
-    """
-    Return the frame id ``value`` of parameter ``name``: not empty, no leading '/'.
-
-    Nor only whitespace (it reads as empty wherever it is printed), nor whitespace at
-    either end: tf2 compares frame ids exactly, so ``'map '`` would be another frame
-    than the ``'map'`` a user sees in a log. Spaces inside are kept, as tf2 keeps them.
-
-    :raises ValueError: naming the parameter
-    """
-    if not value:
-        raise ValueError(f'{name} must not be empty')
-    if not value.strip():
-        raise ValueError(f'{name} {value!r} is only whitespace: give a frame name')
-    if value != value.strip():
-        raise ValueError(f'{name} {value!r} must not start or end with whitespace (tf2 '
-                         f'compares frame ids exactly; {_frame_hint(value)})')
-    if value.startswith('/'):
-        # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
-        # '/map' and 'map' would be one frame to tf2 and two to us
-        raise ValueError(f'{name} {value!r} must not start with \'/\' (tf2 refuses such '
-                         f'frame ids; {_frame_hint(value)})')
-    return value
-
-
-def _frame_hint(value):
-    # what to write instead: a value these rules accept (' /map' is 'map', not '/map')
-    start = 0
-    while start < len(value) and (value[start] == '/' or value[start].isspace()):
-        start += 1
-    meant = value[start:].rstrip()
-    return f'write {meant!r}' if meant else 'give a frame name'
 
 
 def _frame(spec, value):
@@ -168,9 +137,11 @@ PARAMETERS = (
          "History depth of the published topics (reliable, keep last), and of the subscribed "
          "ones when input_history is 'keep_last'. Read-only: set it at start-up.",
          read_only=True, value_range=(1, 10000)),
-    Spec('max_request_elements', 1_000_000,
-         'Largest number of points, poses or fractions one service request may hold; larger '
-         'requests are refused with a message.', value_range=(1, 100_000_000)),
+    Spec('max_request_elements', MAX_REQUEST_ELEMENTS,
+         'Largest number of points, poses or fractions one rotate_points, compose_poses or '
+         'interpolate request may hold; larger requests are refused with a message (point '
+         'clouds of any size go through rotate_cloud). Above the default a call holds up '
+         '/tf for longer than two tf_rate periods.', value_range=(1, 100_000_000)),
     Spec('publish_markers', True,
          "Publish visualization_msgs/MarkerArray on markers (transient local) with each pose: "
          "the composed pose's axes as red, green, blue arrows and the last input's rotation "
@@ -197,13 +168,6 @@ PARAMETERS = (
          "has taken it, since each one changes the composed pose) or 'keep_last' (the last "
          'qos_depth inputs; older ones are dropped when the node falls behind). Read-only: '
          'set it at start-up.', read_only=True, choices=('keep_all', 'keep_last')),
-    Spec('arrays_participant', 'own',
-         "Where the services with arrays (rotate_points, compose_poses, interpolate) are served "
-         "from: 'own' (a DDS participant of their own, through a hidden node "
-         "_<node name>_arrays, so a big answer never delays /tf; Fast DDS may discover them "
-         "seconds after the node's other services at start) or 'node' (the node's own "
-         "participant). With executor 'events' they are always the node's. Read-only: set "
-         'it at start-up.', read_only=True, choices=('own', 'node')),
     Spec('publish_euler', True,
          'Publish the Euler angles [rad] of each input rotation on euler, and of each '
          "re-framed Imu stream's orientation on <output>/euler, as geometry_msgs/"
@@ -344,7 +308,6 @@ class Settings:
     tf_rate: float = _DEFAULT_FIELDS['tf_rate']
     executor: str = _DEFAULT_FIELDS['executor']
     input_history: str = _DEFAULT_FIELDS['input_history']
-    arrays_participant: str = _DEFAULT_FIELDS['arrays_participant']
     publish_euler: bool = _DEFAULT_FIELDS['publish_euler']
     publish_diagnostics: bool = _DEFAULT_FIELDS['publish_diagnostics']
 

@@ -16,12 +16,15 @@ passes its own (:class:`orientation_node.convert.Rules`), whose optional
 default the node's ``normalize_tolerance`` and ``strict is true``).
 """
 
+import math
+
 from orientation_node import rotation as rot
 from orientation_node.conversions import XYZW
 from orientation_node.rotation import RotationError
 
 __all__ = ['NORMALIZE_TOLERANCE', 'InputError', 'field_error', 'unit', 'sequence', 'frame',
-           'check_size', 'COMPOSITIONS', 'REPLACE', 'follow',
+           'check_size', 'check_frame_id', 'translation', 'cloud_frame', 'COMPOSITIONS',
+           'REPLACE', 'follow',
            'from_axis_angle', 'from_euler_angles', 'from_matrix', 'from_rotation_vector',
            'poses', 'compose', 'rotate_points', 'interpolate', 'summarize']
 
@@ -120,6 +123,58 @@ def frame(value, settings):
                          'parameter)') from None
 
 
+def check_frame_id(name, value):
+    """
+    Return the frame id ``value`` of parameter ``name``: not empty, no leading '/'.
+
+    Nor only whitespace (it reads as empty wherever it is printed), nor whitespace at
+    either end: tf2 compares frame ids exactly, so ``'map '`` would be another frame
+    than the ``'map'`` a user sees in a log. Spaces inside are kept, as tf2 keeps them.
+
+    :raises ValueError: naming the parameter
+    """
+    if not value:
+        raise ValueError(f'{name} must not be empty')
+    if not value.strip():
+        raise ValueError(f'{name} {value!r} is only whitespace: give a frame name')
+    if value != value.strip():
+        raise ValueError(f'{name} {value!r} must not start or end with whitespace (tf2 '
+                         f'compares frame ids exactly; {_frame_hint(value)})')
+    if value.startswith('/'):
+        # tf2 refuses '/map' in a lookup and strips the slash from a broadcast frame, so
+        # '/map' and 'map' would be one frame to tf2 and two to us
+        raise ValueError(f'{name} {value!r} must not start with \'/\' (tf2 refuses such '
+                         f'frame ids; {_frame_hint(value)})')
+    return value
+
+
+def _frame_hint(value):
+    # what to write instead: a value these rules accept (' /map' is 'map', not '/map')
+    start = 0
+    while start < len(value) and (value[start] == '/' or value[start].isspace()):
+        start += 1
+    meant = value[start:].rstrip()
+    return f'write {meant!r}' if meant else 'give a frame name'
+
+
+def translation(v, field):
+    """Return the translation ``v`` [m] if every component is finite, else refuse it."""
+    for name, value in zip('xyz', v):
+        if not math.isfinite(value):
+            raise InputError(f'{field}.{name} is {value!r}: a translation must be finite')
+    return v
+
+
+def cloud_frame(value, field):
+    """Return the frame id a re-framed cloud gets: ``value``, or '' (keep the cloud's)."""
+    if not value:
+        return ''
+    try:
+        return check_frame_id(field, value)
+    except ValueError as error:
+        raise InputError(str(error)) from None
+
+
 def follow(pose, q, composition):
     """
     Return the node's pose after the input rotation ``q``, per the composition parameter.
@@ -137,12 +192,12 @@ def follow(pose, q, composition):
     return rot.compose_poses(pose, (rot.IDENTITY_POSE[0], q), composition)
 
 
-def check_size(count, field, settings):
-    """Refuse a request array longer than ``max_request_elements``."""
+def check_size(count, field, settings, instead=''):
+    """Refuse a request array longer than ``max_request_elements``; ``instead``: what to use."""
     limit = settings.max_request_elements
     if count > limit:
         raise InputError(f'{field} has {count} elements, more than max_request_elements '
-                         f'({limit})')
+                         f'({limit})' + (f'; {instead}' if instead else ''))
 
 
 def from_axis_angle(axis, angle, field):

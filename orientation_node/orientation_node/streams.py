@@ -31,7 +31,7 @@ from orientation_node.parameters import descriptor, given_parameters
 from orientation_node.policy import InputError
 from orientation_node.startup import StartupError
 
-__all__ = ['SensorStreams', 'Stream', 'StaticTransforms', 'TF_STATIC_QOS']
+__all__ = ['SensorStreams', 'Stream', 'StaticTransforms', 'TF_STATIC_QOS', 'reframe_cloud']
 
 #: Seconds between two warnings of one stream (the node's topic throttle).
 WARN_THROTTLE_SEC = 1.0
@@ -42,6 +42,27 @@ TF_STATIC_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 #: Most messages one callback takes from its queue after the one it was called with.
 CATCH_UP = 50
 _MESSAGES = {'imu': Imu, 'magnetic_field': MagneticField, 'point_cloud2': PointCloud2}
+
+
+def reframe_cloud(msg, matrix, translation, field=''):
+    """
+    Re-frame a sensor_msgs/PointCloud2 in its own buffer: p' = matrix p + translation.
+
+    The one path of the point-cloud streams and of ``~/rotate_cloud``. A layout that
+    cannot be re-framed is refused naming the cloud's field, after ``field.`` (the
+    service's request field ``cloud``) when given.
+
+    :returns: ``msg``
+    :raises orientation_node.policy.InputError: naming the field
+    """
+    try:
+        grid = cloud.layout(*conv.cloud_layout_from_msg(msg))
+    except InputError as error:
+        if not field:
+            raise
+        raise InputError(f'{field}.{error}') from None
+    cloud.transform_into(msg.data, grid, matrix, translation)
+    return msg
 
 
 class StaticTransforms:
@@ -170,8 +191,7 @@ class Stream:
 
     def _cloud(self, msg):
         mount = self._current_mount()
-        layout = cloud.layout(*conv.cloud_layout_from_msg(msg))
-        cloud.transform_into(msg.data, layout, mount.matrix, mount.translation)
+        reframe_cloud(msg, mount.matrix, mount.translation)
         msg.header.frame_id = self.config.frame_id
         return msg
 

@@ -26,9 +26,6 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 NODE = '/orientation_node'
-#: the hidden node that serves ARRAY_SERVICES from a DDS participant of its own
-ARRAYS_NODE = '_orientation_node_arrays'
-ARRAY_SERVICES = ('compose_poses', 'rotate_points', 'interpolate')
 SERVICES = {
     'convert_axis_angle': 'orientation_interfaces/srv/ConvertAxisAngle',
     'convert_euler_parameters': 'orientation_interfaces/srv/ConvertEulerParameters',
@@ -39,6 +36,7 @@ SERVICES = {
     'compose_poses': 'orientation_interfaces/srv/ComposePoses',
     'rotate_points': 'orientation_interfaces/srv/RotatePoints',
     'interpolate': 'orientation_interfaces/srv/Interpolate',
+    'rotate_cloud': 'orientation_interfaces/srv/RotateCloud',
     'reset': 'std_srvs/srv/Trigger',
 }
 TOPICS = {
@@ -276,10 +274,10 @@ class Harness:
         return self.spin_until(ready, timeout)
 
     def wait_gone(self, timeout=10.0):
-        """Wait until no orientation_node, nor its hidden node, is left on the graph."""
+        """Wait until no orientation_node is left on the graph."""
         def gone():
             names = self.node.get_node_names_and_namespaces()
-            return not {('orientation_node', '/'), (ARRAYS_NODE, '/')} & set(names)
+            return ('orientation_node', '/') not in names
         return self.spin_until(gone, timeout)
 
     def set_parameters(self, **values):

@@ -1,8 +1,8 @@
 """
-orientation_node.batch: the numpy batch rotation, the worker's group, stop and init.
+orientation_node.batch: the numpy batch rotation, the worker's group, its stop and grace.
 
-The worker's stop and the hidden participant's init run in rclpy contexts of the tests'
-own (marked dds); the rest needs no DDS.
+The worker's groups and stop run in rclpy contexts of the tests' own (marked dds); the
+rest needs no DDS.
 
 The batch rotation must give exactly what the library's rotate_many gives (the same
 floats), change the request's own messages only when every point is fine, and keep
@@ -143,105 +143,69 @@ def test_a_stop_abandons_a_call_past_its_timeout_in_one_line_and_the_late_send_i
 
 
 @pytest.mark.dds
-def test_the_hidden_participant_does_not_repeat_the_security_directory_line(
-        tmp_path, monkeypatch, capfd):
-    # rcl logs 'Found security directory' at each context's init; the node's context has
-    # said it. This Fast DDS has no DDS Security, so the hidden node itself cannot be
-    # created here: its init is what is checked, then its refusal.
-    import rclpy
-    from rclpy import logging
-    from rclpy.context import Context
-
-    plain = Context()
-    rclpy.init(context=plain)
-    try:
-        node = rclpy.create_node('security_line_test', context=plain)
-        enclave = tmp_path / 'keystore' / 'enclaves' / 'orientation_node'
-        enclave.mkdir(parents=True)
-        for name in ('cert.pem', 'governance.p7s', 'identity_ca.cert.pem', 'key.pem',
-                     'permissions.p7s', 'permissions_ca.cert.pem'):
-            (enclave / name).write_text('not a certificate\n')
-        monkeypatch.setenv('ROS_SECURITY_ENABLE', 'true')
-        monkeypatch.setenv('ROS_SECURITY_STRATEGY', 'Enforce')
-        monkeypatch.setenv('ROS_SECURITY_KEYSTORE', str(tmp_path / 'keystore'))
-        args = ['--ros-args', '--enclave', '/orientation_node']
-        level = logging.get_logger_level('rcl')
-        capfd.readouterr()
-        shown = Context()                  # as the node's own context logs it: once
-        rclpy.init(args=args, context=shown)
-        shown.try_shutdown()
-        assert capfd.readouterr().err.count('Found security directory') == 1
-        # rcl's init passed (its line is what is checked); the node's creation after it
-        # is refused for want of DDS Security: that refusal, not any earlier error
-        from rclpy.impl.implementation_singleton import rclpy_implementation
-        with pytest.raises(rclpy_implementation.RCLError,
-                           match="^error creating node: This Fast DDS version doesn't have "
-                                 'the security libraries'):
-            batch._Participant(node, args)
-        err = capfd.readouterr().err
-        assert 'Found security directory' not in err, err
-        assert logging.get_logger_level('rcl') == level
-        node.destroy_node()
-    finally:
-        plain.try_shutdown()
-
-
-@pytest.mark.dds
-@pytest.mark.parametrize('enabled', [True, False])
-def test_an_answer_sent_just_before_a_stop_gets_the_grace(monkeypatch, enabled):
-    # A call answered (and received) before the stop begins: its answer may still be on
-    # its way to other readers, so the stop waits until ANSWER_GRACE_SEC after the send,
-    # whether the answer came from the worker's thread or (not enabled, the node on the
-    # EventsExecutor) from a step of the node's executor. A worker that answered
-    # nothing stops without waiting. The grace is made long and the sleep recorded, so
-    # nothing here depends on how fast the machine is.
-    import types
-
+def test_each_executor_runs_only_its_own_entities():
+    # A worker service and a service of the node's default group, both called: the
+    # node's executor (this thread) runs the default one, the worker's thread the other,
+    # and neither executes the other's (rclpy's can_execute, no private API).
     import rclpy
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from std_srvs.srv import Trigger
 
-    slept = []
-    monkeypatch.setattr(batch, 'time', types.SimpleNamespace(
-        monotonic=batch.time.monotonic, sleep=slept.append))
-    monkeypatch.setattr(batch, 'ANSWER_GRACE_SEC', 600.0)
+    ran = {}
 
-    def quick(request, response):
-        response.success = True
-        return response
+    def noting(name):
+        def callback(request, response):
+            ran.setdefault(name, set()).add(threading.get_ident())
+            response.success = True
+            return response
+        return callback
 
     context = Context()
     rclpy.init(context=context)
     try:
-        node = rclpy.create_node('worker_grace_test', context=context)
-        worker = batch.Worker(node, 'grace-test-worker', enabled=enabled)
-        idle = batch.Worker(node, 'idle-test-worker', enabled=enabled)
-        worker.create_service(Trigger, '~/quick', quick)
-        idle.create_service(Trigger, '~/idle', quick)
+        node = rclpy.create_node('worker_groups_test', context=context)
+        worker = batch.Worker(node, 'groups-test-worker')
+        worker.create_service(Trigger, '~/on_worker', noting('worker'))
+        node.create_service(Trigger, '~/on_node', noting('node'))
         worker.start()
-        idle.start()
-        caller = rclpy.create_node('worker_grace_caller', context=context)
         executor = SingleThreadedExecutor(context=context)
-        executor.add_node(caller)
-        if not enabled:
-            executor.add_node(node)   # the services are the node's own
-        client = caller.create_client(Trigger, '/worker_grace_test/quick')
-        assert client.wait_for_service(timeout_sec=10.0)
-        future = client.call_async(Trigger.Request())
+        executor.add_node(node)
+        clients = {name: node.create_client(Trigger, f'/worker_groups_test/on_{name}')
+                   for name in ('worker', 'node')}
+        futures = []
+        for name, client in clients.items():
+            for _ in range(100):
+                if client.service_is_ready():
+                    break
+                executor.spin_once(timeout_sec=0.05)
+            for _ in range(5):
+                futures.append(client.call_async(Trigger.Request()))
         for _ in range(400):
-            if future.done():
+            if all(f.done() for f in futures):
                 break
             executor.spin_once(timeout_sec=0.05)
-            worker.stepped()      # as the node's events loop does after each step
-            idle.stepped()
-        assert future.done() and future.result().success
-        idle.stop()
-        assert slept == []
+        assert all(f.done() and f.result().success for f in futures)
+        assert ran == {'node': {threading.get_ident()}, 'worker': {worker.group.thread_id}}
+        assert worker.group.thread_id != threading.get_ident()
         worker.stop()
-        assert len(slept) == 1 and 500.0 < slept[0] <= 600.0, slept
         executor.shutdown()
-        caller.destroy_node()
         node.destroy_node()
     finally:
         context.try_shutdown()
+
+
+@pytest.mark.parametrize('ago, sleeps', [(None, None), (0.0, 600.0), (100.0, 500.0),
+                                         (600.0, None), (700.0, None)])
+def test_an_answer_sent_just_before_a_stop_gets_the_rest_of_the_grace(monkeypatch, ago,
+                                                                      sleeps):
+    # grace(answered_at) sleeps until ANSWER_GRACE_SEC after the answer, and not at all
+    # for no answer or one answered long enough ago; the clock is the test's own
+    import types
+    now = 1000.0
+    slept = []
+    monkeypatch.setattr(batch, 'time', types.SimpleNamespace(monotonic=lambda: now,
+                                                             sleep=slept.append))
+    monkeypatch.setattr(batch, 'ANSWER_GRACE_SEC', 600.0)
+    batch.grace(None if ago is None else now - ago)
+    assert slept == ([] if sleeps is None else [sleeps])

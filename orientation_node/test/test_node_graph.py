@@ -5,8 +5,7 @@ import signal
 import pytest
 from std_srvs.srv import Trigger
 
-from ros_harness import (ARRAY_SERVICES, ARRAYS_NODE, catches_sigterm, LATCHED, NODE,
-                         NodeProcess, SERVICES, TOPICS)
+from ros_harness import catches_sigterm, LATCHED, NODE, NodeProcess, SERVICES, TOPICS
 
 
 @pytest.fixture(autouse=True)
@@ -51,55 +50,30 @@ def services_by_node(harness, name, namespace):
 @pytest.mark.parametrize('remaps,namespace,name', [
     ((), '/', 'orientation_node'),
     (('-r', '__ns:=/arm', '-r', '__node:=wrist'), '/arm', 'wrist'),
+    (('-p', 'executor:=events'), '/', 'orientation_node'),
 ])
-def test_array_services_are_served_by_a_hidden_node_of_their_own(harness, remaps, namespace,
-                                                                 name):
+def test_every_service_is_the_nodes_own(harness, remaps, namespace, name):
     """
-    The services with arrays keep their names, served by ``_<name>_arrays``.
+    What ``ros2 node info`` lists: every service of the contract under the node itself.
 
-    That node is in a context, so a DDS participant, of its own (why: orientation_node.
-    batch._Participant); the conversions, ~/reset and the parameters stay the node's.
-    The node's remappings name both; the hidden one ignores them for its own name.
+    One node, one participant: the graph has no other node of the process (no hidden
+    ``_<name>_arrays``), under a namespace and a node name given by remapping too, on
+    either executor.
     """
     proc = NodeProcess(*remaps)
-    hidden = f'_{name}_arrays'
     prefix = namespace.rstrip('/') + '/' + name
     try:
-        def both_up():
-            nodes = harness.node.get_node_names_and_namespaces()
-            return (name, namespace) in nodes and (hidden, namespace) in nodes and len(
-                services_by_node(harness, hidden, namespace)) == len(ARRAY_SERVICES)
-        assert harness.spin_until(both_up, 30.0), proc.output()
-        arrays = services_by_node(harness, hidden, namespace)
-        assert arrays == {f'{prefix}/{s}': [SERVICES[s]] for s in ARRAY_SERVICES}
-        assert harness.spin_until(
-            lambda: f'{prefix}/reset' in services_by_node(harness, name, namespace), 10.0)
-        own = services_by_node(harness, name, namespace)
-        for service in set(SERVICES) - set(ARRAY_SERVICES):
-            assert own.get(f'{prefix}/{service}') == [SERVICES[service]], service
-        assert not set(arrays) & set(own)
-        assert f'{prefix}/get_parameters' in own
-    finally:
-        code = proc.stop(signal.SIGINT)
-    assert code == 0, proc.output()
-    assert 'Traceback' not in proc.output()
-    # both leave the graph when the node stops
-    assert harness.spin_until(lambda: not {(name, namespace), (hidden, namespace)} & set(
-        harness.node.get_node_names_and_namespaces()), 10.0)
-
-
-@pytest.mark.parametrize('rule', ['arrays_participant:=node', 'executor:=events'])
-def test_arrays_participant_node_serves_them_from_the_node(harness, rule):
-    """With arrays_participant:=node, or on the events executor, every service is the node's."""
-    proc = NodeProcess('-p', rule)
-    try:
-        assert harness.wait_for_graph(30.0), proc.output()
-
         def all_own():
-            own = services_by_node(harness, 'orientation_node', '/')
-            return all(own.get(f'{NODE}/{s}') == [SERVICES[s]] for s in SERVICES)
-        assert harness.spin_until(all_own, 10.0), proc.output()
-        assert (ARRAYS_NODE, '/') not in harness.node.get_node_names_and_namespaces()
+            if (name, namespace) not in harness.node.get_node_names_and_namespaces():
+                return False
+            own = services_by_node(harness, name, namespace)
+            return all(own.get(f'{prefix}/{s}') == [SERVICES[s]] for s in SERVICES)
+        assert harness.spin_until(all_own, 30.0), proc.output()
+        own = services_by_node(harness, name, namespace)
+        assert f'{prefix}/get_parameters' in own
+        nodes = harness.node.get_node_names_and_namespaces()
+        assert (name, namespace) in nodes
+        assert not [n for n in nodes if n[0].startswith('_')], nodes   # no hidden node
     finally:
         code = proc.stop(signal.SIGINT)
     assert code == 0, proc.output()
@@ -145,7 +119,6 @@ def test_signal_during_start_up_is_quiet(sig):
     ('child_frame_id:=world', "child_frame_id 'world' must differ from frame_id"),
     ('executor:=threads', "executor 'threads' is not one of 'single_threaded', 'events'"),
     ('input_history:=some', "input_history 'some' is not one of 'keep_all', 'keep_last'"),
-    ('arrays_participant:=shared', "arrays_participant 'shared' is not one of 'own', 'node'"),
 ])
 def test_bad_start_up_parameter_exits_non_zero(override, text):
     proc = NodeProcess('-p', override)

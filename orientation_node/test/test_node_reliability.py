@@ -25,6 +25,7 @@ from std_srvs.srv import Trigger
 
 from ros_harness import LATCHED
 
+from orientation_node.parameters import MAX_REQUEST_ELEMENTS
 import orientation_node.rotation as rot
 
 PEERS = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'load_peers.py')
@@ -372,7 +373,9 @@ def test_large_requests_finish_and_limit_refuses(node, harness):
         res = harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
             rotation=q(0.0, 0.0, 0.0, 1.0), points=points[:1001]))
         assert not res.success
-        assert res.message == 'points has 1001 elements, more than max_request_elements (1000)'
+        assert res.message == ('points has 1001 elements, more than max_request_elements '
+                               '(1000); send a sensor_msgs/PointCloud2 to ~/rotate_cloud '
+                               'instead')
         res = harness.call(ComposePoses, 'compose_poses', ComposePoses.Request(
             poses=poses[:1001]))
         assert not res.success and res.message.startswith('poses has 1001 elements')
@@ -383,7 +386,7 @@ def test_large_requests_finish_and_limit_refuses(node, harness):
             rotation=q(0.0, 0.0, 0.0, 1.0), points=points[:1000]))
         assert res.success
     finally:
-        assert set_param(harness, 'max_request_elements', 1_000_000).successful
+        assert set_param(harness, 'max_request_elements', MAX_REQUEST_ELEMENTS).successful
 
 
 BIG_CALLER = '''
@@ -436,7 +439,7 @@ def test_inputs_are_answered_while_a_big_request_is_read(node, harness):
         assert harness.spin_until(lambda: answered, 10.0)
         assert answered[0] < float(refused_at), 'the input waited for the big request'
     finally:
-        assert set_param(harness, 'max_request_elements', 1_000_000).successful
+        assert set_param(harness, 'max_request_elements', MAX_REQUEST_ELEMENTS).successful
         harness.node.destroy_publisher(pub)
         harness.node.destroy_subscription(sub)
 

@@ -5,8 +5,10 @@ Ctrl-C under ``ros2 launch`` delivers two SIGINTs a few ms apart; any number of
 SIGINT/SIGTERM at any moment (loading, start-up, running, tear-down) must end the
 node with exit code 0 and no traceback. (Start-ups that cannot go on, DDS security
 among them: test_node_startup.py.) A signal during a big call on one of the array
-services waits for it (up to batch.STOP_TIMEOUT_SEC) and says so in one line; a call
-still running then is abandoned with one warning.
+services waits for it and says so in one line; at the default max_request_elements a
+call always ends within batch.STOP_TIMEOUT_SEC, and its answer reaches its client. (A
+call that outlasts it, possible only with a raised limit, is abandoned with one warning:
+test_batch.py, with a callback held for as long as the test wants.)
 """
 
 import random
@@ -17,6 +19,7 @@ import time
 from geometry_msgs.msg import Point, Quaternion
 from orientation_interfaces.srv import RotatePoints
 import pytest
+from orientation_node.parameters import MAX_REQUEST_ELEMENTS
 from ros_harness import catches_sigterm, default_params_file, executable, NodeProcess
 
 SEED = 20261214
@@ -100,8 +103,7 @@ def test_signals_during_tear_down_exit_0():
 SERVING = '[orientation_node.batch]: /orientation_node/rotate_points: serving a call'
 WAITING = ('[orientation_node]: stopping: waiting up to 5 s for the call in progress on '
            '/orientation_node/rotate_points')
-ABANDONED = ('[orientation_node]: stopping: abandoned the call in progress on '
-             '/orientation_node/rotate_points after 5 s; its client gets no answer')
+ABANDONED = 'stopping: abandoned the call in progress'
 
 
 def _up_and_answering(harness, proc):
@@ -129,11 +131,11 @@ def _signal_and_wait_stop(harness, proc, sig):
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(harness, sig):
-    # Two calls of 1 000 000 points (the default max_request_elements) queued on
-    # ~/rotate_points: the node logs (at debug level) when its worker starts on one, and
-    # each takes seconds, so one is in progress when the signal comes; the other is
-    # either done or not taken yet (and then never answered).
-    n = 1_000_000
+    # Two calls of the default max_request_elements points queued on ~/rotate_points:
+    # the node logs (at debug level) when its worker starts on one, and each takes about
+    # a second, so one is in progress when the signal comes; the other is either done or
+    # not taken yet (and then never answered). At the default limit none is abandoned.
+    n = MAX_REQUEST_ELEMENTS
     assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess('--log-level', 'orientation_node.batch:=debug')
     try:
@@ -151,7 +153,8 @@ def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(har
     assert not any(text in out for text in BAD_OUTPUT), out
     lines = out.splitlines()
     assert any(line.endswith(WAITING) for line in lines), out
-    expected = ('ready: ', SERVING, WAITING, ABANDONED)
+    assert ABANDONED not in out, out
+    expected = ('ready: ', SERVING, WAITING)
     assert all(any(text in line for text in expected) for line in lines), out
     # whatever reached the client is the whole answer (one may be lost in transit)
     for future in futures:
@@ -165,12 +168,12 @@ def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(har
 @pytest.mark.parametrize('executor', ['single_threaded', 'events'])
 def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
         harness, executor):
-    # One call of 1 000 000 points and none behind it, SIGINT while the node serves it
-    # (its debug line; with executor:=events the call runs in the spin loop, with no
-    # thread, and logs the same line): the call ends, its answer is sent during the
-    # stop, and the node must stay long enough (batch.ANSWER_GRACE_SEC) for those 24 MB
-    # to reach the client: closing at once lost them every time.
-    n = 1_000_000
+    # One call of the default max_request_elements points and none behind it, SIGINT
+    # while the node serves it (its debug line; with executor:=events the call runs in
+    # the spin loop, with no thread, and logs the same line): the call ends, its answer
+    # is sent during the stop, and the node stays long enough (batch.ANSWER_GRACE_SEC)
+    # for it to reach the client.
+    n = MAX_REQUEST_ELEMENTS
     assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess('-p', f'executor:={executor}',
                        '--log-level', 'orientation_node.batch:=debug')
@@ -190,6 +193,7 @@ def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
     out = proc.output()
     assert code == 0, out
     assert not any(text in out for text in BAD_OUTPUT), out
+    assert ABANDONED not in out, out
     res = future.result()
     assert res.success and len(res.points) == n, res.message
     # rotated by pi about z: (x, y) becomes (-x, -1)

@@ -6,6 +6,7 @@ and its message is checked directly, in microseconds.
 """
 
 import dataclasses
+import types
 import math
 
 import pytest
@@ -208,3 +209,45 @@ def test_a_matrix_is_checked_with_the_tolerance_given():
     assert refused(policy.from_matrix, nearly, 'rotation_matrix') == (
         'rotation_matrix is not orthonormal: |R Rᵀ - I| = 0.0002 > tolerance 1e-06 '
         '(det = 1.0001)')
+
+
+@pytest.mark.parametrize('v,text', [
+    ((float('nan'), 0.0, 0.0), 'translation.x is nan: a translation must be finite'),
+    ((0.0, 0.0, float('-inf')), 'translation.z is -inf: a translation must be finite'),
+])
+def test_a_translation_must_be_finite(v, text):
+    with pytest.raises(InputError) as raised:
+        policy.translation(v, 'translation')
+    assert str(raised.value) == text
+
+
+def test_a_finite_translation_is_kept():
+    assert policy.translation((1e308, -0.0, 5.0), 'translation') == (1e308, -0.0, 5.0)
+
+
+@pytest.mark.parametrize('value,out', [('', ''), ('base_link', 'base_link'),
+                                       ('my frame', 'my frame')])
+def test_a_cloud_frame_is_kept_when_empty_and_checked_otherwise(value, out):
+    assert policy.cloud_frame(value, 'frame_id') == out
+
+
+@pytest.mark.parametrize('value,text', [
+    ('/map', "frame_id '/map' must not start with '/' (tf2 refuses such frame ids; write "
+             "'map')"),
+    ('map ', "frame_id 'map ' must not start or end with whitespace"),
+])
+def test_a_cloud_frame_follows_the_frame_id_rule(value, text):
+    with pytest.raises(InputError) as raised:
+        policy.cloud_frame(value, 'frame_id')
+    assert str(raised.value).startswith(text)
+
+
+def test_a_size_refusal_names_the_limit_and_what_to_use_instead():
+    settings = types.SimpleNamespace(max_request_elements=3)
+    policy.check_size(3, 'points', settings, 'use X')
+    with pytest.raises(InputError) as raised:
+        policy.check_size(4, 'points', settings, 'use X')
+    assert str(raised.value) == 'points has 4 elements, more than max_request_elements (3); use X'
+    with pytest.raises(InputError) as raised:
+        policy.check_size(4, 'poses', settings)
+    assert str(raised.value) == 'poses has 4 elements, more than max_request_elements (3)'
