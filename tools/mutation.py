@@ -47,6 +47,7 @@ MODULES = {
     'policy.py': (['orientation_node/policy.py'],
                   ['test/test_policy.py', 'test/test_doctests.py']),
     'conversions.py': (['orientation_node/conversions.py'], ['test/test_conversions.py']),
+    'rclpy_private.py': (['orientation_node/rclpy_private.py'], ['test/test_rclpy_private.py']),
     'parameters.py': (['orientation_node/parameters.py'], ['test/test_parameters.py']),
     'convert.py': (['orientation_node/convert.py'], ['test/test_convert.py']),
     'reframe.py': (['orientation_node/reframe.py'], ['test/test_reframe.py']),
@@ -63,7 +64,7 @@ MODULES = {
 # Modules whose tests start rclpy in the test process: a process forked from one that
 # already ran rclpy hangs in rclpy.init, so their mutants are forked from a server that
 # only collected the tests (mutmut's forkserver isolation; slower, but each is real).
-FORKSERVER = {'parameters.py'}
+FORKSERVER = {'parameters.py', 'rclpy_private.py'}
 # These run what a user's shell runs (a bare interpreter with no venv, `. ./env.sh` in the
 # repository, the installed script): they cannot import mutmut's trampoline in a mutated
 # module, or do not run the mutated copy at all. What they check is where the code runs,

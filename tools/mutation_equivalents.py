@@ -425,12 +425,12 @@ EQUIVALENT = [
      'after': ['return rot.matrix_to_quaternion((values[0:3], values[3:6], values[6:10]), '
                'tol)'],
      'why': 'the length is checked to be 9 just above, so the slice [6:10] is [6:9]'},
-    # conversions.py
-    *({'file': 'orientation_node/conversions.py', 'function': 'x_points_to_msgs',
+    # rclpy_private.py
+    *({'file': 'orientation_node/rclpy_private.py', 'function': 'x_points_to_msgs',
        'before': ['p._check_fields = False'], 'after': [f'p._check_fields = {value}'],
        'why': "rosidl's _check_fields only decides whether later assignments to the "
               'Point are type-checked; nothing assigns to these Points after they are made, '
-              'and they equal and serialize like public ones either way (test_conversions)'}
+              'and they equal and serialize like public ones either way (test_rclpy_private)'}
       for value in ('None', 'True')),
     # convert.py
     *({'file': 'orientation_node/convert.py', 'function': 'x__parser',

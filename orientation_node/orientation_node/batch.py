@@ -36,7 +36,7 @@ from rclpy.executors import (ConditionReachedException, ExternalShutdownExceptio
                              ShutdownException, SingleThreadedExecutor, TimeoutException)
 from rclpy.logging import get_logger
 
-from orientation_node import conversions as conv
+from orientation_node import rclpy_private as slots
 from orientation_node import rotation as rot
 
 __all__ = ['Worker', 'WorkerGroup', 'grace', 'rotate_in_place']
@@ -209,13 +209,13 @@ def rotate_in_place(q, points):
     with numpy.errstate(all='ignore'):
         for start in range(0, len(points), CHUNK):
             x, y, z = (numpy.array(column, dtype=float)
-                       for column in conv.points_columns(points[start:start + CHUNK]))
+                       for column in slots.points_columns(points[start:start + CHUNK]))
             rotated = (a * x + b * y + c * z, d * x + e * y + f * z, g * x + h * y + i * z)
             if not all(numpy.isfinite(column).all() for column in rotated):
-                return conv.points_to_msgs(rot.rotate_many(q, conv.points_from_msgs(points)))
+                return slots.points_to_msgs(rot.rotate_many(q, slots.points_from_msgs(points)))
             chunks.append(rotated)
     # only now, with every point known to be fine, are the messages changed
     for index, rotated in enumerate(chunks):
         start = index * CHUNK
-        conv.fill_points(points[start:start + CHUNK], *(column.tolist() for column in rotated))
+        slots.fill_points(points[start:start + CHUNK], *(column.tolist() for column in rotated))
     return points

@@ -27,8 +27,7 @@ def _geometry(name):
 __all__ = [
     'XYZW', 'EULER_PARAMETERS', 'quaternion_from_msg', 'quaternion_to_msg',
     'euler_parameters_from_msg',
-    'vector3_from_msg', 'vector3_to_msg', 'points_from_msgs', 'points_to_msgs',
-    'points_columns', 'fill_points',
+    'vector3_from_msg', 'vector3_to_msg',
     'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
     'quaternion_from_xyzw', 'quaternion_to_xyzw', 'imu_from_msg', 'fill_imu',
     'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
@@ -105,55 +104,6 @@ def vector3_stamped_to_msg(header, v):
     msg = _geometry('Vector3Stamped')(header=header)
     vector3_to_msg(v, msg.vector)
     return msg
-
-
-# ---------------------------------------------------------------- rosidl internals
-# The only place that touches the generated classes' private slots. For 100 000
-# points, measured here: reading _x/_y/_z takes 11 ms against 39 ms through the
-# properties; filling slots of Point.__new__ instances 29 ms against 150-180 ms
-# for Point(x=, y=, z=) or attribute assignment. test_conversions checks, for the
-# one generated type used (geometry_msgs/Point), that the slots exist and that the
-# messages equal and serialize like publicly built ones.
-
-def points_from_msgs(msgs):
-    """Return a list of ``(x, y, z)`` tuples of geometry_msgs/Point messages."""
-    return [(p._x, p._y, p._z) for p in msgs]
-
-
-def points_columns(msgs):
-    """Return ``(xs, ys, zs)``: three lists of the coordinates of geometry_msgs/Point messages."""
-    return [p._x for p in msgs], [p._y for p in msgs], [p._z for p in msgs]
-
-
-def fill_points(msgs, xs, ys, zs):
-    """Set the coordinates of geometry_msgs/Point messages in place from three float lists."""
-    for p, x, y, z in zip(msgs, xs, ys, zs):
-        p._x = x
-        p._y = y
-        p._z = z
-    return msgs
-
-
-def points_to_msgs(points):
-    """
-    Return a list of geometry_msgs/Point messages from ``(x, y, z)`` float tuples.
-
-    Each Point is made without its keyword constructor: the instance's slots are
-    filled directly with the floats, as the generated ``__init__`` would with
-    field checks off (the rosidl default).
-    """
-    point = _geometry('Point')
-    new = point.__new__
-    out = []
-    append = out.append
-    for x, y, z in points:
-        p = new(point)
-        p._check_fields = False
-        p._x = x
-        p._y = y
-        p._z = z
-        append(p)
-    return out
 
 
 # ---------------------------------------------------------------- poses, orientation

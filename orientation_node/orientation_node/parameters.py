@@ -31,11 +31,11 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
 from rclpy.exceptions import (InvalidParameterTypeException, ParameterNotDeclaredException,
                               ParameterUninitializedException)
 from rclpy.parameter import Parameter
-from rclpy.parameter_service import ParameterService
 
 from orientation_node import rotation as rot
 from orientation_node.conversions import quaternion_from_xyzw, XYZW
 from orientation_node.policy import check_frame_id, COMPOSITIONS, NORMALIZE_TOLERANCE
+from orientation_node.rclpy_private import given_parameters, ParameterServiceHooks
 from orientation_node.startup import StartupError, with_closest
 
 __all__ = ['Settings', 'validate', 'validate_all', 'NodeParameters', 'given_parameters',
@@ -378,14 +378,7 @@ def descriptor(spec):
     return d
 
 
-def given_parameters(node):
-    """Return ``{name: value}`` of the parameters given to ``node`` at start (files, -p)."""
-    # rclpy 7.1 has no public accessor; the node handle hands out what rcl parsed for it
-    with node.handle:
-        return {name: p.value for name, p in node.handle.get_parameters(Parameter).items()}
-
-
-class _WholeRequestParameterService(ParameterService):
+class _WholeRequestParameterService(ParameterServiceHooks):
     """
     rclpy's parameter services, where ``set_parameters`` tries a request as a whole first.
 
@@ -402,7 +395,7 @@ class _WholeRequestParameterService(ParameterService):
     instead of escaping into the executor and ending the node.
     """
 
-    def _set_parameters_callback(self, request, response):
+    def set_parameters(self, request, response):
         try:
             return self._set_parameters(request, response)
         except Exception as error:  # noqa: B902 - the node must outlive any bug
@@ -411,13 +404,13 @@ class _WholeRequestParameterService(ParameterService):
                                 for _ in request.parameters]
             return response
 
-    def _set_parameters_atomically_callback(self, request, response):
+    def set_parameters_atomically(self, request, response):
         unknown = [reason for reason in map(_unknown_type, request.parameters) if reason]
         if unknown:
             response.result = SetParametersResult(successful=False, reason=unknown[0])
             return response
         try:
-            return super()._set_parameters_atomically_callback(request, response)
+            return self.rclpy_set_parameters_atomically(request, response)
         except Exception as error:  # noqa: B902 - the node must outlive any bug
             response.result = SetParametersResult(
                 successful=False, reason=self._failed('set_parameters_atomically', error))
@@ -425,7 +418,7 @@ class _WholeRequestParameterService(ParameterService):
 
     def _failed(self, service, error):
         """Log an unexpected error of a parameter service; return the reason answered."""
-        self._get_node().get_logger().error(
+        self.node().get_logger().error(
             f'{service} failed: {error!r}\n{traceback.format_exc()}')
         return f'internal error: {error!r}'
 
@@ -441,15 +434,15 @@ class _WholeRequestParameterService(ParameterService):
             return response
         if len(request.parameters) > 1:
             try:
-                whole = self._get_node().set_parameters_atomically(
+                whole = self.node().set_parameters_atomically(
                     [Parameter.from_parameter_msg(p) for p in request.parameters])
             except ParameterNotDeclaredException:
                 whole = SetParametersResult(successful=False)
             if whole.successful:
                 response.results = [whole] * len(request.parameters)
                 return response
-        response = super()._set_parameters_callback(request, response)
-        node = self._get_node()
+        response = self.rclpy_set_parameters(request, response)
+        node = self.node()
         for given, result in zip(request.parameters, response.results):
             if result.successful:
                 continue

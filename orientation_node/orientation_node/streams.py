@@ -29,6 +29,7 @@ from orientation_node import stream_config as config
 from orientation_node.echo_ros import resolve_topic
 from orientation_node.parameters import descriptor, given_parameters
 from orientation_node.policy import InputError
+from orientation_node.rclpy_private import take_queued
 from orientation_node.startup import StartupError
 
 __all__ = ['SensorStreams', 'Stream', 'StaticTransforms', 'TF_STATIC_QOS', 'reframe_cloud']
@@ -204,13 +205,11 @@ class Stream:
         are already queued are taken here, as the executor would take them.
         """
         self.handle(msg)
-        take = self.subscription.handle.take_message
         for _ in range(CATCH_UP):
-            with self.subscription.handle:
-                taken = take(self.subscription.msg_type, False)
+            taken = take_queued(self.subscription)
             if taken is None:
                 return
-            self.handle(taken[0])
+            self.handle(taken)
 
     def handle(self, msg):
         """Re-frame one message and publish it, or drop it with a throttled warning."""

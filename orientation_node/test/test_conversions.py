@@ -12,27 +12,11 @@ import math
 
 from geometry_msgs.msg import Point, Pose, Quaternion
 import pytest
-from rclpy.serialization import serialize_message
 
 from helpers import run_bare_python
 
 from orientation_node import conversions as conv
 from orientation_node import rotation as rot
-
-
-def test_point_has_the_slots_the_fast_path_fills():
-    assert Point.get_fields_and_field_types() == {'x': 'double', 'y': 'double', 'z': 'double'}
-    assert {'_x', '_y', '_z', '_check_fields'} <= set(Point.__slots__)
-
-
-def test_fast_points_equal_and_serialize_like_public_ones():
-    values = [(1.0, -2.5, 3e-300), (0.0, -0.0, 1e308), (float(7), 0.5, -1.0)]
-    fast = conv.points_to_msgs(values)
-    public = [Point(x=x, y=y, z=z) for x, y, z in values]
-    assert fast == public
-    assert [serialize_message(m) for m in fast] == [serialize_message(m) for m in public]
-    assert conv.points_from_msgs(public) == values
-    assert [(p.x, p.y, p.z) for p in fast] == values
 
 
 def test_quaternion_order_is_xyzw_in_messages_wxyz_inside():
@@ -166,13 +150,3 @@ def test_vector3_stamped_carries_the_header_and_the_vector():
     header.stamp.sec = 7
     msg = conv.vector3_stamped_to_msg(header, (0.1, 0.2, 0.3))
     assert msg == Vector3Stamped(header=header, vector=Vector3(x=0.1, y=0.2, z=0.3))
-
-
-def test_points_columns_and_fill_points_in_place():
-    given = [Point(x=1.0, y=2.0, z=3.0), Point(x=-4.0, y=5.5, z=0.0)]
-    assert conv.points_columns(given) == ([1.0, -4.0], [2.0, 5.5], [3.0, 0.0])
-    assert conv.fill_points(given, [7.0, 8.0], [0.5, 0.25], [-1.0, 1e300]) is given
-    assert given == [Point(x=7.0, y=0.5, z=-1.0), Point(x=8.0, y=0.25, z=1e300)]
-    assert [serialize_message(m) for m in given] == [
-        serialize_message(Point(x=7.0, y=0.5, z=-1.0)),
-        serialize_message(Point(x=8.0, y=0.25, z=1e300))]
