@@ -6,22 +6,50 @@ What a user would write with no validation or other outputs: subscribe to
 the node: reliable, keep last 10), a bare ``std_srvs/Trigger`` service
 ``~/trigger``, a bare ``~/convert_axis_angle`` of the node's service type that fills
 the same response as the node (every representation, by the same library, with no
-checks) and a bare ``~/rotate_points`` that echoes the points it gets (what
-(de)serializing them costs, the floor of any server of that type); spun with
+checks), a bare ``~/rotate_points`` that echoes the points it gets (what
+(de)serializing them costs, the floor of any server of that type) and a bare
+``~/rotate_cloud`` that echoes the cloud it gets (the same floor for a
+sensor_msgs/PointCloud2 of ``orientation_interfaces/srv/RotateCloud``); spun with
 ``rclpy.spin``, the default executor.
+
+``bare_relay.py services --ros-args ...`` starts the start-up floor instead: one node
+``orientation_node`` (so its services have the node's names under the namespace it is
+started in) with the node's 11 services, of the node's own types, each answering an
+empty success, and nothing else of its own (no topics, no parameters, no checks): plain
+rclpy, one context. Process start to these services on an already running client's
+graph is the floor of any rclpy process that offers them.
 """
 
 import math
+import sys
 
 from geometry_msgs.msg import Quaternion
 from orientation_interfaces.msg import AxisAngle
-from orientation_interfaces.srv import ConvertAxisAngle, RotatePoints
+from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
+                                        ConvertEulerParameters, ConvertQuaternion,
+                                        ConvertRotationMatrix, ConvertRotationVector,
+                                        Interpolate, RotateCloud, RotatePoints)
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_srvs.srv import Trigger
 
 from orientation_node import conversions as conv
+
+#: The node's services with their types (orientation_node.node), in its order.
+SERVICES = (
+    ('convert_axis_angle', ConvertAxisAngle),
+    ('convert_euler_parameters', ConvertEulerParameters),
+    ('convert_quaternion', ConvertQuaternion),
+    ('convert_rotation_matrix', ConvertRotationMatrix),
+    ('convert_rotation_vector', ConvertRotationVector),
+    ('convert_euler_angles', ConvertEulerAngles),
+    ('reset', Trigger),
+    ('compose_poses', ComposePoses),
+    ('rotate_points', RotatePoints),
+    ('interpolate', Interpolate),
+    ('rotate_cloud', RotateCloud),
+)
 
 
 class BareRelay(Node):
@@ -35,6 +63,7 @@ class BareRelay(Node):
         self.convert = self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
                                            self.convert_axis_angle)
         self.echo = self.create_service(RotatePoints, '~/rotate_points', self.echo_points)
+        self.cloud = self.create_service(RotateCloud, '~/rotate_cloud', self.echo_cloud)
 
     def relay(self, msg):
         a = msg.axis
@@ -59,14 +88,33 @@ class BareRelay(Node):
         response.success = True
         return response
 
+    def echo_cloud(self, request, response):
+        """Answer the cloud as it came: the (de)serialization floor of a PointCloud2."""
+        response.cloud = request.cloud
+        response.success = True
+        return response
+
     def trigger(self, request, response):
+        response.success = True
+        return response
+
+
+class BareServices(Node):
+    """The node's 11 services of the same types, each answering an empty success."""
+
+    def __init__(self):
+        super().__init__('orientation_node')
+        self.services_made = [self.create_service(srv_type, f'~/{name}', self.answer)
+                              for name, srv_type in SERVICES]
+
+    def answer(self, request, response):
         response.success = True
         return response
 
 
 def main():
     rclpy.init()
-    node = BareRelay()
+    node = BareServices() if sys.argv[1:2] == ['services'] else BareRelay()
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -27,8 +27,24 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PEERS = os.path.join(os.path.dirname(HERE), 'orientation_node', 'test', 'load_peers.py')
 
 
-def start(kind, namespace, extra=()):
-    """Start the node or the bare relay in namespace ``namespace``; return the process."""
+#: The opt-in Fast DDS profile for large data (orientation_node/config), as in the tree.
+PROFILE = os.path.join(os.path.dirname(HERE), 'orientation_node', 'config',
+                       'large_data_fastdds.xml')
+
+
+def profile_env():
+    """Return this process's environment with the large-data profile enabled."""
+    return dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=PROFILE)
+
+
+def start(kind, namespace, extra=(), env=None):
+    """
+    Start a process in namespace ``namespace``; return it.
+
+    ``kind`` is ``node`` (the installed orientation_node), ``bare`` (bench/bare_relay.py)
+    or ``services`` (``bare_relay.py services``, the start-up floor); ``env`` replaces
+    the environment (e.g. :func:`profile_env`).
+    """
     if kind == 'node':
         from ament_index_python.packages import get_package_prefix, get_package_share_directory
         exe = os.path.join(get_package_prefix('orientation_node'), 'lib', 'orientation_node',
@@ -38,14 +54,34 @@ def start(kind, namespace, extra=()):
         args = [exe, '--ros-args', '--params-file', params, '-r', f'__ns:={namespace}',
                 *extra]
     else:
-        args = [sys.executable, os.path.join(HERE, 'bare_relay.py'), '--ros-args', '-r',
-                f'__ns:={namespace}']
-    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        args = [sys.executable, os.path.join(HERE, 'bare_relay.py'),
+                *(['services'] if kind == 'services' else []), '--ros-args', '-r',
+                f'__ns:={namespace}', *extra]
+    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=env)
 
 
 def stop(proc):
     proc.send_signal(2)
     proc.wait(15)
+
+
+def shm_segments(pid):
+    """Return the sizes [B] of the Fast DDS shared-memory segments process ``pid`` maps."""
+    paths = set()
+    with open(f'/proc/{pid}/maps') as handle:
+        for line in handle:
+            path = line.split(maxsplit=5)[-1].strip()
+            if path.startswith('/dev/shm/fastrtps_') and '_port' not in path \
+                    and not path.endswith('_el'):
+                paths.add(path)
+    sizes = []
+    for path in paths:
+        try:
+            sizes.append(os.stat(path).st_size)
+        except OSError:     # gone meanwhile
+            pass
+    return sorted(sizes)
 
 
 class Client:
@@ -172,54 +208,50 @@ def summary(times):
     return statistics.median(s) * 1e6, s[int(0.9 * (len(s) - 1))] * 1e6
 
 
-def startup_time(runs=5, modes=('own', 'node')):
+def startup_time(runs=12, kinds=('node', 'services')):
     """
-    Return {mode: [(own, arrays), ...]}: times [s] from process start to the node's services.
+    Return {kind: [seconds, ...]}: process start to all 11 services on a running client's graph.
 
-    ``mode`` is the node's ``arrays_participant``; the modes are started in turn, in a
-    seeded order per run. ``own`` until the node's ``~/reset`` and
-    ``~/convert_axis_angle`` are on a running client's graph, ``arrays`` until the three
-    services with arrays are too (with ``own`` they come from a participant of their
-    own, discovered on its own, bench/where_the_time_goes.md). Each start is in a
-    namespace of its own after a pause of 0.3-3.3 s (seeded), so the starts do not keep
-    one phase of the participants' 3 s announcements. Each list is sorted by ``arrays``.
+    ``node`` is the installed node, ``services`` ``bench/bare_relay.py services`` (plain
+    rclpy, one context, the node's 11 services of the same types and nothing else); both
+    start with one participant. The kinds are started in turn, in a seeded order per run,
+    each in a namespace of its own, until all of its 11 services (``~/convert_*``,
+    ``~/reset``, ``~/compose_poses``, ``~/rotate_points``, ``~/interpolate``,
+    ``~/rotate_cloud``) are on the graph of this process's node, which runs all along
+    (as a user's client does); then it is stopped, and the next start follows after a
+    pause of 0.3-3.3 s (seeded), so the starts do not keep one phase of the
+    participants' 3 s announcements. Each list is sorted.
     """
     import random
+    from bare_relay import SERVICES
     pauses = random.Random(20)
-    times = {mode: [] for mode in modes}
+    times = {kind: [] for kind in kinds}
     probe = Node('startup_probe')
     try:
         for i in range(runs):
-            for mode in pauses.sample(list(modes), len(modes)):
-                ns = f'/startup_{mode}{i}'
-                own = {f'{ns}/orientation_node/{name}'
-                       for name in ('reset', 'convert_axis_angle')}
-                arrays = own | {f'{ns}/orientation_node/{name}' for name in (
-                    'compose_poses', 'rotate_points', 'interpolate')}
+            for kind in pauses.sample(list(kinds), len(kinds)):
+                ns = f'/startup_{kind}{i}'
+                wanted = {f'{ns}/orientation_node/{name}' for name, _ in SERVICES}
                 t0 = time.perf_counter()
-                proc = start('node', ns, ('-p', f'arrays_participant:={mode}'))
-                own_at = None
+                proc = start(kind, ns)
                 while True:
                     names = {n for n, _ in probe.get_service_names_and_types()}
-                    if own_at is None and own <= names:
-                        own_at = time.perf_counter() - t0
-                    if arrays <= names:
+                    if wanted <= names:
                         break
                     if proc.poll() is not None:
-                        raise RuntimeError(f'start-up: the node in {ns} exited with '
-                                           f'{proc.returncode} (arrays_participant:={mode})')
+                        raise RuntimeError(f'start-up: the {kind} process in {ns} exited '
+                                           f'with {proc.returncode}')
                     if time.perf_counter() - t0 > 30.0:
                         stop(proc)
-                        raise RuntimeError(f'start-up: {sorted(arrays - names)} not on the '
-                                           f'graph 30 s after the node started '
-                                           f'(arrays_participant:={mode})')
+                        raise RuntimeError(f'start-up: {sorted(wanted - names)} not on the '
+                                           f'graph 30 s after the {kind} process started')
                     time.sleep(0.005)
-                times[mode].append((own_at, time.perf_counter() - t0))
+                times[kind].append(time.perf_counter() - t0)
                 stop(proc)
                 time.sleep(pauses.uniform(0.3, 3.3))
     finally:
         probe.destroy_node()
-    return {mode: sorted(pairs, key=lambda pair: pair[1]) for mode, pairs in times.items()}
+    return {kind: sorted(seconds) for kind, seconds in times.items()}
 
 
 def max_rate(client, namespace, rates, seconds):
@@ -258,39 +290,52 @@ def trigger_request():
 CALLER = os.path.join(HERE, 'call_client.py')
 
 
-def lean_calls(points, calls, services, warmup=1):
+def lean_calls(points, calls, services, warmup=1, clouds=False, env=None):
     """
-    Time ``~/rotate_points`` calls from a lean client process of their own.
+    Time ``~/rotate_points`` (or, ``clouds``, ``~/rotate_cloud``) calls from a lean process.
 
-    The services are called in turn (interleaved) by bench/call_client.py; return
-    service name -> list of seconds, each from ``call_async`` to the response in hand.
+    The services are called in turn (interleaved) by bench/call_client.py, started with
+    ``env`` (None: this process's); return service name -> list of seconds, each from
+    ``call_async`` to the response in hand.
     """
-    out = subprocess.run([sys.executable, CALLER, str(points), str(calls), str(warmup),
-                          *services], capture_output=True, text=True, timeout=900)
+    out = subprocess.run([sys.executable, CALLER, *(['--cloud'] if clouds else []),
+                          str(points), str(calls), str(warmup), *services],
+                         capture_output=True, text=True, timeout=900, env=env)
     if out.returncode:
         raise RuntimeError(f'call_client failed: {out.stderr.strip()[-500:]}')
     return json.loads(out.stdout)
 
 
-def rss_kib(pid):
-    """Return the resident set size [KiB] of process ``pid``."""
+def rss_kib(pid, field='VmRSS'):
+    """Return the resident set size [KiB] of process ``pid`` (``VmHWM``: its peak)."""
     with open(f'/proc/{pid}/status') as handle:
         for line in handle:
-            if line.startswith('VmRSS:'):
+            if line.startswith(field + ':'):
                 return int(line.split()[1])
     return 0
 
 
-def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0):
-    """
-    Serve one ``points``-point ``~/rotate_points`` call and watch the rest of the node.
+def reset_peak(pid):
+    """Reset the peak resident set size (``VmHWM``) of process ``pid`` to its current one."""
+    with open(f'/proc/{pid}/clear_refs', 'w') as handle:
+        handle.write('5')
 
-    Meanwhile this process receives /tf (only ``child_frame``'s transforms, the node's)
-    and sends ``axis_angle`` at ``input_rate`` Hz, timing each until its quaternion
-    returns; the node's RSS is sampled all along. Returns a dict: ``call`` [s], ``tf_gap``
-    (largest gap between two /tf messages while the call ran [s]), ``tf_count``,
-    ``sent``, ``received``, ``input_max`` (the slowest input round trip [s]),
-    ``rss_before``, ``rss_peak``, ``rss_after`` [KiB].
+
+def big_call_stall(client, namespace, pid, points, child_frame, service='rotate_points',
+                   input_rate=50.0, env=None):
+    """
+    Serve one ``points``-point call of ``~/<service>`` and watch the rest of the node.
+
+    ``service`` is ``rotate_points`` or ``rotate_cloud`` (a float32 x, y, z cloud of
+    ``points`` points, bench/call_client.py); the call comes from a lean process of its
+    own, started with ``env`` (None: this process's). Meanwhile this process receives
+    /tf (only ``child_frame``'s transforms, the node's) and sends ``axis_angle`` at
+    ``input_rate`` Hz, timing each until its quaternion returns; the node's RSS is
+    sampled all along, and its peak (``VmHWM``, reset just before the caller starts)
+    read when the call is over. Returns a dict: ``call`` [s], ``tf_gap`` (largest gap
+    between two /tf messages while the call ran [s]), ``tf_count``, ``sent``,
+    ``received``, ``input_max`` (the slowest input round trip [s]), ``rss_before``,
+    ``rss_peak``, ``rss_after`` [KiB], ``seconds`` (the window).
     """
     node = client.node
     tf_times = []
@@ -308,12 +353,16 @@ def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0)
     msg = AxisAngle()
     msg.axis.z = 1.0
     msg.angle = 0.001
+    name = f'{namespace}/orientation_node/{service}'
+    reset_peak(pid)
     rss_before = rss_kib(pid)
     rss_peak = rss_before
     sent_at = []
-    caller = subprocess.Popen([sys.executable, CALLER, str(points), '1', '0',
-                               f'{namespace}/orientation_node/rotate_points'],
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    caller = subprocess.Popen([sys.executable, CALLER,
+                               *(['--cloud'] if service == 'rotate_cloud' else []),
+                               str(points), '1', '0', name],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              env=env)
     # The window opens when the caller calls (its line on stderr), not when it starts:
     # while a new process's participant is being discovered, this process's own
     # publish can block for about 330 ms here, which says nothing about the node.
@@ -349,12 +398,13 @@ def big_call_stall(client, namespace, pid, points, child_frame, input_rate=50.0)
             received_at[index] = time.perf_counter()
         rss_peak = max(rss_peak, rss_kib(pid))
     t1 = time.perf_counter()
+    rss_peak = max(rss_peak, rss_kib(pid, 'VmHWM'))
     out = caller.stdout.read()
     caller.wait()
     reader.join(5.0)
     if caller.returncode:
         raise RuntimeError('call_client failed: ' + '\n'.join(before)[-500:])
-    call = json.loads(out)[f'{namespace}/orientation_node/rotate_points'][0]
+    call = json.loads(out)[name][0]
     if t1 - t0 < call:
         raise RuntimeError(f'the window ({t1 - t0:.3f} s) did not cover the call ({call:.3f} s)')
     client.spin_until(lambda: len(got) >= len(sent_at), 5.0)

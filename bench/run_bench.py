@@ -26,8 +26,10 @@ sys.path.insert(0, os.path.join(REPO, 'orientation_node'))
 
 import math_bench  # noqa: E402
 import node_bench  # noqa: E402
+from orientation_node.parameters import MAX_REQUEST_ELEMENTS  # noqa: E402
 import sensor_bench  # noqa: E402
 import report  # noqa: E402
+from call_client import POINT_STEP  # noqa: E402
 from targets import Targets  # noqa: E402
 
 QUICK = os.environ.get('BENCH_QUICK') == '1'
@@ -35,6 +37,15 @@ QUICK = os.environ.get('BENCH_QUICK') == '1'
 ROUNDS = 16
 #: Interleaved rounds of the Imu stream (node, bare relay, node, ...), each seconds / IMU_ROUNDS.
 IMU_ROUNDS = 4
+#: Points of the batch rows of ``~/rotate_points`` against the bare echo.
+BATCH_SIZES = (10_000, 100_000)
+#: Points of the large requests: ``~/rotate_cloud`` and ``~/rotate_points`` with the limit
+#: raised (issue 26's targets are at 1 000 000).
+BIG = 100_000 if QUICK else 1_000_000
+#: ``~/rotate_points`` sizes whose /tf gap and round trip choose the default limit.
+SWEEP = (50_000, 100_000) if QUICK else (50_000, 100_000, 200_000, 400_000, 1_000_000)
+#: The node's ``tf_rate`` (its default), which the /tf gap targets are relative to.
+TF_RATE = 20.0
 
 
 def machine():
@@ -84,10 +95,22 @@ def bench_math(sections, targets):
         + math_bench.tf_table(math_bench.run_tf(rounds=5 if QUICK else 21)))
 
 
+def batch_limit():
+    """
+    Return the node arguments that let the batch rows' 100 000 points through.
+
+    Empty at a default ``max_request_elements`` of 100 000 or more (the rows measure the
+    node as it starts by default); else the limit raised to 100 000 (the table says so).
+    """
+    if MAX_REQUEST_ELEMENTS >= BATCH_SIZES[-1]:
+        return ()
+    return ('-p', f'max_request_elements:={BATCH_SIZES[-1]}')
+
+
 def bench_node(sections, targets, client):
     """Round trips, throughput and batch calls of the node against the bare relay."""
     print('node ...', flush=True)
-    node = node_bench.start('node', '/bench_node')
+    node = node_bench.start('node', '/bench_node', batch_limit())
     events = node_bench.start('node', '/bench_events', ('-p', 'executor:=events'))
     bare = node_bench.start('bare', '/bench_bare')
     try:
@@ -200,7 +223,7 @@ def bench_batch(sections, targets, client):
     node_srv = '/bench_node/orientation_node/rotate_points'
     bare_srv = '/bench_bare/bare_relay/rotate_points'
     rows = []
-    for count, calls in ((10_000, 6 if QUICK else 20), (100_000, 2 if QUICK else 12)):
+    for count, calls in zip(BATCH_SIZES, (6, 2) if QUICK else (20, 12)):
         times = node_bench.lean_calls(count, calls, [node_srv, bare_srv])
         ours, bare = times[node_srv], times[bare_srv]
         ratio = statistics.median(ours) / statistics.median(bare)
@@ -211,6 +234,16 @@ def bench_batch(sections, targets, client):
         targets.check(f'batch_{count // 1000}k', f'`~/rotate_points` with {spaced(count)} '
                       'points against a bare echo server of the same type (median, as a '
                       'client sees it)', ratio, '<=', 1.10, unit='x')
+    print('batch: clouds ...', flush=True)
+    cloud_node = '/bench_node/orientation_node/rotate_cloud'
+    cloud_bare = '/bench_bare/bare_relay/rotate_cloud'
+    clouds = node_bench.lean_calls(BIG, 3 if QUICK else 10, [cloud_node, cloud_bare],
+                                   clouds=True)
+    ours, bare = clouds[cloud_node], clouds[cloud_bare]
+    cloud_ratio = statistics.median(ours) / statistics.median(bare)
+    targets.check('cloud_rt', f'`~/rotate_cloud` with {spaced(BIG)} points (float32 x, y, '
+                  'z) against a bare echo server of the same type (median, as a client '
+                  'sees it)', cloud_ratio, '<=', 1.5, unit='x')
     inside = node_bench.rotate_points_times(client, '/bench_node', 10_000, count=5)
     gc.freeze()     # the same with this process's heap out of the collector's scans
     try:
@@ -232,45 +265,194 @@ def bench_batch(sections, targets, client):
         '10 000 new Point objects trigger do not scan it) median '
         f'{statistics.median(frozen) * 1e3:.1f} ms. Why they differ: "Where the time goes" '
         'below.\n\n'
-        'Target: the node within 1.10x of the bare echo at 10 000 and 100 000 points.')
+        'Target: the node within 1.10x of the bare echo at 10 000 and 100 000 points.'
+        + ('' if not batch_limit() else
+           f' The node of these rows runs with `max_request_elements:={BATCH_SIZES[-1]}` '
+           f'(its default, {spaced(MAX_REQUEST_ELEMENTS)}, would refuse the larger row).')
+        + '\n\n`~/rotate_cloud` the same way: the lean client sends a '
+        f'{spaced(BIG)}-point sensor_msgs/PointCloud2 (float32 x, y, z, point_step '
+        f'{POINT_STEP}, {BIG * POINT_STEP / 1e6:.0f} MB) to the node, which re-frames it '
+        '(a rotation and a translation), and to a bare server of type RotateCloud that '
+        'echoes the cloud (bench/bare_relay.py), in turn, '
+        f'{len(ours)} calls each after one unmeasured. Median / p90 [ms].\n\n'
+        '| points | node | bare echo | node / bare (median) |\n|---:|---:|---:|---:|\n'
+        f'| {spaced(BIG)} | {statistics.median(ours) * 1e3:.1f} / {p90(ours) * 1e3:.1f} | '
+        f'{statistics.median(bare) * 1e3:.1f} / {p90(bare) * 1e3:.1f} | '
+        f'{cloud_ratio:.2f} |\n\nTarget: the node within 1.5x of the bare echo.')
+
+
+def stall_row(what, r):
+    """Return one table row of a :func:`node_bench.big_call_stall` result ``r``."""
+    return (f'| {what} | {r["call"]:.2f} | {r["tf_gap"] * 1e3:.0f} ({r["tf_count"]} in '
+            f'{r["seconds"]:.1f} s) | {r["sent"]} / {r["received"]} | '
+            f'{r["input_max"] * 1e3:.0f} | {r["rss_before"] / 1024:.0f} / '
+            f'{r["rss_peak"] / 1024:.0f} / {r["rss_after"] / 1024:.0f} |')
+
+
+STALL_HEAD = ('| call | client to result [s] | largest /tf gap [ms] (received in the window) '
+              '| inputs sent / answered | slowest input [ms] | node RSS before / peak / 2 s '
+              'after [MB] |\n|---|---:|---:|---:|---:|---:|')
 
 
 def bench_stall(sections, targets, client):
-    """Serve a 1 000 000-point call; watch the /tf re-stamp, the inputs and the memory."""
-    print('large request ...', flush=True)
-    points = 100_000 if QUICK else 1_000_000
-    child = 'bench_stall'
-    proc = node_bench.start('node', '/bench_stall', ('-p', f'child_frame_id:={child}'))
+    """
+    Large requests: /tf and the inputs while one is served, memory, the profile, the limit.
+
+    Three nodes side by side, each with a child frame of its own: ``default`` (as it
+    starts by default), ``profile`` (the same with the large-data Fast DDS profile, its
+    callers too) and ``raised`` (``max_request_elements`` raised to :data:`BIG`, for the
+    ``~/rotate_points`` sizes beyond the default limit).
+    """
+    print('large requests ...', flush=True)
+    raised = max(BIG, max(SWEEP))
+    procs = {
+        'default': node_bench.start('node', '/bench_stall',
+                                    ('-p', 'child_frame_id:=bench_stall')),
+        'profile': node_bench.start('node', '/bench_shm', ('-p', 'child_frame_id:=bench_shm'),
+                                    env=node_bench.profile_env()),
+        'raised': node_bench.start('node', '/bench_raised', (
+            '-p', 'child_frame_id:=bench_raised', '-p', f'max_request_elements:={raised}')),
+        'bare': node_bench.start('bare', '/bench_stall_bare'),
+    }
+    ns = {'default': '/bench_stall', 'profile': '/bench_shm', 'raised': '/bench_raised'}
+    env = {'default': None, 'profile': node_bench.profile_env(), 'raised': None}
     try:
-        client.wait_on_graph('/bench_stall/orientation_node/rotate_points')
-        r = node_bench.big_call_stall(client, '/bench_stall', proc.pid, points, child)
+        bare_srv = '/bench_stall_bare/bare_relay/rotate_cloud'
+        client.wait_on_graph(bare_srv)
+        for key in ns:
+            client.wait_on_graph(f'{ns[key]}/orientation_node/rotate_cloud')
+            client.wait_on_graph(f'{ns[key]}/orientation_node/rotate_points')
+        # the profile is loaded: the node writes into a segment of its size (64 MiB), not
+        # into Fast DDS's default one (512 KiB); checked before any other process has it
+        segments = node_bench.shm_segments(procs['profile'].pid)
+        if not segments or segments[-1] < 64 * 2 ** 20:
+            raise RuntimeError(f'the node started with {node_bench.PROFILE} maps no 64 MiB '
+                               f'shared-memory segment (segments: {segments}): not loaded')
+
+        def stall(key, points, service):
+            return node_bench.big_call_stall(client, ns[key], procs[key].pid, points,
+                                             ns[key][1:], service, env=env[key])
+        rounds = 1 if QUICK else 2
+        cloud = {'default': [], 'profile': []}
+        points_default = []
+        trips = {'default': [], 'profile': []}
+        cloud_srv = {key: f'{ns[key]}/orientation_node/rotate_cloud' for key in ns}
+        for _ in range(rounds):    # interleaved, so the machine's mood is shared
+            for key in ('default', 'profile'):
+                print(f'large requests: {spaced(BIG)}-point rotate_cloud, {key} ...',
+                      flush=True)
+                cloud[key].append(stall(key, BIG, 'rotate_cloud'))
+            print(f'large requests: {spaced(MAX_REQUEST_ELEMENTS)}-point rotate_points '
+                  '(the default limit) ...', flush=True)
+            points_default.append(stall('default', MAX_REQUEST_ELEMENTS, 'rotate_points'))
+            for key in ('default', 'profile'):
+                trips[key] += node_bench.lean_calls(BIG, 3 if QUICK else 5, [cloud_srv[key]],
+                                                    clouds=True, env=env[key])[cloud_srv[key]]
+        print(f'large requests: rotate_points beyond the limit ({", ".join(map(spaced, SWEEP))}'
+              ') ...', flush=True)
+        sweep = [stall('raised', n, 'rotate_points') for n in SWEEP]
+        print(f'large requests: {spaced(BIG)} points, rotate_points against rotate_cloud ...',
+              flush=True)
+        raised_cloud = node_bench.lean_calls(BIG, 3 if QUICK else 5, [cloud_srv['raised']],
+                                             clouds=True)[cloud_srv['raised']]
+        # the floor of the memory: a bare rclpy echo server of the same type, one call
+        node_bench.reset_peak(procs['bare'].pid)
+        bare_before = node_bench.rss_kib(procs['bare'].pid)
+        node_bench.lean_calls(BIG, 1, [bare_srv], warmup=0, clouds=True)
+        bare_growth = (node_bench.rss_kib(procs['bare'].pid, 'VmHWM') - bare_before) * 1024
+        points_srv = f'{ns["raised"]}/orientation_node/rotate_points'
+        raised_points = node_bench.lean_calls(BIG, 1 if QUICK else 2, [points_srv],
+                                              warmup=0)[points_srv]
     finally:
-        node_bench.stop(proc)
-    tf_rate = 20.0
-    per_point = (r['rss_peak'] - r['rss_before']) * 1024 / points
+        for proc in procs.values():
+            node_bench.stop(proc)
+    cloud_bytes = BIG * POINT_STEP
+    first = cloud['default'][0]     # the first large call of a fresh node
+    growth = (first['rss_peak'] - first['rss_before']) * 1024
+    by_cloud = statistics.median(raised_points) / statistics.median(raised_cloud)
+    default_calls = cloud['default'] + points_default
+    rows = [stall_row(f'`~/rotate_cloud`, {spaced(BIG)} points, default transports', r)
+            for r in cloud['default']]
+    rows += [stall_row(f'`~/rotate_cloud`, {spaced(BIG)} points, large-data profile', r)
+             for r in cloud['profile']]
+    rows += [stall_row(f'`~/rotate_points`, {spaced(MAX_REQUEST_ELEMENTS)} points (the '
+                       'default limit)', r) for r in points_default]
+    sweep_rows = [f'| {spaced(n)} | {r["call"]:.2f} | {r["tf_gap"] * 1e3:.0f} | '
+                  f'{r["input_max"] * 1e3:.0f} | {r["sent"]} / {r["received"]} | '
+                  f'{(r["rss_peak"] - r["rss_before"]) / 1024:.0f} |'
+                  for n, r in zip(SWEEP, sweep)]
+
+    def med(values):
+        return statistics.median(values) * 1e3
+
+    def gaps(rs):
+        return ', '.join(f'{r["tf_gap"] * 1e3:.0f}' for r in rs)
     sections.append(
-        f'### A large request\n\nOne `~/rotate_points` call of {spaced(points)} points (a lean '
-        'client process of its own; the window opens when it calls), while this process '
-        f'receives the node\'s /tf (`tf_rate` {tf_rate:g} Hz) and sends `axis_angle` at 50 '
-        'Hz, each timed until its quaternion returns; the node\'s resident memory is sampled '
-        'all along.\n\n'
-        '| what | measured |\n|---|---:|\n'
-        f'| the call, client to result | {r["call"]:.2f} s |\n'
-        f'| largest gap between two /tf messages meanwhile ({r["tf_count"]} received in '
-        f'{r["seconds"]:.1f} s) | {r["tf_gap"] * 1e3:.0f} ms |\n'
-        f'| inputs sent / answered meanwhile | {r["sent"]} / {r["received"]} |\n'
-        f'| slowest input round trip meanwhile | {r["input_max"] * 1e3:.0f} ms |\n'
-        f'| node RSS before / peak / 2 s after [MB] | {r["rss_before"] / 1024:.0f} / '
-        f'{r["rss_peak"] / 1024:.0f} / {r["rss_after"] / 1024:.0f} |\n'
-        f'| peak growth per point | {per_point:.0f} B |\n\n'
-        'Targets: the largest /tf gap within 2 / tf_rate, every input answered, the slowest '
-        'within 2 / tf_rate too.')
-    targets.check('stall_tf', f'the largest /tf gap while a {spaced(points)}-point call is '
-                  'served', r['tf_gap'] * 1e3, '<=', 2000 / tf_rate, unit='ms')
-    targets.check('stall_inputs', 'inputs not answered while it is served',
-                  r['sent'] - r['received'], '<=', 0)
-    targets.check('stall_latency', 'the slowest input round trip while it is served',
-                  r['input_max'] * 1e3, '<=', 2000 / tf_rate, unit='ms')
+        '### Large requests\n\nEach call comes from a lean client process of its own '
+        '(bench/call_client.py; the window opens when it calls) while this process '
+        f'receives the node\'s /tf (`tf_rate` {TF_RATE:g} Hz, only that node\'s child frame) '
+        'and sends `axis_angle` at 50 Hz, each timed until its quaternion returns; the '
+        'node\'s resident memory is sampled all along and its peak (`VmHWM`, reset just '
+        f'before the call) read after it. Clouds: {spaced(BIG)} points, float32 x, y, z, '
+        f'point_step {POINT_STEP} ({cloud_bytes / 1e6:.0f} MB). Three nodes run side by '
+        'side: one as it starts by default, one with the large-data profile '
+        '(`FASTRTPS_DEFAULT_PROFILES_FILE=orientation_node/config/large_data_fastdds.xml`, '
+        'its callers with it too; this observing process without it), and one with '
+        f'`max_request_elements:={raised}`; {rounds} interleaved round(s).\n\n'
+        + STALL_HEAD + '\n' + '\n'.join(rows) +
+        f'\n\nPeak memory of the first {spaced(BIG)}-point `~/rotate_cloud` call of a fresh '
+        f'node above the idle node: {growth / 1e6:.0f} MB, {growth / cloud_bytes:.2f}x the '
+        'cloud\'s bytes; a bare rclpy server of the same type that echoes the cloud '
+        f'(bench/bare_relay.py, its first call too): {bare_growth / 1e6:.0f} MB, '
+        f'{bare_growth / cloud_bytes:.2f}x.\n\n'
+        '**The large-data profile** (checked: the node started with it maps a '
+        f'shared-memory segment of {segments[-1] / 2 ** 20:.0f} MiB; Fast DDS\'s default is '
+        f'512 KiB): `~/rotate_cloud` with {spaced(BIG)} points, lean client, '
+        f'{len(trips["default"])} calls each in {rounds} interleaved round(s), median / p90 '
+        '[ms]:\n\n'
+        '| transports | round trip | largest /tf gap per call [ms] |\n|---|---:|---:|\n'
+        f'| Fast DDS built-in (default) | {med(trips["default"]):.1f} / '
+        f'{p90(trips["default"]) * 1e3:.1f} | {gaps(cloud["default"])} |\n'
+        f'| large-data profile | {med(trips["profile"]):.1f} / '
+        f'{p90(trips["profile"]) * 1e3:.1f} | {gaps(cloud["profile"])} |\n\n'
+        '**`~/rotate_points` beyond the default limit** (the node with '
+        f'`max_request_elements:={raised}`; one call per size), to choose the default '
+        f'(now {spaced(MAX_REQUEST_ELEMENTS)}): the largest size whose /tf gap stays '
+        f'within 2 / tf_rate = {2000 / TF_RATE:.0f} ms with margin.\n\n'
+        '| points | client to result [s] | largest /tf gap [ms] | slowest input [ms] | '
+        'inputs sent / answered | peak RSS growth [MB] |\n'
+        '|---:|---:|---:|---:|---:|---:|\n' + '\n'.join(sweep_rows) +
+        f'\n\nThe same {spaced(BIG)} points on that node, lean client: `~/rotate_points` '
+        f'median {statistics.median(raised_points):.2f} s of {len(raised_points)} '
+        f'({", ".join(f"{t:.2f}" for t in raised_points)} s), `~/rotate_cloud` median '
+        f'{med(raised_cloud):.1f} ms of {len(raised_cloud)}: rotate_cloud '
+        f'{by_cloud:.0f}x faster.\n\n'
+        'Targets: the largest /tf gap within 2 / tf_rate during a '
+        f'{spaced(BIG)}-point `~/rotate_cloud` call and during a `~/rotate_points` call '
+        'of the default limit (the worst of the rounds, default transports), every input '
+        'answered, the slowest within 2 / tf_rate too; peak memory of the cloud call '
+        'within 4x its bytes; rotate_cloud at least 30x faster than the same points '
+        'through rotate_points.')
+    targets.check('stall_tf_cloud', f'the largest /tf gap while a {spaced(BIG)}-point '
+                  '`~/rotate_cloud` call is served (worst of the rounds)',
+                  max(r['tf_gap'] for r in cloud['default']) * 1e3, '<=', 2000 / TF_RATE,
+                  unit='ms')
+    targets.check('stall_tf_points', f'the largest /tf gap while a '
+                  f'{spaced(MAX_REQUEST_ELEMENTS)}-point `~/rotate_points` call (the default '
+                  'limit) is served (worst of the rounds)',
+                  max(r['tf_gap'] for r in points_default) * 1e3, '<=', 2000 / TF_RATE,
+                  unit='ms')
+    targets.check('stall_inputs', 'inputs not answered while those calls are served',
+                  sum(r['sent'] - r['received'] for r in default_calls), '<=', 0)
+    targets.check('stall_latency', 'the slowest input round trip while those calls are served',
+                  max(r['input_max'] for r in default_calls) * 1e3, '<=', 2000 / TF_RATE,
+                  unit='ms')
+    targets.check('cloud_memory', f'the node\'s peak RSS during a {spaced(BIG)}-point '
+                  '`~/rotate_cloud` call above the idle node, against the cloud\'s bytes',
+                  growth / cloud_bytes, '<=', 4.0, unit='x')
+    targets.check('cloud_vs_points', f'{spaced(BIG)} points through `~/rotate_points` '
+                  '(limit raised) against `~/rotate_cloud` (median round trips)', by_cloud,
+                  '>=', 30.0, unit='x')
 
 
 def bench_sensors(sections, targets, client):
@@ -337,42 +519,41 @@ def bench_sensors(sections, targets, client):
 
 
 def bench_startup(sections, targets):
-    """Import time of the library and start-up time of the node."""
+    """Import time of the library and start-up time of the node against a bare one."""
     print('start-up ...', flush=True)
     imp = math_bench.import_time(sys.executable)
-    starts = node_bench.startup_time(runs=12)
+    starts = node_bench.startup_time(runs=4 if QUICK else 12)
 
     def spread(times):
-        times = sorted(times)
-        picked = (times[0], statistics.median(times), times[-1])
+        picked = (min(times), statistics.median(times), max(times))
         return ' / '.join(f'{t * 1e3:.0f}' for t in picked)
-    n = len(starts['own'])
+
+    def late(times):
+        return sum(t > 1.0 for t in times)
+    n = len(starts['node'])
+    ratio = statistics.median(starts['node']) / statistics.median(starts['services'])
     sections.append(
         '### Start-up\n\n| what | time [ms] |\n|---|---:|\n'
         f'| `import orientation_node.rotation` (fresh interpreter, best of 7) | '
         f'{imp * 1e3:.2f} |\n'
-        f'| process start → the node\'s own services on a running client\'s graph '
-        f'(best / median / worst of {n}) | {spread(p[0] for p in starts["own"])} |\n'
-        f'| process start → all services, those of its hidden node too | '
-        f'{spread(p[1] for p in starts["own"])} |\n'
-        f'| the same with `arrays_participant:=node` (one participant; {n} starts '
-        f'interleaved with those above) | {spread(p[1] for p in starts["node"])} |\n\n'
-        'Targets: import under 20 ms; start-up not worse than with one participant '
-        '(`arrays_participant:=node`, which starts as the node did before it had a hidden '
-        'node), median against median, within 1.2x for the spread of Fast DDS\'s '
-        'discovery. With the default '
-        '`arrays_participant:=own` the services with arrays come from a participant of '
-        'their own, which Fast DDS now and then discovers seconds later '
-        '(bench/where_the_time_goes.md).')
+        f'| process start → all 11 of the node\'s services on a running client\'s graph '
+        f'(best / median / worst of {n}; {late(starts["node"])} over 1 s) | '
+        f'{spread(starts["node"])} |\n'
+        '| the same for a bare rclpy node with the same 11 services '
+        f'(`bench/bare_relay.py services`; '
+        f'{n} starts interleaved with those above; {late(starts["services"])} over 1 s) | '
+        f'{spread(starts["services"])} |\n\n'
+        f'Node / bare, median against median: {ratio:.2f}x.\n\n'
+        'Targets: import under 20 ms; start-up within 1.2x of the bare node\'s, median '
+        'against median. Both are one participant in one context; the client is this '
+        'process, up all along, as a user\'s running client would be; the starts are '
+        'interleaved at seeded random pauses (0.3-3.3 s), as Fast DDS\'s endpoint '
+        'discovery of a new participant now and then waits for the running client\'s '
+        'next announcement, up to 3 s (bench/where_the_time_goes.md).')
     targets.check('import', '`import orientation_node.rotation`', imp * 1e3, '<', 20,
                   unit='ms')
-    for key, what, index in (
-            ('startup_own', 'the node\'s own services', 0),
-            ('startup_all', 'all services, those of the hidden node too', 1)):
-        targets.check(key, f'process start to {what} (median), against the same with one '
-                      'participant', statistics.median(p[index] for p in starts['own'])
-                      / statistics.median(p[index] for p in starts['node']), '<=', 1.2,
-                      unit='x')
+    targets.check('startup', 'process start to all 11 services (median), against a bare '
+                  'rclpy node with the same services', ratio, '<=', 1.2, unit='x')
 
 
 def main(argv=None):
