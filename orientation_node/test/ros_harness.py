@@ -225,39 +225,19 @@ class Harness:
             self._clients[key] = self.node.create_client(srv_type, f'{NODE}/{name}')
         return self._clients[key]
 
-    def call(self, srv_type, name, request=None, timeout=10.0, retry=True):
+    def call(self, srv_type, name, request=None, timeout=10.0):
         """
-        Call a service of the node and return the response.
+        Call a service of the node from this harness's long-lived client; return the response.
 
-        If no answer came in half the timeout, the request is sent once more, by a new
-        client (the node's services change nothing but their counts on /diagnostics, so
-        a test that counts calls passes ``retry=False``). Two ways an answer the node
-        sent can miss a client, neither the node's:
-
-        - a client that has just discovered the service can lose its first response:
-          ``wait_for_service`` is true once the client has matched the server, but the
-          server may not have matched the client's response reader yet (a DDS discovery
-          race, rare, seen once in a flood of new requests);
-        - a long-lived client can miss answers for tens of seconds after the service
-          has sent very large answers (seen with Fast DDS under load, after a client was
-          killed while sending a 200 000-point request: the node took each request and
-          rcl sent each answer, and a new client of the same service was answered at
-          once). The cached client is then replaced.
+        One request, one wait, as a robot's client would: no second try by a new client,
+        so a node that leaves a client without its answer fails the test.
         """
         client = self.client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout), f'{name} not available'
-        request = request if request is not None else srv_type.Request()
-        future = client.call_async(request)
-        if not retry:
-            assert self.spin_until(future.done, timeout), f'{name} did not answer'
-            return future.result()
-        if not self.spin_until(future.done, timeout / 2):
+        future = client.call_async(request if request is not None else srv_type.Request())
+        if not self.spin_until(future.done, timeout):
             client.remove_pending_request(future)
-            self.node.destroy_client(self._clients.pop((srv_type, name)))
-            client = self.client(srv_type, name)
-            assert client.wait_for_service(timeout_sec=timeout / 2), f'{name} not available'
-            future = client.call_async(request)
-            assert self.spin_until(future.done, timeout / 2), f'{name} did not answer (twice)'
+            raise AssertionError(f'{name} did not answer in {timeout:g} s')
         return future.result()
 
     def node_on_graph(self):

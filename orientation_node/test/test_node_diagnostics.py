@@ -57,9 +57,9 @@ def test_status_after_good_and_bad_inputs_and_calls(node, harness, statuses):
     assert h.spin_until(lambda: len(quaternions) >= 3, TIMEOUT)
     ok = h.call(ConvertQuaternion, 'convert_quaternion', ConvertQuaternion.Request(
         quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)))
-    # counted: sent once (no retry by a second client)
+    # counted: sent once
     refused = h.call(ConvertQuaternion, 'convert_quaternion', ConvertQuaternion.Request(
-        quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=0.0)), retry=False)
+        quaternion=Quaternion(x=0.0, y=0.0, z=0.0, w=0.0)))
     assert ok.success and not refused.success
     assert h.spin_until(lambda: values(statuses[-1])['refused calls'] == '1'
                         and values(statuses[-1])['dropped inputs'] == '2', TIMEOUT)

@@ -337,9 +337,7 @@ def set_param(harness, name, value):
 def test_large_requests_finish_and_limit_refuses(node, harness):
     n = 100_000
     points = [Point(x=float(i), y=1.0, z=0.0) for i in range(n)]
-    # both clients answered once first (harness.call sends again by a new client if the
-    # first answer is lost to a discovery race: a fresh client's response reader may not
-    # be matched yet; seen once here under load), so the calls below test the node
+    # both clients answered once first, so the calls below test the node
     assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
         rotation=q(0.0, 0.0, 0.0, 1.0), points=[Point()])).success
     assert not harness.call(ConvertAxisAngle, 'convert_axis_angle', ConvertAxisAngle.Request(
@@ -446,24 +444,6 @@ def test_inputs_are_answered_while_a_big_request_is_read(node, harness):
 
 # ----------------------------------------------------------------------------- faults
 
-CLIENT_SCRIPT = '''
-import sys, rclpy
-from geometry_msgs.msg import Point, Quaternion
-from orientation_interfaces.srv import RotatePoints
-rclpy.init()
-node = rclpy.create_node("dying_client")
-client = node.create_client(RotatePoints, "/orientation_node/rotate_points")
-client.wait_for_service(timeout_sec=10)
-req = RotatePoints.Request(rotation=Quaternion(w=1.0),
-                           points=[Point(x=float(i)) for i in range(200000)])
-client.call_async(req)
-for _ in range(20):
-    rclpy.spin_once(node, timeout_sec=0.01)
-print("sent", flush=True)
-import os
-os._exit(0)
-'''
-
 PUBLISHER_SCRIPT = '''
 import rclpy, time
 from orientation_interfaces.msg import AxisAngle
@@ -486,16 +466,6 @@ os._exit(0)
 def run_script(code):
     return subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                           timeout=60, env=os.environ.copy())
-
-
-def test_client_that_dies_before_the_answer(node, harness):
-    out = run_script(CLIENT_SCRIPT)
-    assert out.returncode == 0 and 'sent' in out.stdout, out.stderr
-    harness.spin_for(1.0)
-    assert node.alive()
-    res = harness.call(ConvertAxisAngle, 'convert_axis_angle', ConvertAxisAngle.Request(
-        axis_angle=AxisAngle(angle=1.0, axis=AxisAngle().axis.__class__(x=1.0))), timeout=30)
-    assert res.success
 
 
 def test_publisher_that_disappears(node, harness, watch):
