@@ -16,6 +16,7 @@ Data flows one way: message -> :mod:`.conversions` -> :mod:`.rotation` ->
 a pure function and cached, so no callback reads a parameter per message.
 """
 
+import faulthandler
 import functools
 import gc
 import os
@@ -58,6 +59,10 @@ from orientation_node.streams import reframe_cloud, SensorStreams
 
 #: Seconds between two warnings from the same place about bad topic input.
 WARN_THROTTLE_SEC = 1.0
+#: How long a refused start may take to tear down after its line [s]; then it exits anyway.
+REFUSED_EXIT_SEC = 1.5
+# nodes whose construction failed, torn down by main() after the refusal line
+_HALF_BUILT = []
 #: The QoS of tf2_ros.TransformBroadcaster (dynamic transforms): reliable, volatile, last 100.
 TF_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE,
@@ -140,6 +145,16 @@ class OrientationNode(Node):
         #: when a service last answered (time.monotonic()), or None
         self.answered_at = None
         super().__init__('orientation_node', start_parameter_services=False, **kwargs)
+        try:
+            self._build()
+        except BaseException:
+            # its participant is torn down by main(), within a bound, not whenever the
+            # garbage collector or the interpreter's exit gets to it
+            _HALF_BUILT.append(self)
+            raise
+
+    def _build(self):
+        """Create everything of the node after rclpy's Node (see __init__)."""
         self.parameter_state = NodeParameters(self)
         s = self.settings
         self._composed = s.initial_pose
@@ -252,6 +267,8 @@ class OrientationNode(Node):
 
     def destroy_node(self):
         """Stop the service thread (a call in progress ends first), then destroy the node."""
+        if not hasattr(self, 'worker'):   # half built: nothing of ours runs yet
+            return super().destroy_node()
         self.worker.stop()
         # an answer sent just before the stop gets its time to reach the client
         batch.grace(self.answered_at)
@@ -516,14 +533,40 @@ def main(args=None):
     except ExternalShutdownException:
         pass
     except startup.StartupError as error:
-        print(f'{startup.PREFIX}{error}', file=sys.stderr)
+        print(f'{startup.PREFIX}{error}', file=sys.stderr, flush=True)
         code = 1
     finally:
         stop.ignore_further()
+        if code:
+            _refused_exit(code)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+def _refused_exit(code):
+    """
+    Tear down what a refused start made, then end the process with ``code`` at once.
+
+    The middleware's tear-down joins its threads with no bound (a peer that died holding
+    a shared-memory lock costs it a second or more per lock), and by now signals are
+    ignored: a watchdog outside the interpreter lock (faulthandler's) ends the process
+    with exit code 1 after :data:`REFUSED_EXIT_SEC` if it is not done by then. The
+    interpreter's own finalization is skipped: there is nothing left for it to do.
+    """
+    sys.stdout.flush()
+    sys.stderr.flush()
+    quiet = open(os.devnull, 'w')   # the watchdog's dump of the stacks goes nowhere
+    faulthandler.dump_traceback_later(REFUSED_EXIT_SEC, exit=True, file=quiet)
+    try:
+        while _HALF_BUILT:
+            _HALF_BUILT.pop().destroy_node()
+        rclpy.try_shutdown()
+    except BaseException:   # noqa: B902 - the line is out; nothing else may be printed
+        pass
+    finally:
+        os._exit(code)
 
 
 def _start(args):
