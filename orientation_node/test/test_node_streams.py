@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 import re
 import shlex
+import subprocess
 import tempfile
 
 from geometry_msgs.msg import TransformStamped
@@ -464,7 +465,10 @@ def test_bad_stream_parameter_at_start_is_one_line_and_exit_1(harness, block, re
         f.write('/**:\n  ros__parameters:\n    streams: [imu0]\n    ' + block + '\n')
     proc = NodeProcess('--params-file', path)
     try:
-        code = proc.proc.wait(30)
+        try:
+            code = proc.proc.wait(30)
+        except subprocess.TimeoutExpired:   # which side of its line it waited on
+            raise AssertionError('no exit in 30 s; printed:\n' + proc.output()) from None
         out = proc.output()
         assert code == 1, out
         assert reason in out, out
