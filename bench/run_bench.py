@@ -322,11 +322,11 @@ def bench_stall(sections, targets, client):
         for key in ns:
             client.wait_on_graph(f'{ns[key]}/orientation_node/rotate_cloud')
             client.wait_on_graph(f'{ns[key]}/orientation_node/rotate_points')
-        # the profile is loaded: the node writes into a segment of its size (64 MiB), not
+        # the profile is loaded: the node writes into a segment of its size (32 MiB), not
         # into Fast DDS's default one (512 KiB); checked before any other process has it
         segments = node_bench.shm_segments(procs['profile'].pid)
-        if not segments or segments[-1] < 64 * 2 ** 20:
-            raise RuntimeError(f'the node started with {node_bench.PROFILE} maps no 64 MiB '
+        if not segments or segments[-1] < 32 * 2 ** 20:
+            raise RuntimeError(f'the node started with {node_bench.PROFILE} maps no 32 MiB '
                                f'shared-memory segment (segments: {segments}): not loaded')
 
         def stall(key, points, service):
