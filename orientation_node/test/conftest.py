@@ -51,8 +51,9 @@ def ros_context():
 @pytest.fixture(scope='module')
 def harness(ros_context):
     """Return an rclpy helper node in the test process (one per test module)."""
-    from ros_harness import Harness
+    from ros_harness import calibrate, Harness
     h = Harness(f'orientation_test_{os.getpid()}')
+    calibrate(h)
     yield h
     h.close()
 
@@ -68,3 +69,14 @@ def node(harness):
     code = proc.stop()
     assert code == 0, proc.output()
     harness.wait_gone()
+
+
+def pytest_terminal_summary(terminalreporter):
+    """Say how busy the machine was at the start of the run and how waits were scaled."""
+    import sys
+    harness = sys.modules.get('ros_harness')
+    if harness is not None and harness.CALIBRATION is not None:
+        median, load = harness.CALIBRATION
+        terminalreporter.write_line(
+            f'node tests: a service round trip took {median * 1e3:.2f} ms at the start '
+            f'(load average {load:.2f}); their waits were scaled by {harness.PATIENCE:.2f}')

@@ -160,6 +160,51 @@ def node_with_params(harness, text, prefix='params_'):
         os.unlink(path)
 
 
+#: How much slower than a quiet machine this one is now, at the start of the run; every
+#: wait of the harness (its timeouts, and spin_for's "nothing more came" windows) is
+#: scaled by it, so a busy machine gets longer waits instead of failures (calibrate()).
+PATIENCE = 1.0
+#: What calibrate() measured: (median round trip [s], load average), or None.
+CALIBRATION = None
+#: A bare service round trip within one process on this machine kind when quiet [s].
+QUIET_ROUND_TRIP = 0.0015
+#: The most a wait is stretched.
+MOST_PATIENCE = 10.0
+
+
+def calibrate(harness, calls=40):
+    """
+    Measure this machine's round trip now and set :data:`PATIENCE` from it (once a run).
+
+    A std_srvs/Trigger service and client in the harness's own node: the median of
+    ``calls`` round trips against :data:`QUIET_ROUND_TRIP`, between 1 and
+    :data:`MOST_PATIENCE`.
+    """
+    global PATIENCE, CALIBRATION
+    if CALIBRATION is not None:
+        return CALIBRATION
+    from std_srvs.srv import Trigger
+    srv = harness.node.create_service(Trigger, '_calibration', lambda req, res: res)
+    client = harness.node.create_client(Trigger, '_calibration')
+    try:
+        assert client.wait_for_service(timeout_sec=30.0), 'calibration service not found'
+        times = []
+        for _ in range(calls):
+            t0 = time.monotonic()
+            future = client.call_async(Trigger.Request())
+            while not future.done():
+                harness.executor.spin_once(timeout_sec=0.05)
+            times.append(time.monotonic() - t0)
+    finally:
+        harness.node.destroy_client(client)
+        harness.node.destroy_service(srv)
+    times.sort()
+    median = times[len(times) // 2]
+    PATIENCE = min(MOST_PATIENCE, max(1.0, median / QUIET_ROUND_TRIP))
+    CALIBRATION = (median, os.getloadavg()[0])
+    return CALIBRATION
+
+
 class Harness:
     """An rclpy node in the test process, spun on demand."""
 
@@ -177,8 +222,8 @@ class Harness:
         self.node.destroy_node()
 
     def spin_until(self, predicate, timeout=10.0):
-        """Spin until ``predicate()`` is true; return whether it became true."""
-        deadline = time.monotonic() + timeout
+        """Spin until ``predicate()`` is true, at most ``timeout`` × PATIENCE; say if it is."""
+        deadline = time.monotonic() + timeout * PATIENCE
         while not predicate():
             remaining = deadline - time.monotonic()
             if remaining <= 0:
@@ -213,8 +258,8 @@ class Harness:
                 return None
 
     def spin_for(self, seconds):
-        """Spin for a while (to let messages arrive)."""
-        deadline = time.monotonic() + seconds
+        """Spin for ``seconds`` × PATIENCE (to let messages arrive)."""
+        deadline = time.monotonic() + seconds * PATIENCE
         while time.monotonic() < deadline:
             self.executor.spin_once(timeout_sec=0.02)
 

@@ -1,7 +1,10 @@
 """
 Load over real DDS: a burst of 10 000 valid messages at 1000 msg/s, none lost.
 
-Reliable QoS and the default depth (10) on the sending publisher and on the node.
+Reliable QoS and the default depth (10) on the sending publisher and on the node. It
+holds at any load: the node keeps every input (input_history keep_all) and the sender is
+reliable, so a busy machine delays the burst and loses none of it (the load it ran at
+is printed with the counts).
 The sender and the consumer (of ``quaternion`` and ``pose``) are their own lean
 processes (load_peers.py), so what is measured is the node, not this test's
 client. Memory: the node's RSS before and after the burst.
@@ -37,7 +40,8 @@ def test_burst_of_10000_at_1000_per_second_none_lost_memory_flat(node, harness):
     processed = round(float(angle) / 1e-4)
     print(f'\nburst: {TOTAL} sent in {elapsed:.2f} s ({TOTAL / elapsed:.0f} msg/s), '
           f'{processed} composed into the pose, {received} received on quaternion, '
-          f'node RSS {rss_before} -> {rss_after} KiB')
+          f'node RSS {rss_before} -> {rss_after} KiB, load average '
+          f'{os.getloadavg()[0]:.2f}')
     # the sender's pace is the machine's, not the node's: printed above, not asserted
     # (timing lives in `make bench`)
     assert received == TOTAL
