@@ -89,7 +89,7 @@ def _view(buffer, dtype, offset, grid):
 
 #: Points re-framed per numpy pass: bounds the float64 temporaries (about 100 B per point
 #: of a pass) whatever the size of the cloud.
-CHUNK = 65536
+CHUNK = 16384
 
 
 def transform_into(buffer, grid, matrix, translation):

@@ -208,3 +208,19 @@ def test_fields_that_touch_but_do_not_overlap_are_accepted():
     grid = cloud.layout([('x', 8, F64, 1), ('y', 0, F32, 1), ('z', 4, F32, 1)], 16, 16, 1, 1,
                         False, 16)
     assert grid.offsets == (8, 0, 4) and [d.itemsize for d in grid.dtypes] == [8, 4, 4]
+
+
+@pytest.mark.parametrize('chunk', [1, 2, 3, 7, 100])
+@pytest.mark.parametrize('rows,cols', [(1, 10), (4, 5), (6, 1)])
+def test_the_numpy_passes_give_the_same_bytes_as_one_pass(monkeypatch, chunk, rows, cols):
+    # passes of whole rows (a row shorter than a pass) or of parts of a row (longer):
+    # every point is re-framed once, with the same floats as in one pass
+    fields = [('x', 0, F32), ('y', 4, F32), ('z', 8, F32), ('i', 12, F32)]
+    points = random_points(random.Random(rows * 100 + cols), rows, cols)
+    for row in points:
+        for point in row:
+            point['i'] = 7.0
+    q, t = rot.normalize((0.3, -0.2, 0.9, 0.1)), (1.0, -2.0, 0.5)
+    whole = run(points, fields, 16, q, t, row_pad=4)[1]
+    monkeypatch.setattr(cloud, 'CHUNK', chunk)
+    assert run(points, fields, 16, q, t, row_pad=4)[1] == whole
