@@ -42,8 +42,10 @@ from orientation_node import rotation as rot
 __all__ = ['Worker', 'WorkerGroup', 'grace', 'rotate_in_place']
 
 _LOGGER = get_logger('orientation_node.batch')
-#: How long a stop waits for a call in progress [s] (README, "Stopping").
-STOP_TIMEOUT_SEC = 5.0
+#: How long a stop waits for a call in progress [s] (README, "Faults"): longer than any
+#: call at the default limits on a quiet machine (compose_poses with 100 000 poses is the
+#: slowest), shorter than the 10 s after which ros2 launch kills a node that has not ended.
+STOP_TIMEOUT_SEC = 7.0
 #: How long the node stays after a call answered during a stop [s].
 ANSWER_GRACE_SEC = 1.0
 
@@ -95,6 +97,8 @@ class Worker:
         self._thread = None
         #: the name of the service whose call the thread is executing, or None
         self.busy = None
+        #: when the thread last ended a call, its answer sent (time.monotonic()), or None
+        self.sent_at = None
 
     def create_service(self, srv_type, name, callback):
         """Create the node's service ``name`` in this group."""
@@ -142,6 +146,7 @@ class Worker:
             finally:
                 gc.enable()
                 self.busy = None
+                self.sent_at = time.monotonic()
             error = handler.exception()
             if isinstance(error, InvalidHandle) and self._stopping:
                 continue    # the send of a call a stop abandoned (and reported)

@@ -97,8 +97,10 @@ def _guarded_service(callback):
             response.message = f'internal error: {error!r}'
             return response
         finally:
-            # a stop right after this gives the answer time to leave (destroy_node)
+            # a stop right after this gives the answer time to leave (destroy_node): the
+            # time is taken again once the executor's step (its send) is over (stepped)
             self.answered_at = time.monotonic()
+            self._answered = True
     return wrapper
 
 
@@ -142,8 +144,9 @@ class OrientationNode(Node):
 
         :raises orientation_node.startup.StartupError: if a value given at start is invalid
         """
-        #: when a service last answered (time.monotonic()), or None
+        #: when a service of the node's executor last answered (time.monotonic()), or None
         self.answered_at = None
+        self._answered = False
         super().__init__('orientation_node', start_parameter_services=False, **kwargs)
         try:
             self._build()
@@ -271,8 +274,20 @@ class OrientationNode(Node):
             return super().destroy_node()
         self.worker.stop()
         # an answer sent just before the stop gets its time to reach the client
-        batch.grace(self.answered_at)
+        batch.grace(max((t for t in (self.answered_at, self.worker.sent_at) if t is not None),
+                        default=None))
         return super().destroy_node()
+
+    def stepped(self):
+        """
+        Note that the node's executor ended a step (call after each one).
+
+        A step in which a service answered has sent that answer by now: a stop soon after
+        gives it :data:`~orientation_node.batch.ANSWER_GRACE_SEC` from here.
+        """
+        if self._answered:
+            self._answered = False
+            self.answered_at = time.monotonic()
 
     # ------------------------------------------------------------------ settings
 
@@ -535,10 +550,15 @@ def main(args=None):
     except startup.StartupError as error:
         print(f'{startup.PREFIX}{error}', file=sys.stderr, flush=True)
         code = 1
+    except Exception as error:  # noqa: B902 - a bug of the start: still one line
+        if node is not None:
+            raise
+        print(f'{startup.PREFIX}internal error: {error!r}', file=sys.stderr, flush=True)
+        code = 1
     finally:
         stop.ignore_further()
-        if code:
-            _refused_exit(code)
+        if code or _HALF_BUILT:
+            _refused_exit(code or 1)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
@@ -634,6 +654,7 @@ def spin(node):
 
         def step():
             executor.spin_once(timeout_sec=0.1)
+            node.stepped()
     else:
         # No timeout: spin_once(timeout) makes a new rcl timer on every wake-up.
         # A signal triggers a guard condition instead, whose (empty) callback ends
@@ -642,7 +663,10 @@ def spin(node):
         executor.add_node(node)
         woken = node.create_guard_condition(lambda: None)
         stop.wake_on_signal(woken.trigger)
-        step = executor.spin_once
+
+        def step():
+            executor.spin_once()
+            node.stepped()
     execute(step, lambda: not stop.requested and rclpy.ok(), node.get_logger())
 
 

@@ -20,6 +20,11 @@ misbehaves.
 - **ParameterService's set callbacks and _get_node**: ``set_parameters`` tries a request
   as a whole first, and both set services answer every request instead of letting an
   error end the node (:class:`ParameterServiceHooks`).
+
+One reliance lives in the node itself, as an override has to: ``OrientationNode``'s
+``create_publisher`` gives no default QoS event handlers, also to rclpy's own
+/parameter_events publisher, because ``Node.__init__`` makes that one through
+``self.create_publisher`` (its canary is here too).
 """
 
 from geometry_msgs.msg import Point

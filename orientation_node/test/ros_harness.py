@@ -278,11 +278,11 @@ class Harness:
         so a node that leaves a client without its answer fails the test.
         """
         client = self.client(srv_type, name)
-        assert client.wait_for_service(timeout_sec=timeout), f'{name} not available'
+        assert client.wait_for_service(timeout_sec=timeout * PATIENCE), f'{name} not available'
         future = client.call_async(request if request is not None else srv_type.Request())
         if not self.spin_until(future.done, timeout):
             client.remove_pending_request(future)
-            raise AssertionError(f'{name} did not answer in {timeout:g} s')
+            raise AssertionError(f'{name} did not answer in {timeout * PATIENCE:g} s')
         return future.result()
 
     def node_on_graph(self):

@@ -34,9 +34,8 @@ req = RotatePoints.Request(rotation=Quaternion(w=1.0),
                            points=[Point(x=float(i)) for i in range(int(sys.argv[2]))])
 print("built", flush=True)
 sys.stdin.readline()
+print("calling", flush=True)
 client.call_async(req)
-if sys.argv[1] == "sending":
-    os._exit(0)     # while its request is still being written
 print("sent", flush=True)
 while True:
     rclpy.spin_once(node, timeout_sec=0.01)
@@ -68,8 +67,11 @@ def one_big_call(debug_node, harness):
     return time.monotonic() - t0
 
 
-@pytest.mark.parametrize('phase,delay', [('sending', 0.0), ('served', 0.0), ('served', 0.05),
-                                         ('served', 0.2), ('served', 0.5)])
+@pytest.mark.parametrize('phase,delay', [
+    ('sending', 0.0), ('sending', 0.003),        # killed while its request is written
+    ('served', 0.0), ('served', 0.1),            # killed while it is read and served
+    ('served', 0.5), ('served', 0.9),            # ... and while its answer is written
+])
 def test_a_client_killed_mid_call_holds_up_the_next_one_for_one_call_at_most(
         debug_node, harness, one_big_call, phase, delay):
     """
@@ -77,7 +79,8 @@ def test_a_client_killed_mid_call_holds_up_the_next_one_for_one_call_at_most(
 
     ... for at most the rest of that one call: the node finishes the dead client's call
     (its answer goes nowhere) and answers the next. The bound is the time one such
-    call took from this test's own client, measured at the start of the module.
+    call took from this test's own client, measured at the start of the module; the
+    kills after the node began serving come at fractions of it.
     """
     dying = subprocess.Popen([sys.executable, '-c', DYING_CLIENT, phase,
                               str(MAX_REQUEST_ELEMENTS)], stdin=subprocess.PIPE,
@@ -87,12 +90,16 @@ def test_a_client_killed_mid_call_holds_up_the_next_one_for_one_call_at_most(
         before = debug_node.output().count(SERVING)
         dying.stdin.write('go\n')
         dying.stdin.flush()
-        if phase == 'served':
+        assert dying.stdout.readline().strip() == 'calling'
+        if phase == 'sending':
+            time.sleep(delay)
+        else:
             assert dying.stdout.readline().strip() == 'sent'
             assert harness.spin_until(lambda: debug_node.output().count(SERVING) > before,
                                       60.0), debug_node.output()
-            time.sleep(delay)
-            dying.kill()
+            # a fraction of one whole call: the later ones fall in the answer's writing
+            time.sleep(delay * one_big_call)
+        dying.kill()
         assert dying.wait(30) is not None
     finally:
         if dying.poll() is None:

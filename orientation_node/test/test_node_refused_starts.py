@@ -105,10 +105,18 @@ node._refused_exit(1)
 
 
 def test_a_tear_down_that_never_ends_is_cut_off_with_exit_1_and_nothing_printed():
-    t0 = time.monotonic()
-    done = subprocess.run([sys.executable, '-c', HANGING_TEAR_DOWN], capture_output=True,
-                          text=True, timeout=30)
-    took = time.monotonic() - t0
-    assert done.returncode == 1
-    assert done.stderr == 'line\n' and done.stdout == ''
-    assert took < 10.0, took
+    proc = subprocess.Popen([sys.executable, '-c', HANGING_TEAR_DOWN], text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        assert proc.stderr.readline() == 'line\n'
+        line_at = time.monotonic()
+        code = proc.wait(30)
+        took = time.monotonic() - line_at
+        rest, out = proc.stderr.read(), proc.stdout.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(5)
+    assert code == 1
+    assert rest == '' and out == ''
+    assert 1.0 < took < 2.0, took     # the watchdog's REFUSED_EXIT_SEC, not sooner

@@ -14,6 +14,7 @@ import subprocess
 import sys
 import time
 
+import ros_harness
 from ros_harness import NodeProcess
 
 PEER = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'restart_peer.py')
@@ -28,7 +29,8 @@ def test_a_killed_and_restarted_node_is_found_again_by_every_peer(harness):
     second = None
     try:
         assert harness.wait_for_graph(30.0), first.output()
-        peer = subprocess.Popen([sys.executable, PEER, '30'], stdout=subprocess.PIPE,
+        peer = subprocess.Popen([sys.executable, PEER, str(30 * ros_harness.PATIENCE)],
+                                stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
         assert peer.stdout.readline().strip() == 'ready', peer.stderr.read()
         time.sleep(1.0)
@@ -49,7 +51,8 @@ def test_a_killed_and_restarted_node_is_found_again_by_every_peer(harness):
             assert not [t for t in seen[part] if killed_at + 0.5 < t < started_at], part
             after = [t for t in seen[part] if t > started_at]
             assert after, f'{part}: nothing after the restart'
-            assert after[0] - up_at < RECOVERY_SEC, (part, after[0] - up_at)
+            recovered = after[0] - up_at
+            assert recovered < RECOVERY_SEC * ros_harness.PATIENCE, (part, recovered)
         assert second.alive(), second.output()
     finally:
         if peer is not None and peer.poll() is None:
@@ -57,5 +60,5 @@ def test_a_killed_and_restarted_node_is_found_again_by_every_peer(harness):
             peer.wait(5)
         if first.alive():
             first.stop()
-        if second is not None:
-            assert second.stop() == 0, second.output()
+        code = second.stop() if second is not None else 0
+    assert code == 0, second.output()

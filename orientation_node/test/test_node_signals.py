@@ -16,8 +16,8 @@ import signal
 import subprocess
 import time
 
-from geometry_msgs.msg import Point, Quaternion
-from orientation_interfaces.srv import RotatePoints
+from geometry_msgs.msg import Point, Pose, Quaternion
+from orientation_interfaces.srv import ComposePoses, RotatePoints
 import pytest
 from orientation_node.parameters import MAX_REQUEST_ELEMENTS
 from ros_harness import catches_sigterm, default_params_file, executable, NodeProcess
@@ -101,7 +101,7 @@ def test_signals_during_tear_down_exit_0():
 
 
 SERVING = '[orientation_node.batch]: /orientation_node/rotate_points: serving a call'
-WAITING = ('[orientation_node]: stopping: waiting up to 5 s for the call in progress on '
+WAITING = ('[orientation_node]: stopping: waiting up to 7 s for the call in progress on '
            '/orientation_node/rotate_points')
 ABANDONED = 'stopping: abandoned the call in progress'
 
@@ -165,25 +165,48 @@ def test_a_signal_during_big_calls_waits_for_the_one_in_progress_and_exits_0(har
     harness.wait_gone()
 
 
+def _big_request(service, n):
+    """Return (srv type, request, check(response)) of a call of ``n`` elements."""
+    if service == 'rotate_points':
+        # rotated by pi about z: (x, y) becomes (-x, -1)
+        request = RotatePoints.Request(rotation=Quaternion(x=0.0, y=0.0, z=1.0, w=0.0),
+                                       points=[Point(x=float(i), y=1.0) for i in range(n)])
+
+        def check(res):
+            assert res.success and len(res.points) == n, res.message
+            assert [(p.x, p.y) for p in (res.points[0], res.points[7], res.points[-1])] == [
+                (0.0, -1.0), (-7.0, -1.0), (-(n - 1.0), -1.0)]
+        return RotatePoints, request, check
+    poses = [Pose(position=Point(x=1e-3), orientation=Quaternion(w=1.0)) for _ in range(n)]
+
+    def check(res):
+        assert res.success, res.message
+        assert res.pose.position.x == pytest.approx(n * 1e-3)
+    return ComposePoses, ComposePoses.Request(poses=poses, frame='fixed'), check
+
+
+@pytest.mark.parametrize('service', ['rotate_points', 'compose_poses'])
 @pytest.mark.parametrize('executor', ['single_threaded', 'events'])
 def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
-        harness, executor):
-    # One call of the default max_request_elements points and none behind it, SIGINT
-    # while the node serves it (its debug line; with executor:=events the call runs in
-    # the spin loop, with no thread, and logs the same line): the call ends, its answer
-    # is sent during the stop, and the node stays long enough (batch.ANSWER_GRACE_SEC)
-    # for it to reach the client.
+        harness, executor, service):
+    # One call of the default max_request_elements elements and none behind it, on the
+    # fastest and the slowest of the services with arrays, SIGINT while the node serves
+    # it (its debug line; with executor:=events the call runs in the spin loop, with no
+    # thread, and logs the same line): the call ends, its answer is sent during the
+    # stop, and the node stays long enough (batch.ANSWER_GRACE_SEC) for it to reach the
+    # client.
     n = MAX_REQUEST_ELEMENTS
     assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess('-p', f'executor:={executor}',
                        '--log-level', 'orientation_node.batch:=debug')
+    serving = f'/orientation_node/{service}: serving a call'
     try:
-        served = _up_and_answering(harness, proc)
-        client = harness.client(RotatePoints, 'rotate_points')
-        future = client.call_async(RotatePoints.Request(
-            rotation=Quaternion(x=0.0, y=0.0, z=1.0, w=0.0),
-            points=[Point(x=float(i), y=1.0) for i in range(n)]))
-        _wait_serving(harness, proc, served)
+        _up_and_answering(harness, proc)
+        served = proc.output().count(serving)
+        srv_type, request, check = _big_request(service, n)
+        future = harness.client(srv_type, service).call_async(request)
+        assert harness.spin_until(lambda: proc.output().count(serving) > served, 60.0), \
+            proc.output()
         assert not future.done(), 'answered before the signal: nothing tested'
         code = _signal_and_wait_stop(harness, proc, signal.SIGINT)
         # what the node sent before it went may still be read here
@@ -194,9 +217,5 @@ def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
     assert code == 0, out
     assert not any(text in out for text in BAD_OUTPUT), out
     assert ABANDONED not in out, out
-    res = future.result()
-    assert res.success and len(res.points) == n, res.message
-    # rotated by pi about z: (x, y) becomes (-x, -1)
-    assert [(p.x, p.y) for p in (res.points[0], res.points[7], res.points[-1])] == [
-        (0.0, -1.0), (-7.0, -1.0), (-(n - 1.0), -1.0)]
+    check(future.result())
     harness.wait_gone()

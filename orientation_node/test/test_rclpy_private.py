@@ -145,3 +145,23 @@ def test_the_hooks_route_both_set_services_through_the_overrides(context):
         assert names['set_parameters_atomically'] == hooks._set_parameters_atomically_callback
     finally:
         node.destroy_node()
+
+
+@pytest.mark.dds
+def test_node_init_makes_its_own_publisher_through_create_publisher(context):
+    # node.py's create_publisher override (no default QoS event handlers) reaches
+    # rclpy's own /parameter_events publisher only because Node.__init__ calls
+    # self.create_publisher for it
+    from rclpy.node import Node
+    made = []
+
+    class Noting(Node):
+        def create_publisher(self, msg_type, topic, *args, **kwargs):
+            made.append(topic)
+            return super().create_publisher(msg_type, topic, *args, **kwargs)
+
+    node = Noting('canary_publishers', context=context)
+    try:
+        assert '/parameter_events' in made
+    finally:
+        node.destroy_node()
