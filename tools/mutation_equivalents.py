@@ -426,12 +426,27 @@ EQUIVALENT = [
                'tol)'],
      'why': 'the length is checked to be 9 just above, so the slice [6:10] is [6:9]'},
     # rclpy_private.py
+    {'file': 'orientation_node/rclpy_private.py', 'function': 'x_take_queued',
+     'before': ['taken = subscription.handle.take_message(subscription.msg_type, False)'],
+     'after': ['taken = subscription.handle.take_message(subscription.msg_type, None)'],
+     'why': "the binding's raw flag takes None as false: the message comes back "
+            'deserialized either way (test_rclpy_private checks its type)'},
     *({'file': 'orientation_node/rclpy_private.py', 'function': 'x_points_to_msgs',
        'before': ['p._check_fields = False'], 'after': [f'p._check_fields = {value}'],
-       'why': "rosidl's _check_fields only decides whether later assignments to the "
-              'Point are type-checked; nothing assigns to these Points after they are made, '
-              'and they equal and serialize like public ones either way (test_rclpy_private)'}
-      for value in ('None', 'True')),
+       'why': "rosidl's _check_fields is only tested for truth: None is off, as False is "
+              '(test_rclpy_private checks a later assignment is unchecked, as on a public '
+              'Point)'}
+      for value in ('None',)),
+    # cloud.py
+    {'file': 'orientation_node/cloud.py', 'function': 'x_transform_into',
+     'before': ['rows = max(1, CHUNK // grid.width)'],
+     'after': ['rows = max(2, CHUNK // grid.width)'],
+     'why': 'two rows per pass instead of one when a row is longer than a pass: the same '
+            'points re-framed once each, the same bytes (only the pass is larger)'},
+    {'file': 'orientation_node/cloud.py', 'function': 'x_transform_into',
+     'before': ['x, y, z = (p.astype(numpy.float64) for p in part)'],
+     'after': ['x, y, z = (p.astype(None) for p in part)'],
+     'why': "numpy's dtype None is float64, the same conversion"},
     # convert.py
     *({'file': 'orientation_node/convert.py', 'function': 'x__parser',
        'before': before, 'after': [after],
@@ -492,13 +507,13 @@ EQUIVALENT = [
        'before': [before], 'after': [before.replace('successful=False, ', '')],
        'why': "SetParametersResult's successful defaults to False, the value given"}
       for function, before in (
-          ('_set_parameters_callback',
+          ('set_parameters',
            'response.results = [SetParametersResult(successful=False, reason=reason)'),
           ('_set_parameters',
            'response.results = [SetParametersResult(successful=False, reason=bad) if bad'),
-          ('_set_parameters_atomically_callback',
+          ('set_parameters_atomically',
            'response.result = SetParametersResult(successful=False, reason=unknown[0])'),
-          ('_set_parameters_atomically_callback',
+          ('set_parameters_atomically',
            "successful=False, reason=self._failed('set_parameters_atomically', error))"))),
     # rotation/: sums that only detect what cannot be added (or a non-finite value)
     *({'file': file, 'function': function, 'before': [before], 'after': [after],

@@ -92,8 +92,8 @@ class ParameterServiceHooks(ParameterService):
     """
     rclpy's parameter services, with their two set callbacks routed to overridable methods.
 
-    A subclass overrides :meth:`set_parameters` and :meth:`set_parameters_atomically`
-    (each ``(request, response) -> response``) and may call :meth:`rclpy_set_parameters`
+    A subclass defines ``set_parameters`` and ``set_parameters_atomically`` (each
+    ``(request, response) -> response``) and may call :meth:`rclpy_set_parameters`
     and :meth:`rclpy_set_parameters_atomically`, rclpy's own handling; :meth:`node` is
     the node served.
     """
@@ -103,14 +103,6 @@ class ParameterServiceHooks(ParameterService):
 
     def _set_parameters_atomically_callback(self, request, response):
         return self.set_parameters_atomically(request, response)
-
-    def set_parameters(self, request, response):
-        """Answer a ``set_parameters`` request (rclpy's way unless overridden)."""
-        return self.rclpy_set_parameters(request, response)
-
-    def set_parameters_atomically(self, request, response):
-        """Answer a ``set_parameters_atomically`` request (rclpy's way unless overridden)."""
-        return self.rclpy_set_parameters_atomically(request, response)
 
     def rclpy_set_parameters(self, request, response):
         """Answer a ``set_parameters`` request as rclpy does."""

@@ -251,3 +251,35 @@ def test_a_size_refusal_names_the_limit_and_what_to_use_instead():
     with pytest.raises(InputError) as raised:
         policy.check_size(4, 'poses', settings)
     assert str(raised.value) == 'poses has 4 elements, more than max_request_elements (3)'
+
+
+# the frame-id rule (policy.check_frame_id: the parameters, the streams and ~/rotate_cloud)
+
+@pytest.mark.parametrize('value,text', [
+    ('', 'frame_id must not be empty'),
+    (' ', "frame_id ' ' is only whitespace: give a frame name"),
+    ('\t\n', "frame_id '\\t\\n' is only whitespace: give a frame name"),
+    (' map', "frame_id ' map' must not start or end with whitespace (tf2 compares frame ids "
+             "exactly; write 'map')"),
+    ('map\t', "frame_id 'map\\t' must not start or end with whitespace (tf2 compares frame "
+              "ids exactly; write 'map')"),
+    (' /map', "frame_id ' /map' must not start or end with whitespace (tf2 compares frame "
+              "ids exactly; write 'map')"),
+    ('/map', "frame_id '/map' must not start with '/' (tf2 refuses such frame ids; write "
+             "'map')"),
+    ('//a b', "frame_id '//a b' must not start with '/' (tf2 refuses such frame ids; write "
+              "'a b')"),
+    ('/', "frame_id '/' must not start with '/' (tf2 refuses such frame ids; give a frame "
+          "name)"),
+    ('/ \t/', "frame_id '/ \\t/' must not start with '/' (tf2 refuses such frame ids; give "
+              "a frame name)"),
+])
+def test_the_frame_id_rule_refuses_naming_the_field_and_what_to_write(value, text):
+    with pytest.raises(ValueError) as raised:
+        policy.check_frame_id('frame_id', value)
+    assert str(raised.value) == text
+
+
+@pytest.mark.parametrize('value', ['map', 'base link', 'a\tb', 'arm/base', 'a /b'])
+def test_the_frame_id_rule_keeps_what_tf2_keeps(value):
+    assert policy.check_frame_id('frame_id', value) == value

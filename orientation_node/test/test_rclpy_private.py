@@ -34,6 +34,16 @@ def test_fast_points_equal_and_serialize_like_public_ones():
     assert [(p.x, p.y, p.z) for p in fast] == values
 
 
+def test_fast_points_take_later_assignments_as_public_ones_do():
+    # field checks off, the rosidl default (ROS_PYTHON_CHECK_FIELDS unset): an int is
+    # stored as given, on both
+    fast = private.points_to_msgs([(1.0, 2.0, 3.0)])[0]
+    public = Point(x=1.0, y=2.0, z=3.0, check_fields=False)
+    for p in (fast, public):
+        p.x = 7
+    assert fast.x == public.x == 7
+
+
 def test_points_columns_and_fill_points_in_place():
     given = [Point(x=1.0, y=2.0, z=3.0), Point(x=-4.0, y=5.5, z=0.0)]
     assert private.points_columns(given) == ([1.0, -4.0], [2.0, 5.5], [3.0, 0.0])
