@@ -193,6 +193,33 @@ def bench_node(sections, targets, client):
             '\n\nTarget: at least 3000 msg/s.')
         targets.check('throughput', 'the node\'s zero-loss input rate', best_node or 0, '>=',
                       3000, unit='msg/s')
+        print('a burst, quiet and beside two busy loops ...', flush=True)
+        burst = {}
+        for busy in (False, True):
+            loops = [subprocess.Popen([sys.executable, '-c', 'while True: pass'])
+                     for _ in range(2 if busy else 0)]
+            try:
+                load = os.getloadavg()[0]
+                for name, ns in (('node', '/bench_node'), ('bare', '/bench_bare')):
+                    burst[busy, name] = client.throughput(ns, 1000, 5.0 if QUICK else 10.0)
+                burst[busy, 'load'] = max(load, os.getloadavg()[0])
+            finally:
+                for loop in loops:
+                    loop.kill()
+                    loop.wait(5)
+        rows = ''.join(
+            f'| {"two busy loops" if busy else "quiet"} (load up to {burst[busy, "load"]:.1f}) '
+            f'| {burst[busy, "node"][1]} of {burst[busy, "node"][0]} '
+            f'| {burst[busy, "bare"][1]} of {burst[busy, "bare"][0]} |\n'
+            for busy in (False, True))
+        sections.append(
+            '### A burst at 1 000 msg/s, quiet and on a busy machine\n\n'
+            'The same sender and counter, 1 000 msg/s for '
+            f'{5 if QUICK else 10} s, first on the machine as it is, then with two '
+            '`python3 -c "while True: pass"` loops beside them (what a robot computer with '
+            'drivers and planners gives the node): messages back on `quaternion`. The node '
+            'keeps every input (`input_history` keep_all), the bare relay the last 10.\n\n'
+            '| machine | node | bare rclpy |\n|---|---:|---:|\n' + rows)
         bench_batch(sections, targets, client)
     finally:
         node_bench.stop(node)
