@@ -112,6 +112,10 @@ def _up_and_answering(harness, proc):
     # answered once first: a fresh client's first answer can be lost to discovery
     assert harness.call(RotatePoints, 'rotate_points', RotatePoints.Request(
         rotation=Quaternion(w=1.0), points=[Point()])).success
+    # its debug line may reach the log after its answer reached us (the node's log stream
+    # is buffered): counted before it shows, it would be taken for the big call's
+    assert harness.spin_until(lambda: proc.output().count(SERVING) >= 1, 10.0), \
+        proc.output()
     return proc.output().count(SERVING)
 
 
