@@ -260,3 +260,54 @@ def slerp(q1, q2, t):
 
 
 assert abs(float(PI) - math.pi) < 1e-15
+
+
+def wahba_q(targets, sources, weights, start):
+    """
+    Return the unit quaternion (w, x, y, z) minimising Σ wᵢ |tᵢ - R sᵢ|², in Decimals.
+
+    The float inputs taken exactly; the eigenvector of the largest eigenvalue of
+    Davenport's K (the same K as any q-method: B = Σ wᵢ tᵢ sᵢᵀ) by Rayleigh quotient
+    iteration from ``start`` (a float answer close enough to pick that eigenvector: the
+    caller checks that its Rayleigh quotient is the largest eigenvalue). The 4×4
+    solves are Gaussian elimination with partial pivoting at 60 digits.
+    """
+    with localcontext() as ctx:
+        ctx.prec = _CTX_PREC
+        b = [[ZERO] * 3 for _ in range(3)]
+        for w, t, s in zip(weights, targets, sources):
+            for r in range(3):
+                for c in range(3):
+                    b[r][c] += D(w) * D(t[r]) * D(s[c])
+        sigma = b[0][0] + b[1][1] + b[2][2]
+        z = [b[2][1] - b[1][2], b[0][2] - b[2][0], b[1][0] - b[0][1]]
+        k = [[sigma] + z] + [[z[r]] + [b[r][c] + b[c][r] - (sigma if r == c else ZERO)
+                                       for c in range(3)] for r in range(3)]
+        x = unit(start)
+        for _ in range(20):
+            kx = [sum(k[i][j] * x[j] for j in range(4)) for i in range(4)]
+            rho = sum(a * c for a, c in zip(x, kx))
+            if norm([a - rho * c for a, c in zip(kx, x)]) < Decimal(10) ** -PREC * (abs(rho) + 1):
+                break
+            rho += Decimal(10) ** -PREC * (abs(rho) + 1)   # never exactly singular
+            m = [[k[i][j] - (rho if i == j else ZERO) for j in range(4)] + [x[i]]
+                 for i in range(4)]
+            for col in range(4):
+                pivot = max(range(col, 4), key=lambda r: abs(m[r][col]))
+                m[col], m[pivot] = m[pivot], m[col]
+                for r in range(col + 1, 4):
+                    f = m[r][col] / m[col][col]
+                    m[r] = [a - f * c for a, c in zip(m[r], m[col])]
+            y = [ZERO] * 4
+            for r in range(3, -1, -1):
+                y[r] = (m[r][4] - sum(m[r][j] * y[j] for j in range(r + 1, 4))) / m[r][r]
+            x = unit(y)
+        return x, rho
+
+
+def shortest_q(s, t):
+    """Return the shortest rotation taking the direction of s to that of t, in Decimals."""
+    with localcontext() as ctx:
+        ctx.prec = _CTX_PREC
+        d = sum((D(a) * D(b) for a, b in zip(s, t)), ZERO)
+        return unit((norm(s) * norm(t) + d,) + cross(s, t))

@@ -15,7 +15,8 @@ PKG = Path(__file__).resolve().parents[1]
 MANIFEST = ET.parse(PKG / 'package.xml').getroot()
 # rosdep keys of the Python modules that are not ROS packages of the same name
 KEYS = {'numpy': 'python3-numpy', 'yaml': 'python3-yaml', 'pytest': 'python3-pytest',
-        'hypothesis': 'python3-hypothesis', 'rosbags': 'python3-rosbags-pip'}
+        'hypothesis': 'python3-hypothesis', 'rosbags': 'python3-rosbags-pip',
+        'scipy': 'python3-scipy'}
 # the package and the repository's own modules (test/: ros_harness, helpers, ...; bench/)
 OURS = {'orientation_node'} | {p.stem for d in (PKG / 'test', PKG.parent / 'bench')
                                for p in d.glob('*.py')}

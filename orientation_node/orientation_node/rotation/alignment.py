@@ -22,15 +22,19 @@ so ``L = Σ wᵢ (|tᵢ|² + |sᵢ|²) - 2 qᵀ K q`` is least at the eigenvecto
 largest eigenvalue ``λ₁`` of ``K``. The eigenproblem is solved by the cyclic Jacobi
 method (G. H. Golub and C. F. Van Loan, *Matrix Computations*, 4th ed., §8.5): every
 step is an exact plane rotation, so the eigenvectors are orthonormal to rounding
-and accurate to a few times ``1e-16 · λ₁ / (λ₁ - λ₂)`` rad (the conditioning of the
-eigenvector itself, which no method on ``K`` or ``B`` avoids: for two pairs ``α``
-apart it is about ``2 / α²``, where the vectors themselves fix the rotation to
-``1e-16 / α``; scipy's SVD solution pays the same), whatever the eigenvalues; and
-all four eigenvalues come out, so the gap ``λ₁ - λ₂`` that decides whether the pairs
-determine the rotation is known with the answer. (QUEST, Shuster and Oh 1981, finds
-``λ₁`` by Newton's method on the characteristic polynomial, and Horn's closed form,
-1987, by the roots of that quartic: both lose digits exactly when ``λ₁`` and ``λ₂``
-are close, which is when the answer is least certain.)
+and the rotation is within ``6 ε κ`` rad of the exact answer for the float inputs
+(``ε = 2⁻⁵²``, ``κ = Σ wᵢ |tᵢ| |sᵢ| / (λ₁ - λ₂)``; measured against a 50-digit
+solution, test_alignment.py), whatever the eigenvalues. That is the conditioning of
+the eigenvector itself, which no method that forms ``B`` avoids in general: for two
+unit pairs ``α`` apart ``κ`` is about ``2 / α²``, where the vectors themselves fix the
+rotation to ``1e-16 / α``. scipy's ``Rotation.align_vectors`` (an SVD of ``B``) is
+within ``4 ε κ``, typically several times closer; the two agree to 1e-12 rad for
+``κ`` up to 750 (two unit pairs at least 3° apart). All four eigenvalues come out, so
+the gap ``λ₁ - λ₂`` that decides whether the pairs determine the rotation is known
+with the answer. (QUEST, Shuster and Oh 1981, finds ``λ₁`` by Newton's method on the
+characteristic polynomial, and Horn's closed form, 1987, by the roots of that
+quartic: both lose digits exactly when ``λ₁`` and ``λ₂`` are close, which is when the
+answer is least certain.)
 
 The rotation is determined when ``λ₁ - λ₂`` exceeds ``tol`` times
 ``Σ wᵢ |tᵢ| |sᵢ|`` (the largest ``λ₁`` can be): for two unit pairs an angle ``α``
