@@ -538,6 +538,30 @@ def test_the_static_transform_line_quotes_the_frames(tmp_path):
     assert words[-1] == "imu link's" and len(words) == 16, words
 
 
+@pytest.mark.parametrize('frame, sensor_frame', [
+    ('base & "body" <1>', "imu: #2 'a'"),   # XML's & " <, YAML's ': ' and ' #'
+    ('yes', 'null'),                          # plain YAML would read a bool and a null
+    ('base_link', 'imu\tlink'),              # a tab, which an XML attribute reads as a space
+])
+def test_the_urdf_and_the_stream_block_name_the_frames_exactly(tmp_path, frame, sensor_frame):
+    # frame ids tf2 takes may hold what XML and YAML give a meaning to: both still read back
+    # as the frames given (and the static_transform_publisher line quotes them, above)
+    import xml.etree.ElementTree as ET
+    bag = _bag(tmp_path, 'bag', MOUNTS['yaw-90'], seed=15)
+    out = _run('--bag', bag, '--frame', frame, '--sensor-frame', sensor_frame)
+    assert out.returncode == 0, out.stderr
+    text = out.stdout
+    joint = ET.fromstring(text[text.index('URDF:\n') + 6:text.index('static transform')])
+    assert joint.get('name') == f'{sensor_frame}_joint'
+    assert joint.find('parent').get('link') == frame
+    assert joint.find('child').get('link') == sensor_frame
+    block = yaml.safe_load(text[text.index('/**:'):text.index('URDF:')])
+    assert block['/**']['ros__parameters']['imu0']['frame_id'] == frame
+    # names that need nothing are printed as they are
+    plain = _run('--bag', bag).stdout
+    assert '      frame_id: base_link\n' in plain and '<child link="imu_link"/>' in plain
+
+
 def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path):
     # the robot stood on a slope of 2° (about its x) while still, then turned on level
     # ground: the up axis from gravity is off by more than the stated tilt

@@ -36,6 +36,9 @@ import json
 import math
 import shlex
 import sys
+from xml.sax.saxutils import escape
+
+import yaml
 
 from orientation_node.cli import args as cli
 from orientation_node.rules import calibration as cal
@@ -245,6 +248,25 @@ def _deg(value):
     return f'{math.degrees(value) + 0.0:.3f}'
 
 
+#: What a double-quoted XML attribute cannot hold as it is, besides & < > (XML 1.0
+#: §3.3.3 reads a literal tab or line break there as a space).
+_ATTRIBUTE = {'"': '&quot;', '\t': '&#9;', '\n': '&#10;', '\r': '&#13;'}
+
+
+def _xml(text):
+    """Return ``text`` as the value of a double-quoted XML attribute (a frame id in URDF)."""
+    return escape(text, _ATTRIBUTE)
+
+
+def _yaml(text):
+    """Return ``text`` as a YAML scalar that reads back as this string: plain, or quoted."""
+    try:
+        plain = '\n' not in text and yaml.safe_load(f'key: {text}') == {'key': text}
+    except yaml.YAMLError:
+        plain = False
+    return text if plain else json.dumps(text, ensure_ascii=False)
+
+
 def report(est, topic, source, frame, sensor_frame, stream, output, clock='header.stamp'):
     """Return the text orientation-calibrate prints for an :class:`Estimate`."""
     qw, qx, qy, qz = est.quaternion
@@ -302,16 +324,16 @@ def report(est, topic, source, frame, sensor_frame, stream, output, clock='heade
         f'    streams: [{stream}]',
         f'    {stream}:',
         '      type: imu',
-        f'      input: {topic}',
-        f'      output: {output}',
-        f'      frame_id: {frame}',
+        f'      input: {_yaml(topic)}',
+        f'      output: {_yaml(output)}',
+        f'      frame_id: {_yaml(frame)}',
         '      mount:',
         '        representation: quaternion',
         f'        rotation: [{", ".join(xyzw)}]   # x y z w',
         'URDF:',
-        f'  <joint name="{sensor_frame}_joint" type="fixed">',
-        f'    <parent link="{frame}"/>',
-        f'    <child link="{sensor_frame}"/>',
+        f'  <joint name="{_xml(sensor_frame)}_joint" type="fixed">',
+        f'    <parent link="{_xml(frame)}"/>',
+        f'    <child link="{_xml(sensor_frame)}"/>',
         f'    <origin xyz="0 0 0" rpy="{_n(roll)} {_n(pitch)} {_n(yaw)}"/>',
         '  </joint>',
         'static transform (translation 0: measure it and add --x --y --z):',
