@@ -145,6 +145,33 @@ def test_a_push_before_the_longest_rest_is_found_after_the_first_rest():
     _within(est, true)
 
 
+@pytest.mark.parametrize('still, forward, accel', [(3.0, 4.0, 0.25), (2.0, 3.0, 0.3)])
+def test_a_steady_push_longer_than_the_rest_is_not_taken_for_it(still, forward, accel):
+    # a velocity ramp is a constant acceleration: as quiet as standing, with a mean of its
+    # own, here longer than the rest before it (taken for the rest, it gave a yaw 180° off
+    # and a tilt of atan(a / g)); the rests are the mean that standing and cruising share
+    true = _mount(MOUNTS['arbitrary-1'])
+    est = cal.estimate(*_arrays(syn.samples(true, still=still, forward=forward, accel=accel,
+                                            turn=0.0, seed=22)))
+    # (the rest before the push, or the cruise and the stop after it: both read gravity
+    # alone)
+    assert est.still.end <= still + 0.3 or est.still.start >= still + forward - 0.3
+    assert est.forward.start == pytest.approx(still, abs=0.3)
+    assert est.forward_acceleration == pytest.approx(accel, abs=0.02)
+    _within(est, true)
+
+
+def test_a_push_before_any_rest_leaves_the_yaw_unobservable():
+    # the recording starts while speeding up: the still segment is the rest at the end,
+    # and no push follows a rest
+    true = _mount(MOUNTS['arbitrary-1'])
+    est = cal.estimate(*_arrays(syn.samples(true, still=0.0, seed=23)))
+    assert est.still.start > 5.0 and not est.yaw_observable
+    # (taken for the rest, the push gave a tilt of 2.9° and a yaw 180° off)
+    ex, ey, _ = _error(est.quaternion, _mount((12.5, -7.0, 0.0)))
+    assert abs(ex) <= est.uncertainty[0] and abs(ey) <= est.uncertainty[1]
+
+
 @pytest.mark.parametrize('forward', [2.0, 0.0])
 def test_a_vertical_imu_is_within_its_uncertainty_about_the_robot_axes(forward):
     # pitch 90°: roll and yaw are one Euler angle, the tilt about x and y is still known

@@ -20,12 +20,14 @@ robot's) and flagged.
 
 Segments are found in windows of :data:`WINDOW` seconds: still windows have an
 accelerometer and gyro spread within :data:`QUIET_FACTOR` of the quietest tenth of
-the windows (and below the absolute caps), the still segment is the longest run of
-them; the forward segment is the first run of windows after a rest (the still segment
-or an earlier still run) whose horizontal acceleration exceeds
+the windows (and below the absolute caps). A steady push is as quiet, with a mean of
+its own, so runs of quiet windows are grouped by their mean: the rests are the group
+with the most quiet time (standing and cruising read gravity alone), and the still
+segment is their longest run. The forward segment is the first run of windows after
+a rest (the still segment or an earlier one) whose horizontal acceleration exceeds
 :data:`FORWARD_ACCELERATION` while the robot is not turning. It is assumed to be
-speeding up forward: a robot that first reverses, or brakes, gives
-a yaw off by 180°; give ``forward`` by time then.
+speeding up forward: a robot that first reverses, or brakes, gives a yaw off by 180°;
+give ``forward`` by time then.
 
 What this cannot see, stated with each estimate: an accelerometer bias ``b`` tilts the
 measured gravity by ``atan(b / g)``, indistinguishable from a tilted mount unless the
@@ -334,19 +336,35 @@ def _find_still(t, gyro, accel, size):
         first, total = (i, a_mean[i].copy()) if quiet[i] else (None, numpy.zeros(3))
     if first is not None:
         runs.append((first, k - 1))
-    best = max(runs, key=lambda r: r[1] - r[0], default=None)
-    length = 0.0 if best is None else (best[1] - best[0] + 1) * size * (t[-1] - t[0]) / (
-        len(t) - 1)
-    if best is None or length < MIN_STILL:
+    span = (t[-1] - t[0]) / (len(t) - 1) * size   # [s] per window
+
+    def seconds(run):
+        return (run[1] - run[0] + 1) * span
+    # the rests all read gravity alone, and so does cruising; a steady push (a velocity
+    # ramp) is as quiet, with a mean of its own, and may be the longest quiet run: quiet
+    # runs of one mean are one group, the rests the group with the most quiet time among
+    # those holding a run of MIN_STILL, the still segment its longest run
+    groups = []
+    for run in sorted(runs, key=lambda r: r[0] - r[1]):   # the longest first, ties in order
+        mean = a_mean[run[0]:run[1] + 1].mean(axis=0)
+        group = next((g for g in groups if numpy.linalg.norm(mean - g[0]) <= jump), None)
+        if group is None:
+            group = [mean, 0.0, []]
+            groups.append(group)
+        group[1] += seconds(run)
+        group[2].append(run)
+    groups = [g for g in groups if seconds(g[2][0]) >= MIN_STILL]
+    if not groups:
         raise CalibrationError(
             f'never still: no {MIN_STILL:g} s without motion (the quietest windows have an '
             f'accelerometer spread of {quiet_a:.3g} m/s² and a gyro spread of '
             f'{quiet_w:.3g} rad/s; still needs at most {STILL_ACCEL_SPREAD:g} and '
             f'{STILL_GYRO_SPREAD:g}, and at most {STILL_TURN_RATE:g} rad/s of turn): '
             'record the robot standing, or give the still segment by time')
-    # the ends of the rests (still runs of at least MIN_FORWARD), in time order
-    rests = [(r[1] + 1) * size - 1 for r in runs
-             if (r[1] - r[0] + 1) * size * (t[-1] - t[0]) / (len(t) - 1) >= MIN_FORWARD]
+    rest_runs = max(groups, key=lambda g: g[1])[2]
+    best = rest_runs[0]
+    # the ends of the rests (runs of the group of at least MIN_FORWARD), in time order
+    rests = sorted((r[1] + 1) * size - 1 for r in rest_runs if seconds(r) >= MIN_FORWARD)
     return best[0] * size, (best[1] + 1) * size - 1, rests
 
 
