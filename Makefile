@@ -15,6 +15,10 @@ BUILD_STAMP := install/.build-stamp
 PARAMS ?= install/orientation_node/share/orientation_node/config/orientation_node.yaml
 ARGS ?=
 PYTEST_ARGS ?=
+# pytest-xdist workers (tools/run_tests.sh): the node tests mostly wait for discovery, so
+# more workers than cores; the others are CPU-bound, so one per core
+TEST_JOBS ?= 3
+FAST_JOBS ?= 2
 
 # What a rebuild depends on: the package sources. test/ is not part of the build:
 # pytest runs the test files from the tree, while the node tests start the installed
@@ -63,13 +67,13 @@ run: build
 		--ros-args --params-file $(PARAMS) $(ARGS)
 
 test: build
-	. ./env.sh && cd orientation_node && python -m pytest test $(PYTEST_ARGS)
+	. ./env.sh && tools/run_tests.sh $(TEST_JOBS) '' $(PYTEST_ARGS)
 
 # The tests that need no DDS (math, edges, policy, parameters, conversions, converter,
 # transformations, lint), in seconds: every test_node_* module is marked dds (conftest.py),
 # and the slow ones (mypy, test_typing.py) are left to `make test`.
 test-fast: build
-	. ./env.sh && cd orientation_node && python -m pytest test -m 'not dds and not slow' $(PYTEST_ARGS)
+	. ./env.sh && tools/run_tests.sh $(FAST_JOBS) 'not dds and not slow' $(PYTEST_ARGS)
 
 # docs/parameters.md from the parameter table in code (orientation_node/rules/parameters.py:
 # no rclpy, no build needed); test_docs.py fails while the committed page is not current.

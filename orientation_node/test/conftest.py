@@ -37,6 +37,7 @@ def _shares_node(item):
     return item is not None and item.get_closest_marker('shared_node') is not None
 
 
+@pytest.hookimpl(tryfirst=True)   # before pytest-xdist's, which reads the groups given here
 def pytest_collection_modifyitems(config, items):
     """
     Mark every test of a test_node_* module as dds (the ones make test-fast skips).
@@ -49,6 +50,10 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.path.name.startswith('test_node_'):
             item.add_marker(pytest.mark.dds)
+            # with `-n N --dist loadgroup`, a node module runs whole on one worker (its
+            # module-scoped node started once), and the shared_node modules all on one
+            item.add_marker(pytest.mark.xdist_group(
+                'shared_node' if _shares_node(item) else item.path.stem))
     first = next((k for k, item in enumerate(items) if _shares_node(item)), None)
     if first is not None:
         rest = [item for item in items if not _shares_node(item)]

@@ -17,6 +17,10 @@ import pytest
 
 from orientation_node.rules.parameters import MAX_REQUEST_ELEMENTS
 
+# a call timed against one measured at the module's start: run with no other test beside
+# it (alone)
+pytestmark = pytest.mark.alone
+
 
 def q(x, y, z, w):
     return Quaternion(x=x, y=y, z=z, w=w)

@@ -14,7 +14,11 @@ import os
 import subprocess
 import sys
 
+import pytest
 import ros_harness
+
+# counts deliveries of a burst at 1 000/s: run with no other test beside it (alone)
+pytestmark = pytest.mark.alone
 
 TOTAL = 10_000
 RATE = 1000.0

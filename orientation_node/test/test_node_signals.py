@@ -22,6 +22,10 @@ import pytest
 from orientation_node.rules.parameters import MAX_REQUEST_ELEMENTS
 from ros_harness import catches_sigterm, default_params_file, executable, NodeProcess
 
+# a call of the default limit must end within the stop's wait: run with no other test
+# beside it (alone)
+pytestmark = pytest.mark.alone
+
 SEED = 20261214
 BAD_OUTPUT = ('Traceback', 'terminate called', 'Fatal Python error', 'KeyboardInterrupt',
               'error_already_set')

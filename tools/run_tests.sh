@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# make test and make test-fast: pytest over orientation_node/test in two parts.
+#   run_tests.sh JOBS MARKS [PYTEST_ARGS...]      (MARKS: a pytest -m expression, '' for all)
+# 1. the tests of MARKS that are not marked `alone`, on JOBS pytest-xdist workers
+#    (--dist loadgroup: a node module runs whole on one worker, the shared_node modules
+#    together; each worker is its own process with its own DDS domain, conftest.py);
+# 2. then the ones marked `alone` in this process's pytest, with no other test beside them:
+#    what they assert depends on the machine's spare CPU (deliveries counted, a call that
+#    must end within the stop's wait, a call timed against one measured at the start).
+# Exits non-zero when either part fails; a part with no test selected (PYTEST_ARGS="-k ..."
+# may leave one empty; pytest exits 5) counts as passed unless both are empty.
+set -uo pipefail
+cd "$(dirname "$0")/../orientation_node"
+jobs=$1 marks=${2:+($2) and }
+shift 2
+
+python -m pytest test -m "${marks}not alone" -n "$jobs" --dist loadgroup "$@"
+first=$?
+python -m pytest test -m "${marks}alone" "$@"
+second=$?
+
+if [ "$first" -eq 5 ] && [ "$second" -eq 5 ]; then
+    exit 5
+fi
+for rc in "$first" "$second"; do
+    if [ "$rc" -ne 0 ] && [ "$rc" -ne 5 ]; then
+        exit "$rc"
+    fi
+done
