@@ -15,10 +15,6 @@ BUILD_STAMP := install/.build-stamp
 PARAMS ?= install/orientation_node/share/orientation_node/config/orientation_node.yaml
 ARGS ?=
 PYTEST_ARGS ?=
-# pytest-xdist workers (tools/run_tests.sh): the node tests mostly wait for discovery, so
-# more workers than cores; the others are CPU-bound, so one per core
-TEST_JOBS ?= 3
-FAST_JOBS ?= 2
 
 # What a rebuild depends on: the package sources. test/ is not part of the build:
 # pytest runs the test files from the tree, while the node tests start the installed
@@ -65,6 +61,11 @@ $(BUILD_STAMP): $(VENV_STAMP) $(PKG_SOURCES) $(PKG_DIRS) tools/tf2_msgs_fallback
 run: build
 	. ./env.sh && exec install/orientation_node/lib/orientation_node/orientation_node \
 		--ros-args --params-file $(PARAMS) $(ARGS)
+
+# pytest-xdist workers (tools/run_tests.sh): the node tests mostly wait for discovery, so
+# more workers than cores; the others are CPU-bound, so one per core
+TEST_JOBS ?= 3
+FAST_JOBS ?= 2
 
 test: build
 	. ./env.sh && tools/run_tests.sh $(TEST_JOBS) '' $(PYTEST_ARGS)

@@ -2,11 +2,12 @@
 # make test and make test-fast: pytest over orientation_node/test in two parts.
 #   run_tests.sh JOBS MARKS [PYTEST_ARGS...]      (MARKS: a pytest -m expression, '' for all)
 # 1. the tests of MARKS that are not marked `alone`, on JOBS pytest-xdist workers
-#    (--dist loadgroup: a node module runs whole on one worker, the shared_node modules
-#    together; each worker is its own process with its own DDS domain, conftest.py);
-# 2. then the ones marked `alone` in this process's pytest, with no other test beside them:
+#    (--dist loadgroup: the tests sharing a module's node run on one worker, the shared_node
+#    modules together; each worker is its own process with its own DDS domain, conftest.py);
+# 2. then the ones marked `alone` in one pytest process, with no other test beside them:
 #    what they assert depends on the machine's spare CPU (deliveries counted, a call that
-#    must end within the stop's wait, a call timed against one measured at the start).
+#    must end within the stop's wait, a call timed against one measured at the start,
+#    bounded exits beside busy loops of their own).
 # Exits non-zero when either part fails; a part with no test selected (PYTEST_ARGS="-k ..."
 # may leave one empty; pytest exits 5) counts as passed unless both are empty.
 set -uo pipefail

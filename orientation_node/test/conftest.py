@@ -37,6 +37,20 @@ def _shares_node(item):
     return item is not None and item.get_closest_marker('shared_node') is not None
 
 
+def _uses_module_fixture(item):
+    """
+    Return True if ``item`` uses a module-scoped fixture other than harness.
+
+    (harness is an rclpy node in the test process, cheap to make again on another worker.)
+    A test whose fixtures cannot be read is counted as using one: it stays with its module.
+    """
+    info = getattr(item, '_fixtureinfo', None)
+    if info is None:
+        return True
+    return any(defs[-1].scope == 'module' and name != 'harness'
+               for name, defs in info.name2fixturedefs.items() if defs)
+
+
 @pytest.hookimpl(tryfirst=True)   # before pytest-xdist's, which reads the groups given here
 def pytest_collection_modifyitems(config, items):
     """
@@ -50,10 +64,13 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.path.name.startswith('test_node_'):
             item.add_marker(pytest.mark.dds)
-            # with `-n N --dist loadgroup`, a node module runs whole on one worker (its
-            # module-scoped node started once), and the shared_node modules all on one
-            item.add_marker(pytest.mark.xdist_group(
-                'shared_node' if _shares_node(item) else item.path.stem))
+            # with `-n N --dist loadgroup` (tools/run_tests.sh) the shared_node modules run
+            # on one worker, and so do the tests of a module that share a module-scoped
+            # node (or other process) there; the rest go to any worker one by one
+            if _shares_node(item):
+                item.add_marker(pytest.mark.xdist_group('shared_node'))
+            elif _uses_module_fixture(item):
+                item.add_marker(pytest.mark.xdist_group(item.path.stem))
     first = next((k for k, item in enumerate(items) if _shares_node(item)), None)
     if first is not None:
         rest = [item for item in items if not _shares_node(item)]

@@ -21,6 +21,9 @@ import pytest
 
 from ros_harness import default_params_file, executable
 
+# brings its own two busy loops and bounds each exit: run with no other test beside it (alone)
+pytestmark = pytest.mark.alone
+
 PREFIX = '[orientation_node] cannot start: '
 STARTS = int(os.environ.get('ORIENTATION_REFUSED_STARTS', '15'))
 BUSY = 'while True: pass'

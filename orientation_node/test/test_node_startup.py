@@ -465,20 +465,28 @@ def _stop(harness, started):
         assert code == 0, proc.output()
 
 
+#: The node the run-time tests of this module share while it runs (started by ``running``).
+_MODULE_NODE = []
+
+
 @pytest.fixture(scope='module')
 def module_node(harness):
-    """Hold the node the run-time tests of this module share (started by ``running``)."""
-    started = []
-    yield started
-    _stop(harness, started)
+    """Hold the node the run-time tests of this module share, and stop it at the end."""
+    yield _MODULE_NODE
+    _stop(harness, _MODULE_NODE)
 
 
 @pytest.fixture(autouse=True)
-def graph_to_itself(request, module_node):
-    """Stop the module's node before a test that starts its own (uses harness, not running)."""
+def graph_to_itself(request):
+    """
+    Stop the module's node before a test that starts its own (uses harness, not running).
+
+    Without asking for module_node: a test that does not share the node then needs no
+    module-scoped fixture, and the workers of `make test` may run it anywhere (conftest.py).
+    """
     asks_for = inspect.signature(request.function).parameters
     if 'harness' in asks_for and 'running' not in asks_for:
-        _stop(request.getfixturevalue('harness'), module_node)
+        _stop(request.getfixturevalue('harness'), _MODULE_NODE)
 
 
 @pytest.fixture
