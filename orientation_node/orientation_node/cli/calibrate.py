@@ -106,12 +106,12 @@ def parser():
     source.add_argument('--live', metavar='TOPIC',
                         help='record this sensor_msgs/Imu topic instead (--duration seconds)')
     p.add_argument('--duration', type=cli.at_least_zero('seconds', 'until Ctrl-C'),
-                   default=30.0, metavar='SECONDS',
+                   metavar='SECONDS',
                    help='--live: how long to record (default 30; 0 = until Ctrl-C or '
                    '--messages)')
-    p.add_argument('--messages', type=int, default=0, metavar='N',
+    p.add_argument('--messages', type=int, metavar='N',
                    help='--live: stop after N messages (default 0: no limit)')
-    p.add_argument('--wait', type=cli.at_least_zero('seconds', 'no wait'), default=10.0,
+    p.add_argument('--wait', type=cli.at_least_zero('seconds', 'no wait'),
                    metavar='SECONDS', help='--live: how long to wait for a publisher '
                    '(default 10)')
     p.add_argument('--topic', help='the Imu topic in the bag (default: its only '
@@ -138,6 +138,10 @@ def parser():
     return p
 
 
+#: The options of --live, and their values when not given.
+LIVE_DEFAULTS = {'duration': 30.0, 'messages': 0, 'wait': 10.0}
+
+
 def _parse(argv):
     p = parser()
     args = p.parse_args(argv)
@@ -149,6 +153,11 @@ def _parse(argv):
             except ValueError:
                 p.error(f'argument --{name}: {value[0]:g} {value[1]:g} is not START END with '
                         '0 <= START < END [s]')
+    for name, default in LIVE_DEFAULTS.items():
+        if getattr(args, name) is None:
+            setattr(args, name, default)
+        elif args.bag is not None:
+            p.error(f'argument --{name}: only with --live (a bag is read whole)')
     if args.messages < 0:
         p.error(f'argument --messages: {args.messages} is negative')
     if args.topic is not None and args.live is not None:
