@@ -15,7 +15,7 @@ import pytest
 
 from orientation_node.rules.parameters import (file_entries, last_given,
                                                node_name_matches, parameter_sources,
-                                               rule_entries, unchanged)
+                                               ros_arguments, rule_entries, unchanged)
 
 FQN = '/orientation_node'
 #: one value of each type rcl reads, as a -p rule writes it, and as Python reads it
@@ -40,6 +40,9 @@ def test_sources_are_the_parameter_arguments_of_the_ros_args_sections_in_order()
             '-e', '/e', '--', '-p', 'after:=2', '--ros-args', '--param', 'c:=3', '-p']
     assert parameter_sources(argv) == [('-p', 'a:=1'), ('--params-file', 'f.yaml'),
                                        ('--param', 'c:=3')]
+    assert ros_arguments(argv) == [
+        ('-p', 'a:=1'), ('-r', '-p:=q'), ('--params-file', 'f.yaml'), ('--log-file-name', '-p'),
+        ('--log-config-file', 'x'), ('-e', '/e'), ('--param', 'c:=3'), ('-p', None)]
 
 
 @pytest.mark.parametrize('first', TYPED, ids=lambda t: type(t[1]).__name__)

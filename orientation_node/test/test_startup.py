@@ -157,6 +157,17 @@ def test_p_rules_outside_ros_args_are_not_rcls():
         '-p is not followed by a name:=value rule')
 
 
+def test_the_word_after_a_log_file_flag_is_its_value():
+    # rcl takes the word after --log-file-name as the file name, even one reading as a flag
+    error = RuntimeError('failed to initialize rcl: something else')
+    args = ['prog', '--ros-args', '--log-file-name', '-p', '-p', 'a:=1']
+    assert startup.init_failure(args, {}, False, error) == (
+        'rcl refused the command line: something else')
+    for flag in ('--log-file-name', '--log-config-file'):
+        assert startup.init_failure(['prog', '--ros-args', flag], {}, False, error) == (
+            f'{flag} is not followed by a file name')
+
+
 def test_an_environment_rcl_refuses_is_named_as_such():
     error = RuntimeError('failed to initialize rcl: ROS_DOMAIN_ID is not an integral number, '
                          'at /project/src/rcl/domain_id.c:49')

@@ -27,6 +27,7 @@ import tempfile
 
 import yaml
 
+from orientation_node.rules.parameters import ros_arguments
 from orientation_node.rules.words import with_closest
 
 __all__ = ['StartupError', 'PREFIX', 'decide_security', 'security_enabled', 'fail_closed',
@@ -174,24 +175,8 @@ def tool_failure(environ, secured, error, created=False):
     return environment_failure(error)
 
 
-#: The ROS arguments that take the next word as their value.
-_FLAGS_WITH_VALUE = ('-p', '--param', '--params-file', '-r', '--remap', '--log-level', '-e',
-                     '--enclave')
 #: The log levels rcutils reads (in any case), as a --log-level value or after name:=.
 _LOG_LEVELS = ('debug', 'info', 'warn', 'error', 'fatal', 'unset')
-
-
-def _ros_arguments(args):
-    """Yield ``(flag, value)`` of the ``--ros-args`` sections of ``args``."""
-    inside = False
-    tokens = iter(args)
-    for token in tokens:
-        if token == '--ros-args':
-            inside = True
-        elif token == '--':
-            inside = False
-        elif inside and token in _FLAGS_WITH_VALUE:
-            yield token, next(tokens, None)
 
 
 def _unknown_arguments_problem(args, error):
@@ -310,7 +295,7 @@ def name_refusal(error):
 
 def node_name_failure(args):
     """Return why a -r __ns:= or -r __node:= rule of ``args`` cannot name the node, or ''."""
-    for flag, value in _ros_arguments(args):
+    for flag, value in ros_arguments(args):
         if flag in ('-r', '--remap') and value and ':=' in value:
             problem = _name_problem(flag, value)
             if problem:
@@ -372,6 +357,8 @@ def _rule_problem(flag, rule):
         return _log_level_problem(flag, rule)
     if flag in ('-e', '--enclave'):
         return _enclave_problem(flag, rule)
+    if flag in ('--log-file-name', '--log-config-file'):
+        return '' if rule is not None else f'{flag} is not followed by a file name'
     if rule is None:
         return f'{flag} is not followed by a name:=value rule'
     name, sep, value = rule.partition(':=')
@@ -401,7 +388,7 @@ def init_failure(args, environ, secured, error, environment=False):
     environment when ``environment`` (rcl refuses it with no arguments too, e.g.
     ``ROS_DOMAIN_ID=abc``), else about the command line.
     """
-    for flag, value in _ros_arguments(args):
+    for flag, value in ros_arguments(args):
         if flag == '--params-file':
             problem = _params_file_problem(value)
         else:

@@ -37,7 +37,8 @@ from orientation_node.rules.policy import (check_frame_id, check_sequence, COMPO
 
 __all__ = ['Settings', 'validate', 'validate_all', 'PARAMETERS', 'Spec', 'DEFAULTS',
            'EXECUTORS', 'MAX_REQUEST_ELEMENTS', 'check_type', 'type_words', 'range_text',
-           'parameter_sources', 'file_entries', 'rule_entries', 'node_name_matches',
+           'parameter_sources', 'ros_arguments',
+           'file_entries', 'rule_entries', 'node_name_matches',
            'last_given', 'unchanged']
 
 #: The default of max_request_elements: the largest object-array request whose take and
@@ -328,15 +329,16 @@ _FLAGS_WITH_VALUE = frozenset(_PARAMETER_FLAGS + (
     '-r', '--remap', '-e', '--enclave', '--log-level', '--log-file-name', '--log-config-file'))
 
 
-def parameter_sources(argv):
+def ros_arguments(argv):
     """
-    Return ``(flag, value)`` of every ``-p`` rule and ``--params-file`` of ``argv``, in order.
+    Return ``(flag, value)`` of every ROS argument of ``argv`` that takes a value, in order.
 
     Read as rcl reads a command line: only inside ``--ros-args`` sections (a ``--``
     ends one), each flag of :data:`_FLAGS_WITH_VALUE` taking the next argument as its
-    value, so a remap rule or a log file name is never taken for a parameter.
+    value (None when the command line ends first), so a remap rule or a log file name is
+    never taken for a parameter.
     """
-    sources = []
+    found = []
     inside = False
     tokens = iter(argv)
     for token in tokens:
@@ -347,10 +349,14 @@ def parameter_sources(argv):
         elif token == '--':
             inside = False
         elif token in _FLAGS_WITH_VALUE:
-            value = next(tokens, None)
-            if token in _PARAMETER_FLAGS and value is not None:
-                sources.append((token, value))
-    return sources
+            found.append((token, next(tokens, None)))
+    return found
+
+
+def parameter_sources(argv):
+    """Return ``(flag, value)`` of each ``-p`` rule and ``--params-file`` of ``argv``, in order."""
+    return [(flag, value) for flag, value in ros_arguments(argv)
+            if flag in _PARAMETER_FLAGS and value is not None]
 
 
 class _Loader(yaml.SafeLoader):
