@@ -219,6 +219,11 @@ def test_streams_that_are_not_names_or_share_an_output_are_refused(tmp_path):
     assert_refused(start('--params-file', str(path)),
                    "imu1.output '/imu/data' and imu0.output 'imu/data' are the same topic, "
                    '/imu/data: each stream needs an output of its own')
+    # a topic of the node's own, with another type (rcl refused it in its words)
+    assert_refused(start('-p', 'streams:=[imu0]', '-p', 'imu0.type:=imu', '-p', 'imu0.input:=a',
+                         '-p', 'imu0.output:=quaternion', '-p', 'imu0.frame_id:=base_link'),
+                   "imu0.output 'quaternion' is the node's own topic /quaternion "
+                   '(geometry_msgs/msg/Quaternion): a stream needs topics of its own')
     # sensor-streams.md shows both lines
     shown = pages.text('docs/sensor-streams.md').splitlines()
     assert (PREFIX + "streams entry '' is not a name (a letter, then letters, digits or _)"

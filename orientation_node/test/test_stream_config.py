@@ -43,6 +43,22 @@ def test_two_streams_with_one_output_topic_are_refused_naming_both():
                                'same topic, /imu/data: each stream needs an output of its own')
 
 
+def test_a_stream_on_one_of_the_nodes_own_topics_is_refused_naming_both():
+    own = {'/quaternion': 'geometry_msgs/msg/Quaternion', '/axis_angle': 'std_msgs/msg/X'}
+    config.check_own_topics('imu0', [('input', 'a', '/a'), ('output', 'b', '/b')], own)
+    config.check_own_topics('imu0', [('output', 'quaternion', '/quaternion')], {})
+    with pytest.raises(ValueError) as info:
+        config.check_own_topics('imu0', [('input', 'a', '/a'),
+                                         ('output', 'quaternion', '/quaternion')], own)
+    assert str(info.value) == ("imu0.output 'quaternion' is the node's own topic /quaternion "
+                               '(geometry_msgs/msg/Quaternion): a stream needs topics of its own')
+    with pytest.raises(ValueError) as info:
+        config.check_own_topics('mag0', [('input', '/axis_angle', '/axis_angle'),
+                                         ('output', 'quaternion', '/quaternion')], own)
+    assert str(info.value).startswith("mag0.input '/axis_angle' is the node's own topic "
+                                      '/axis_angle (std_msgs/msg/X)')
+
+
 @pytest.mark.parametrize('representation,rotation,sequence', [
     ('quaternion', [0.0, 0.0, S, S], 'xyz'),
     ('quaternion', [0.0, 0.0, 2.0, 2.0], 'xyz'),            # normalized, as initial_pose

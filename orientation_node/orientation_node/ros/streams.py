@@ -233,7 +233,19 @@ def _check_topics(node, stream):
     if resolved[0] == resolved[1]:
         raise StartupError(f'{stream.name}.output {stream.output!r} and {stream.name}.input '
                            f'{stream.input!r} are the same topic, {resolved[0]}')
+    own = {endpoint.topic_name: _type_name(endpoint.msg_type)
+           for endpoint in (*node.publishers, *node.subscriptions)}
+    try:
+        config.check_own_topics(stream.name, [('input', stream.input, resolved[0]),
+                                              ('output', stream.output, resolved[1])], own)
+    except ValueError as error:
+        raise StartupError(str(error)) from None
     return resolved[1]
+
+
+def _type_name(msg_type):
+    """Return ``msg_type`` as ROS writes it: geometry_msgs/msg/Quaternion."""
+    return f'{msg_type.__module__.split(".")[0]}/msg/{msg_type.__name__}'
 
 
 def _declare_streams(node, names):

@@ -38,7 +38,7 @@ from orientation_node.rules.policy import check_sequence
 
 __all__ = ['STREAMS', 'STREAM_TYPES', 'REQUIRED', 'REPRESENTATIONS', 'STREAM_PARAMETERS',
            'StreamConfig', 'check_names', 'check_given_types', 'check_outputs', 'parse_stream',
-           'parameter_names']
+           'check_own_topics', 'parameter_names']
 
 #: The parameter that names the streams.
 STREAMS = Spec('streams', [],
@@ -165,6 +165,20 @@ def check_given_types(given):
             if full in given:   # mount.rotation has as many numbers as its representation
                 check_type(full, spec.default, given[full],
                            counted=spec.name != 'mount.rotation')
+
+
+def check_own_topics(name, topics, own):
+    """
+    Raise ValueError for an input or output of stream ``name`` on a topic the node has.
+
+    :param topics: ``[(parameter suffix, topic as given, topic resolved)]``
+    :param own: ``{resolved topic: its message type, e.g. 'geometry_msgs/msg/Quaternion'}``
+        of the node's own publishers and subscriptions
+    """
+    for suffix, given, resolved in topics:
+        if resolved in own:
+            raise ValueError(f"{name}.{suffix} {given!r} is the node's own topic {resolved} "
+                             f'({own[resolved]}): a stream needs topics of its own')
 
 
 def check_outputs(outputs):
