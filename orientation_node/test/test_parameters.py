@@ -854,3 +854,17 @@ def test_a_set_request_that_changes_nothing_is_accepted_also_when_read_only(watc
         (True, ''), (False, 'Trying to set a read-only parameter: qos_depth.'), (True, '')]
     assert _set_each(params.service, _msg('normalize_tolerance', '1e-06')) == [(True, '')]
     assert node.get_parameter('normalize_tolerance').value == 1e-06
+
+
+def test_several_wrong_values_are_each_named_in_the_order_given():
+    with pytest.raises(ValueError) as info:
+        validate_all(Settings(), {'tf_rate': -5.0, 'frame_id': 'map',
+                                  'composition': 'diagonal'})
+    assert str(info.value) == (
+        'tf_rate -5.0 is outside 0 <= value <= 10000 (or not finite); '
+        "composition 'diagonal' is not one of 'fixed', 'moving', 'replace'")
+    # the rule between values is judged only once each value is right
+    with pytest.raises(ValueError, match='^tf_rate -5.0 is outside') as info:
+        validate_all(Settings(), {'tf_rate': -5.0, 'frame_id': 'map',
+                                  'child_frame_id': 'map'})
+    assert 'child_frame_id' not in str(info.value)

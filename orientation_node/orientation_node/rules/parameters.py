@@ -291,13 +291,20 @@ def validate_all(settings, values):
     names the parameter and the refused value; a broken rule between parameters
     names the ones ``values`` changes (at start: those given other than their
     default). Names not in :data:`PARAMETERS` (use_sim_time, ...) are others'
-    to check and are skipped.
+    to check and are skipped. When several values are wrong, the error names each, in
+    the order given, joined by '; '.
     """
     fields = {}
+    wrong = []
     for name, value in values.items():
         spec = _BY_NAME.get(name)
         if spec is not None:
-            fields.update(_fields(spec, value))
+            try:
+                fields.update(_fields(spec, value))
+            except ValueError as error:
+                wrong.append(str(error))
+    if wrong:
+        raise ValueError('; '.join(wrong))
     result = dataclasses.replace(settings, **fields)
     _check_together(settings, result)
     return result
