@@ -347,7 +347,7 @@ def test_security_values_meant_as_on_are_refused(keystore, value):
     env = security_env(keystore, ROS_SECURITY_ENABLE=value)
     assert_refused(start('--enclave', '/orientation_node', env=env),
                    f"ROS_SECURITY_ENABLE is {value!r}, but rcl enables DDS security only when it "
-                   "is exactly 'true' (lower case), so the node would run unsecured: set "
+                   "is exactly 'true' (lower case), so it would run unsecured: set "
                    'ROS_SECURITY_ENABLE=true, or unset it to run without security')
 
 

@@ -86,7 +86,7 @@ def security_enabled(environ):
     if value.strip().lower() in _MEANT_ON:
         raise StartupError(
             f"ROS_SECURITY_ENABLE is {value!r}, but rcl enables DDS security only when it is "
-            "exactly 'true' (lower case), so the node would run unsecured: set "
+            "exactly 'true' (lower case), so it would run unsecured: set "
             'ROS_SECURITY_ENABLE=true, or unset it to run without security')
     return False
 
