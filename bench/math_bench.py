@@ -1,14 +1,20 @@
 """
 Math benchmark: each public op of orientation_node.rotation against the floor and the peers.
 
-Per single call, in one process, interleaved rounds that each time every op and
-peer once (a sample of about 7 ms each); the best of the rounds per candidate (the
-least disturbed by a noisy machine). Peers: transforms3d, scipy.spatial.transform.Rotation,
-pyquaternion; each gets its inputs in its own natural type (numpy arrays where it
-wants them), conversions of the result excluded.
+Per single call, written as a user writes it (``f(a0, a1)``), in one process: interleaved
+rounds that each time every op's library call, its floor (bench/floor.py: the same
+formula written out by hand, no checks) and its peers once, a sample of about 1 ms each.
+Timed in this thread's CPU time (``time.thread_time``), not wall time: on a shared
+machine a sample the scheduler interrupts then counts only what ran. Per candidate the
+best of the rounds is its time; ours / floor is the median, over the rounds, of the
+ratio of the two samples taken side by side in the same round. Peers: transforms3d,
+scipy.spatial.transform.Rotation, pyquaternion; each gets its inputs in its own natural
+type (numpy arrays where it wants them), conversions of the result excluded.
 """
 
 import math
+import statistics
+import time
 import timeit
 
 import numpy as np
@@ -21,6 +27,9 @@ import orientation_node.rotation as rot
 import orientation_node.transformations as tft
 
 T3 = transforms3d
+#: The Euler sequences of the table, one of each kind (extrinsic and intrinsic, Tait-Bryan
+#: and proper), with transforms3d's name of each.
+EULER = {'xyz': 'sxyz', 'ZYX': 'rzyx', 'zxz': 'szxz', 'ZXZ': 'rzxz'}
 
 
 def _cases():
@@ -75,14 +84,18 @@ def _cases():
             (rot.matrix_to_axis_angle, (m,)), (floor.matrix_to_axis_angle, (m,)),
             (T3.axangles.mat2axangle, (m_np,)),
             (lambda: Rotation.from_matrix(m_np).as_rotvec(), ()), None),
-        'euler_to_quaternion': (
-            (rot.euler_to_quaternion, (euler, 'xyz')), (floor.euler_to_quaternion, (euler, 'xyz')),
-            (T3.euler.euler2quat, (euler[0], euler[1], euler[2], 'sxyz')),
-            (lambda: Rotation.from_euler('xyz', euler).as_quat(), ()), None),
-        'quaternion_to_euler': (
-            (rot.quaternion_to_euler, (q, 'xyz')), (floor.quaternion_to_euler, (q, 'xyz')),
-            (T3.euler.quat2euler, (q_np, 'sxyz')),
-            (lambda: r1.as_euler('xyz'), ()), None),
+        **{f'euler_to_quaternion {seq}': (
+            (rot.euler_to_quaternion, (euler, seq)),
+            (getattr(floor, f'euler_to_quaternion_{seq}'), (euler,)),
+            (T3.euler.euler2quat, (euler[0], euler[1], euler[2], axes)),
+            (lambda seq=seq: Rotation.from_euler(seq, euler).as_quat(), ()), None)
+            for seq, axes in EULER.items()},
+        **{f'quaternion_to_euler {seq}': (
+            (rot.quaternion_to_euler, (q, seq)),
+            (getattr(floor, f'quaternion_to_euler_{seq}'), (q,)),
+            (T3.euler.quat2euler, (q_np, axes)),
+            (r1.as_euler, (seq,)), None)
+            for seq, axes in EULER.items()},
         'multiply': (
             (rot.multiply, (q, q2)), (floor.multiply, (q, q2)),
             (T3.quaternions.qmult, (q_np, q2_np)),
@@ -102,7 +115,7 @@ def _cases():
             (T3.quaternions.rotate_vector, (p_np, q_np)), (lambda: r1.apply(p_np), ()),
             (lambda: pq.rotate(p), ())),
         'compose': (
-            (rot.compose, (q, q2, 'moving')), (floor.compose, (q, q2, 'moving')),
+            (rot.compose, (q, q2, 'moving')), (floor.compose, (q, q2)),
             (T3.quaternions.qmult, (q_np, q2_np)), (lambda: (r1 * r2).as_quat(), ()),
             (lambda: (pq * pq2).normalised, ())),
         'slerp': (
@@ -121,55 +134,74 @@ def _cases():
 
 
 PEERS = ('ours', 'floor', 'transforms3d', 'scipy', 'pyquaternion')
+#: The clock of every sample: this thread's CPU time (see the module's docstring).
+CLOCK = time.thread_time
 
 
 def _time(func, args, number):
-    timer = timeit.Timer('f(*a)', globals={'f': func, 'a': args})
+    """Return seconds per call of ``func(*args)``, the call written out (``f(a0, a1)``)."""
+    names = {f'a{i}': arg for i, arg in enumerate(args)}
+    timer = timeit.Timer(f'f({", ".join(names)})', globals={'f': func, **names}, timer=CLOCK)
     return timer.timeit(number) / number
 
 
 def _best_of(cases, rounds, budget):
     """
-    Return {op: {peer: best seconds per call}} for ``cases`` ({op: {peer: (func, args)}}).
+    Return ({op: {peer: best seconds per call}}, {op: [ours / floor per round]}).
 
-    The rounds are the outer loop: each round times every op and peer once (a sample
-    of about ``budget`` seconds each), so the samples of one op are spread over the
-    whole run (about 11 s for the math table) instead of well under a second, and its
-    best and its floor's are more likely both taken in quiet moments of a shared machine.
+    ``cases`` is {op: {peer: (func, args)}}. The rounds are the outer loop: each round
+    times every op and peer once (a sample of about ``budget`` seconds each), so the
+    samples of one op are spread over the whole run, and an op's own sample and its
+    floor's are taken one right after the other. The ratios are those pairs' (an op
+    without a floor has none).
     """
     numbers = {}
     for name, peers in cases.items():
         for peer, (func, args) in peers.items():
             func(*args)
-            numbers[name, peer] = max(100, int(budget / max(_time(func, args, 200), 1e-9)))
+            numbers[name, peer] = max(50, int(budget / max(_time(func, args, 200), 1e-9)))
     best = {name: {peer: math.inf for peer in peers} for name, peers in cases.items()}
+    ratios = {name: [] for name, peers in cases.items() if 'floor' in peers}
     for _ in range(rounds):
         for name, peers in cases.items():
+            sample = {}
             for peer, (func, args) in peers.items():
-                best[name][peer] = min(best[name][peer],
-                                       _time(func, args, numbers[name, peer]))
-    return best
+                sample[peer] = _time(func, args, numbers[name, peer])
+                best[name][peer] = min(best[name][peer], sample[peer])
+            if name in ratios:
+                ratios[name].append(sample['ours'] / sample['floor'])
+    return best, ratios
 
 
-def run(rounds=21, budget=0.007):
-    """Return {op: {peer: seconds per call}} (best of ``rounds``)."""
+def run(rounds=61, budget=0.001):
+    """
+    Return {op: {peer: seconds per call, 'ours/floor': ratio}} of ``rounds`` rounds.
+
+    The times are the best of the rounds, the ratio the median of the rounds' own.
+    """
     cases, _ = _cases()
-    return _best_of({name: {peer: cand for peer, cand in zip(PEERS, candidates)
-                            if cand is not None}
-                     for name, candidates in cases.items()}, rounds, budget)
+    best, ratios = _best_of({name: {peer: cand for peer, cand in zip(PEERS, candidates)
+                                    if cand is not None}
+                             for name, candidates in cases.items()}, rounds, budget)
+    for name, r in ratios.items():
+        best[name]['ours/floor'] = statistics.median(r)
+    return best
 
 
 def table(results):
     """Return the markdown table of the math results."""
-    lines = ['| op | ours [ns] | ours / floor | transforms3d / ours | scipy / ours | '
-             'pyquaternion / ours |', '|---|---:|---:|---:|---:|---:|']
+    lines = ['| op | ours [ns] | floor [ns] | ours / floor | transforms3d / ours | '
+             'scipy / ours | pyquaternion / ours |', '|---|---:|---:|---:|---:|---:|---:|']
     for name, r in results.items():
         ours = r['ours']
 
         def ratio(peer):
             return f'{r[peer] / ours:.1f}x' if peer in r else '—'
-        lines.append(f'| `{name}` | {ours * 1e9:.0f} | {ours / r["floor"]:.2f} | '
-                     f'{ratio("transforms3d")} | {ratio("scipy")} | {ratio("pyquaternion")} |')
+        op, _, seq = name.partition(' ')
+        label = f'`{op}` {seq}'.rstrip()
+        lines.append(f'| {label} | {ours * 1e9:.0f} | {r["floor"] * 1e9:.0f} | '
+                     f'{r["ours/floor"]:.2f} | {ratio("transforms3d")} | {ratio("scipy")} | '
+                     f'{ratio("pyquaternion")} |')
     return '\n'.join(lines)
 
 
@@ -227,10 +259,10 @@ def tf_cases():
     }
 
 
-def run_tf(rounds=21, budget=0.007):
+def run_tf(rounds=21, budget=0.002):
     """Return {op: {'ours': s, 'transforms3d': s}} for the tf_transformations-style calls."""
     return _best_of({name: dict(zip(('ours', 'transforms3d'), candidates))
-                     for name, candidates in tf_cases().items()}, rounds, budget)
+                     for name, candidates in tf_cases().items()}, rounds, budget)[0]
 
 
 def tf_table(results):

@@ -46,6 +46,8 @@ BIG = 100_000 if QUICK else 1_000_000
 SWEEP = (50_000, 100_000) if QUICK else (50_000, 100_000, 200_000, 400_000, 1_000_000)
 #: The node's ``tf_rate`` (its default), which the /tf gap targets are relative to.
 TF_RATE = 20.0
+#: Every library op within this factor of its floor (issue 31).
+MATH_FLOOR = 1.3
 
 
 def machine():
@@ -74,17 +76,28 @@ def load():
 def bench_math(sections, targets):
     """Library calls against the floor and the peers, and the tf_transformations calls."""
     print('math ...', flush=True)
-    results = math_bench.run(rounds=5 if QUICK else 21)
+    start = load()
+    results = math_bench.run(rounds=5 if QUICK else 61)
     table = math_bench.table(results)
-    worst = max(r['ours'] / r['floor'] for r in results.values())
+    ratios = {name: r['ours/floor'] for name, r in results.items()}
+    worst = max(ratios.values())
+    over = ', '.join(f'{name} {ratio:.2f}' for name, ratio in
+                     sorted(ratios.items(), key=lambda item: -item[1]) if ratio > MATH_FLOOR)
     t3d = min(r['transforms3d'] / r['ours'] for r in results.values() if 'transforms3d' in r)
-    sections.append('### Math, per call\n\nFloor: a minimal plain-Python implementation '
-                    'with the same input checks (bench/floor.py). Ratios above 1 in the '
-                    'peer columns mean the peer is slower.\n\n' + table +
-                    f'\n\nWorst ours/floor: {worst:.2f} (target <= 1.5). Smallest '
-                    f'transforms3d/ours: {t3d:.1f}x (target > 1).')
-    targets.check('math_floor', 'the slowest library op against a minimal plain-Python floor',
-                  worst, '<=', 1.5, unit='x')
+    sections.append(
+        '### Math, per call\n\nFloor: each op\'s own formula written out by hand for tuples '
+        'of floats, with no checks (bench/floor.py: the same floats as the library\'s on '
+        'ordinary inputs; no argument checks, no rescaling, no branches for singular inputs), '
+        'so ours / floor is what the library\'s checks and generality cost per call. Each '
+        'call is timed as a user writes it, in this thread\'s CPU time, in '
+        f'{5 if QUICK else 61} interleaved rounds; [ns] is the best round, ours / floor the '
+        'median of the rounds\' side-by-side ratios. Ratios above 1 in the peer columns '
+        f'mean the peer is slower. Load average at the start {start}, at the end {load()}.'
+        '\n\n' + table +
+        f'\n\nWorst ours/floor: {worst:.2f} (target <= {MATH_FLOOR}; above it: '
+        f'{over or "none"}). Smallest transforms3d/ours: {t3d:.1f}x (target > 1).')
+    targets.check('math_floor', 'the slowest library op against its formula written out by '
+                  'hand without checks', worst, '<=', MATH_FLOOR, unit='x')
     targets.check('math_transforms3d', 'the smallest transforms3d / library time ratio', t3d,
                   '>', 1.0, unit='x')
     print('tf_transformations-style calls ...', flush=True)

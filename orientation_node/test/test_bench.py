@@ -4,11 +4,13 @@
 The bench itself is never run by the tests (timing is for `make bench`); these check
 the mechanism every section reports through: bench/targets.py (met or MISSED per
 stated target) and bench/report.py (printed lines, the untracked report, and the
-tracked docs and README headline only when asked).
+tracked docs and README headline only when asked), and that the math section's floor
+(bench/floor.py) computes the library's very floats.
 """
 
 import math
 from pathlib import Path
+import random
 import re
 import sys
 
@@ -17,9 +19,12 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / 'bench'))
 
+import floor  # noqa: E402
 import report  # noqa: E402
 from targets import Target, Targets  # noqa: E402
 import pages  # noqa: E402
+
+import orientation_node.rotation as rot  # noqa: E402
 
 
 def sample_targets():
@@ -191,3 +196,50 @@ def test_the_section_table_is_every_section_of_only():
     assert 'make bench BENCH_ARGS="--only node"\n' in pages.code_blocks(BENCH)
     rows = re.findall(r'^\| `(\w+)` \|', BENCH, re.M)
     assert rows == list(report.SECTIONS)
+
+
+def _floor_cases(rng):
+    """Yield (floor function, its arguments, the library call it stands for) at random."""
+    def q():
+        return tuple(rng.uniform(-1.0, 1.0) for _ in range(4))
+
+    def v():
+        return tuple(rng.uniform(-3.0, 3.0) for _ in range(3))
+    a, b, p, angle, t = q(), q(), v(), rng.uniform(-7.0, 7.0), rng.random()
+    m = rot.quaternion_to_matrix(a)
+    ua, ub = rot.normalize(a), rot.normalize(b)
+    yield floor.axis_angle_to_matrix, (p, angle), lambda: rot.axis_angle_to_matrix(p, angle)
+    yield floor.axis_angle_to_quaternion, (p, angle), lambda: rot.axis_angle_to_quaternion(
+        p, angle)
+    yield floor.quaternion_to_axis_angle, (a,), lambda: rot.quaternion_to_axis_angle(a)
+    yield floor.quaternion_to_matrix, (a,), lambda: rot.quaternion_to_matrix(a)
+    yield floor.matrix_to_quaternion, (m,), lambda: rot.matrix_to_quaternion(m)
+    yield floor.matrix_to_axis_angle, (m,), lambda: rot.matrix_to_axis_angle(m)
+    for seq in ('xyz', 'ZYX', 'zxz', 'ZXZ'):
+        yield (getattr(floor, f'euler_to_quaternion_{seq}'), (p,),
+               lambda seq=seq: rot.euler_to_quaternion(p, seq))
+        yield (getattr(floor, f'quaternion_to_euler_{seq}'), (a,),
+               lambda seq=seq: rot.quaternion_to_euler(a, seq))
+    yield floor.multiply, (a, b), lambda: rot.multiply(a, b)
+    yield floor.conjugate, (a,), lambda: rot.conjugate(a)
+    yield floor.inverse, (a,), lambda: rot.inverse(a)
+    yield floor.normalize, (a,), lambda: rot.normalize(a)
+    yield floor.rotate, (a, p), lambda: rot.rotate(a, p)
+    yield floor.compose, (a, b), lambda: rot.compose(a, b, 'moving')
+    yield floor.compose, (ua, ub), lambda: rot.compose(ua, ub, 'moving')
+    yield floor.slerp, (a, b, t), lambda: rot.slerp(a, b, t)
+    yield floor.rotation_vector_to_quaternion, (p,), lambda: rot.rotation_vector_to_quaternion(p)
+    yield floor.quaternion_to_rotation_vector, (a,), lambda: rot.quaternion_to_rotation_vector(a)
+
+
+def test_the_floor_computes_the_librarys_floats():
+    # bench/floor.py: each op's formula without checks, in the library's operations, so on
+    # ordinary inputs the same floats (what makes ours / floor the cost of the checks alone)
+    rng = random.Random('floor')
+    names = set()
+    for _ in range(2000):
+        for func, args, ours in _floor_cases(rng):
+            assert repr(func(*args)) == repr(ours()), (func.__name__, args)   # bit for bit
+            names.add(func.__name__)
+    public = {n for n in dir(floor) if not n.startswith('_') and callable(getattr(floor, n))}
+    assert names == public
