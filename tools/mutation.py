@@ -67,7 +67,8 @@ MODULES = {
                   ['test/test_rotation.py', 'test/test_rotation_edges.py',
                    'test/test_rotation_properties.py', 'test/test_rotation_arguments.py',
                    'test/test_rotation_overflow.py', 'test/test_rotation_values.py',
-                   'test/test_alignment.py', 'test/test_doctests.py']),
+                   'test/test_rotation_fast_paths.py', 'test/test_alignment.py',
+                   'test/test_doctests.py']),
 }
 # Modules whose tests start rclpy in the test process: a process forked from one that
 # already ran rclpy hangs in rclpy.init, so their mutants are forked from a server that

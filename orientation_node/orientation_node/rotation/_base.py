@@ -57,7 +57,8 @@ IDENTITY_AXIS = (1.0, 0.0, 0.0)
 # accuracy, only which path computes it; at the upper ones, scaling down can round away
 # the low bits of components far below the norm). Inside them no square, product or
 # quotient can under- or overflow; outside, the slow path rescales by an exact power of
-# two first.
+# two first. The public functions' fast paths write these values as literals (a constant
+# loads faster than a global; test_rotation_fast_paths.py holds the two to each other).
 #: Squared norms in (SAFE_SQUARED_MIN, SAFE_SQUARED_MAX) are used as they are: 1e±290
 #: leaves ~18 decades of headroom to the float limits (1e-308 normal, 1.8e308).
 SAFE_SQUARED_MIN = 1e-290

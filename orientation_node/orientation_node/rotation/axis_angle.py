@@ -72,6 +72,39 @@ def axis_angle_to_matrix(axis: 'Vector3Like', angle: 'RealLike') -> 'Matrix3':
     :returns: 3×3 rotation matrix, rows as tuples
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
+    # The fast path: the general path's statements (unit3 and finite_number inline) where
+    # none of its checks fires, returning what it would return; all else goes there.
+    if type(axis) is tuple or type(axis) is list:
+        try:
+            x, y, z = axis
+            n = _hypot(x, y, z)
+            f = angle * 1.0
+            if n > 1e-150 and n < 1e150 and f - f <= 0.0 and type(f) is float:
+                x = x / n
+                y = y / n
+                z = z / n
+                c = _cos(f)
+                s = _sin(f)
+                v = 1.0 - c
+                xv = x * v
+                yv = y * v
+                zv = z * v
+                xy = xv * y
+                xz = xv * z
+                yz = yv * z
+                xs = x * s
+                ys = y * s
+                zs = z * s
+                return ((c + xv * x, xy - zs, xz + ys),
+                        (xy + zs, c + yv * y, yz - xs),
+                        (xz - ys, yz + xs, c + zv * z))
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _axis_angle_to_matrix(axis, angle)
+
+
+def _axis_angle_to_matrix(axis: 'Vector3Like', angle: 'RealLike') -> 'Matrix3':
+    """Take the general path of :func:`axis_angle_to_matrix`: every input, every check."""
     x, y, z = unit3(axis, 'axis')
     angle = finite_number(angle, 'angle')
     c = _cos(angle)
@@ -105,6 +138,27 @@ def axis_angle_to_quaternion(axis: 'Vector3Like', angle: 'RealLike') -> 'Quatern
     :returns: unit quaternion ``(w, x, y, z)`` with ``w >= 0``
     :raises RotationError: if the axis is zero or not finite, or the angle not finite
     """
+    # The fast path: the general path's statements where none of its checks fires,
+    # returning what it would return; all else goes there.
+    if type(axis) is tuple or type(axis) is list:
+        try:
+            x, y, z = axis
+            n = _hypot(x, y, z)
+            if n > 1e-150 and n < 1e150 and angle - angle == 0.0:
+                h = 0.5 * angle
+                w = _cos(h)
+                s = _sin(h)
+                if w < 0.0:
+                    w = -w
+                    s = -s
+                return (w, x / n * s + 0.0, y / n * s + 0.0, z / n * s + 0.0)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _axis_angle_to_quaternion(axis, angle)
+
+
+def _axis_angle_to_quaternion(axis: 'Vector3Like', angle: 'RealLike') -> 'Quaternion':
+    """Take the general path of :func:`axis_angle_to_quaternion`: every input, every check."""
     # unit3 and finite_number inlined for the common case (this is the node's per-input
     # call); anything else goes through them, for their checks and error messages, with
     # ``axis`` itself: only a tuple or a list is read here, and those can be read again
@@ -153,6 +207,27 @@ def quaternion_to_axis_angle(q: 'QuaternionLike') -> 'AxisAngle':
     :param q: quaternion ``(w, x, y, z)``, non-zero
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
+    # The fast path: the general path's statements where none of its checks fires and
+    # the angle is below π (where the tie-break is), returning what it would return;
+    # all else goes there. Its w + n is finite exactly where w is (n is in range).
+    if type(q) is tuple or type(q) is list:
+        try:
+            w, x, y, z = q
+            n = _hypot(x, y, z)
+            if n > 1e-150 and n < 1e150 and w < 1e999 and w > -1e999:
+                if w < 0.0:
+                    w = -w
+                    n = -n
+                angle = 2.0 * _atan2(abs(n), w)
+                if angle < _PI:
+                    return (x / n + 0.0, y / n + 0.0, z / n + 0.0), angle
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _quaternion_to_axis_angle(q)
+
+
+def _quaternion_to_axis_angle(q: 'QuaternionLike') -> 'AxisAngle':
+    """Take the general path of :func:`quaternion_to_axis_angle`: every input, every check."""
     if type(q) is not tuple and type(q) is not list:
         return quaternion_to_axis_angle(floats(q, 'quaternion', 4))
     try:
@@ -267,7 +342,27 @@ def quaternion_to_rotation_vector(q: 'QuaternionLike') -> 'Vector3':
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
     # quaternion_to_axis_angle's axis is unit and its angle in [0, π], so the product
-    # is finite and needs none of axis_angle_to_rotation_vector's checks
+    # is finite and needs none of axis_angle_to_rotation_vector's checks. The fast path:
+    # its statements inline where none of its checks fires and the angle is below π
+    # (where its tie-break is), the same floats; all else goes through it.
+    if type(q) is tuple or type(q) is list:
+        try:
+            w, x, y, z = q
+            n = _hypot(x, y, z)
+            if n > 1e-150 and n < 1e150 and w < 1e999 and w > -1e999:
+                if w < 0.0:
+                    w = -w
+                    n = -n
+                angle = 2.0 * _atan2(abs(n), w)
+                if angle < _PI:
+                    return ((x / n + 0.0) * angle, (y / n + 0.0) * angle, (z / n + 0.0) * angle)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _quaternion_to_rotation_vector(q)
+
+
+def _quaternion_to_rotation_vector(q: 'QuaternionLike') -> 'Vector3':
+    """Take the general path of :func:`quaternion_to_rotation_vector`: every input, every check."""
     (x, y, z), angle = quaternion_to_axis_angle(q)
     return (x * angle, y * angle, z * angle)
 

@@ -149,6 +149,80 @@ def euler_to_quaternion(angles: 'Vector3Like', sequence: str = 'xyz',
     :raises RotationError: for an unknown sequence or angles that are not three
         finite numbers
     """
+    # The fast path: the general path's statements where none of its checks fires,
+    # returning only what it would return; all else goes there. Its check of the
+    # angles is left out: an infinite angle makes cos raise, a NaN makes w NaN, which
+    # none of the returns below takes.
+    if type(angles) is tuple or type(angles) is list:
+        try:
+            i, j, k, eps, proper, extrinsic = _SEQ[sequence]
+            if extrinsic:
+                a2, a1, a0 = angles
+            else:
+                a0, a1, a2 = angles
+            if proper:
+                h1 = 0.5 * a1
+                c1 = _cos(h1)
+                s1 = _sin(h1)
+                hp = 0.5 * a0 + 0.5 * a2
+                hm = 0.5 * a0 - 0.5 * a2
+                w = c1 * _cos(hp)
+                vi = c1 * _sin(hp)
+                vj = s1 * _cos(hm)
+                vk = s1 * _sin(hm) if eps > 0 else -s1 * _sin(hm)   # eps * s1 * ..., exactly
+            else:
+                h = 0.5 * a0
+                c0 = _cos(h)
+                s0 = _sin(h)
+                h = 0.5 * a1
+                c1 = _cos(h)
+                s1 = _sin(h)
+                h = 0.5 * a2
+                c2 = _cos(h)
+                s2 = _sin(h)
+                c0c1 = c0 * c1
+                s0s1 = s0 * s1
+                c0s1 = c0 * s1
+                s0c1 = s0 * c1
+                if eps > 0:
+                    w = c0c1 * c2 - s0s1 * s2
+                    vi = s0c1 * c2 + c0s1 * s2
+                    vj = c0s1 * c2 - s0c1 * s2
+                    vk = s0s1 * c2 + c0c1 * s2
+                else:
+                    w = c0c1 * c2 + s0s1 * s2
+                    vi = s0c1 * c2 - c0s1 * s2
+                    vj = c0s1 * c2 + s0c1 * s2
+                    vk = c0c1 * s2 - s0s1 * c2
+            # (x, y, z) has vi at index i, vj at j, vk at k
+            if i == 3:   # first: xyz and ZYX (roll, pitch, yaw) have i = 3, j = 2
+                if j == 2:
+                    x, y, z = vk, vj, vi
+                else:
+                    x, y, z = vj, vk, vi
+            elif i == 1:
+                if j == 2:
+                    x, y, z = vi, vj, vk
+                else:
+                    x, y, z = vi, vk, vj
+            elif j == 1:
+                x, y, z = vj, vi, vk
+            else:
+                x, y, z = vk, vi, vj
+            if not signed:   # w == 0 (the tie-break) and NaN: the general path's
+                if w > 0.0:
+                    return (w, x + 0.0, y + 0.0, z + 0.0)
+                if w < 0.0:
+                    return (-w, 0.0 - x, 0.0 - y, 0.0 - z)
+            elif w == w:   # not NaN
+                return (w + 0.0, x + 0.0, y + 0.0, z + 0.0)
+        except (KeyError, TypeError, ValueError, ArithmeticError):
+            pass
+    return _euler_to_quaternion(angles, sequence, signed)
+
+
+def _euler_to_quaternion(angles: 'Vector3Like', sequence: str, signed: bool) -> 'Quaternion':
+    """Take the general path of :func:`euler_to_quaternion`: every input, every check."""
     i, j, k, eps, proper, extrinsic = _lookup(sequence)
     if type(angles) is not tuple and type(angles) is not list:
         return euler_to_quaternion(floats(angles, 'angles', 3), sequence, signed)
@@ -233,6 +307,65 @@ def quaternion_to_euler(q: 'QuaternionLike', sequence: str = 'xyz',
         :data:`GIMBAL_LOCK_TOLERANCE`)
     :raises RotationError: for an unknown sequence or a zero or non-finite ``q``
     """
+    # The fast path: the general path's statements where none of its checks fires and
+    # the angles are not locked, returning only what it would return; all else goes
+    # there. Its check 0 < |q|² < inf is replaced by one on |a, b| + |c, d| (at most
+    # 2 |q|, at least |q|), which holds only where that one does.
+    if type(q) is tuple or type(q) is list:
+        try:
+            i, j, k, eps, proper, extrinsic = _SEQ[sequence]
+            w, x, y, z = q
+            if proper:   # a, b, c, d: w, vi, vj, eps * vk
+                a = w
+                b = q[i]
+                c = q[j]
+                d = q[k] if eps > 0 else -q[k]
+            else:
+                vi = q[i]
+                vj = q[j]
+                vk = q[k]
+                a = w - vj
+                c = w + vj
+                if eps > 0:   # b, d: vi - eps * vk, vi + eps * vk, exactly
+                    b = vi - vk
+                    d = vi + vk
+                else:
+                    b = vi + vk
+                    d = vi - vk
+            mag_ab = _hypot(a, b)
+            mag_cd = _hypot(c, d)
+            m = mag_ab + mag_cd
+            if m > 1e-150 and m < 1e150:
+                middle = 2.0 * _atan2(mag_cd, mag_ab)
+                if middle > tol and middle < _PI - tol:
+                    tp = _atan2(b, a)
+                    tm = _atan2(d, c)
+                    first = tp + tm
+                    if proper:
+                        third = tp - tm
+                    else:
+                        middle -= _HALF_PI
+                        # -eps * (tp - tm), but for the sign of a zero, which + 0.0 drops
+                        third = tp - tm if eps < 0 else tm - tp
+                    if first > _PI:
+                        first -= _TWO_PI
+                    elif first <= -_PI:
+                        first += _TWO_PI
+                    if third > _PI:
+                        third -= _TWO_PI
+                    elif third <= -_PI:
+                        third += _TWO_PI
+                    if extrinsic:
+                        return (third + 0.0, middle, first + 0.0), False
+                    return (first + 0.0, middle, third + 0.0), False
+        except (KeyError, TypeError, ValueError, ArithmeticError):
+            pass
+    return _quaternion_to_euler(q, sequence, tol)
+
+
+def _quaternion_to_euler(q: 'QuaternionLike', sequence: str,
+                         tol: 'RealLike') -> 'Tuple[Vector3, bool]':
+    """Take the general path of :func:`quaternion_to_euler`: every input, every check."""
     i, j, k, eps, proper, extrinsic = _lookup(sequence)
     if type(q) is not tuple and type(q) is not list:
         return quaternion_to_euler(floats(q, 'quaternion', 4), sequence, tol)

@@ -61,6 +61,44 @@ def slerp(q1: 'QuaternionLike', q2: 'QuaternionLike', t: 'RealLike') -> 'Quatern
     :returns: unit quaternion
     :raises RotationError: if ``t`` is outside ``[0, 1]`` or an input is invalid
     """
+    # The fast path: the general path's statements (unit4 and slerp_arc inline) where
+    # none of its checks fires, returning what it would return; all else goes there.
+    # slerp_arc's test for a whole number of half turns is left out: without spin the
+    # angle is at most π/2 (the shorter way), where it never holds.
+    if (type(q1) is tuple or type(q1) is list) and (type(q2) is tuple or type(q2) is list):
+        try:
+            w1, x1, y1, z1 = q1
+            w2, x2, y2, z2 = q2
+            n1 = _hypot(w1, x1, y1, z1)
+            n2 = _hypot(w2, x2, y2, z2)
+            if (0.0 <= t * 1.0 <= 1.0 and n1 > 1e-150 and n1 < 1e150
+                    and n2 > 1e-150 and n2 < 1e150):
+                w1, x1, y1, z1 = w1 / n1, x1 / n1, y1 / n1, z1 / n1
+                w2, x2, y2, z2 = w2 / n2, x2 / n2, y2 / n2, z2 / n2
+                if w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2 < 0.0:
+                    w2 = -w2
+                    x2 = -x2
+                    y2 = -y2
+                    z2 = -z2
+                theta = 2.0 * _atan2(_hypot(w1 - w2, x1 - x2, y1 - y2, z1 - z2),
+                                     _hypot(w1 + w2, x1 + x2, y1 + y2, z1 + z2))
+                s = _sin(theta)
+                if s > _MIN_SIN:
+                    a = _sin((1.0 - t) * theta) / s
+                    b = _sin(t * theta) / s
+                    w = a * w1 + b * w2
+                    x = a * x1 + b * x2
+                    y = a * y1 + b * y2
+                    z = a * z1 + b * z2
+                    n = _hypot(w, x, y, z)
+                    return (w / n, x / n, y / n, z / n)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _slerp(q1, q2, t)
+
+
+def _slerp(q1: 'QuaternionLike', q2: 'QuaternionLike', t: 'RealLike') -> 'Quaternion':
+    """Take the general path of :func:`slerp`: every input, every check."""
     try:
         inside = 0.0 <= t * 1.0 <= 1.0   # * 1.0: a Decimal raises, and is converted below
     except (TypeError, ValueError, ArithmeticError):   # not a float (None, a string, a Decimal)

@@ -57,6 +57,36 @@ def quaternion_to_matrix(q: 'QuaternionLike') -> 'Matrix3':
     :returns: 3×3 rotation matrix, rows as tuples
     :raises RotationError: if ``q`` is zero, not finite or not four numbers
     """
+    # The fast path: the general path's statements (rotation_parts inline) where none of
+    # its checks fires, returning what it would return; all else goes there.
+    if type(q) is tuple or type(q) is list:
+        try:
+            w, x, y, z = q
+            n2 = 0.0 + w * w + x * x + y * y + z * z   # 0.0 first: a Decimal raises here
+            if n2 > 1e-290 and n2 < 1e290:
+                s = 2.0 / n2
+                xs = x * s
+                ys = y * s
+                zs = z * s
+                wx = w * xs
+                wy = w * ys
+                wz = w * zs
+                xx = x * xs
+                xy = x * ys
+                xz = x * zs
+                yy = y * ys
+                yz = y * zs
+                zz = z * zs
+                return ((1.0 - (yy + zz), xy - wz, xz + wy),
+                        (xy + wz, 1.0 - (xx + zz), yz - wx),
+                        (xz - wy, yz + wx, 1.0 - (xx + yy)))
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _quaternion_to_matrix(q)
+
+
+def _quaternion_to_matrix(q: 'QuaternionLike') -> 'Matrix3':
+    """Take the general path of :func:`quaternion_to_matrix`: every input, every check."""
     w, x, y, z, n2 = rotation_parts(q)
     try:
         s = 2.0 / n2
@@ -206,6 +236,50 @@ def matrix_to_quaternion(m: 'MatrixLike', tol: 'RealLike' = ORTHONORMAL_TOLERANC
     :raises RotationError: for a non-orthonormal matrix, a reflection, or a
         non-finite entry, with the measured error and determinant
     """
+    # The fast path: the general path's statements (_unpack and _measure inline) where
+    # none of its checks fires, returning what it would return; all else goes there.
+    # _unpack's sum of the entries is left out: each entry meets a float in _measure's
+    # squares minus 1.0, so what that sum refuses raises there too.
+    if type(m) is tuple or type(m) is list:
+        try:
+            r0, r1, r2 = m
+            if ((type(r0) is tuple or type(r0) is list) and (type(r1) is tuple or type(r1) is list)
+                    and (type(r2) is tuple or type(r2) is list)):
+                a, b, c = r0
+                d, e, f = r1
+                g, h, i = r2
+                e00 = a * a + b * b + c * c - 1.0
+                e11 = d * d + e * e + f * f - 1.0
+                e22 = g * g + h * h + i * i - 1.0
+                e01 = a * d + b * e + c * f
+                e02 = a * g + b * h + c * i
+                e12 = d * g + e * h + f * i
+                err = _sqrt(e00 * e00 + e11 * e11 + e22 * e22
+                            + 2.0 * (e01 * e01 + e02 * e02 + e12 * e12))
+                det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+                if err <= tol and det > 0.0:
+                    tr = a + e + i
+                    if tr >= a and tr >= e and tr >= i:
+                        w, x, y, z = 1.0 + tr, h - f, c - g, d - b
+                    elif a >= e and a >= i:
+                        w, x, y, z = h - f, 1.0 + a - e - i, b + d, c + g
+                    elif e >= i:
+                        w, x, y, z = c - g, b + d, 1.0 - a + e - i, f + h
+                    else:
+                        w, x, y, z = d - b, c + g, f + h, 1.0 - a - e + i
+                    n = _sqrt(w * w + x * x + y * y + z * z)
+                    if w < 0.0:
+                        n = -n
+                    w /= n
+                    if w > 0.0:
+                        return (w, x / n + 0.0, y / n + 0.0, z / n + 0.0)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _matrix_to_quaternion(m, tol)
+
+
+def _matrix_to_quaternion(m: 'MatrixLike', tol: 'RealLike') -> 'Quaternion':
+    """Take the general path of :func:`matrix_to_quaternion`: every input, every check."""
     values = _unpack(m)
     a, b, c, d, e, f, g, h, i = values
     try:

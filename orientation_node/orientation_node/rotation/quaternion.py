@@ -97,7 +97,7 @@ def multiply(q1: 'QuaternionLike', q2: 'QuaternionLike') -> 'Quaternion':
         y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
         z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
         s = 0.0 + w + x + y + z   # 0.0 first: a huge int or a Decimal raises here
-        if s - s <= 0:   # an ordering, which complex values do not have
+        if s < 1e999 and s > -1e999:   # finite (1e999: inf); an ordering: complex raises
             return (w, x, y, z)
     except (TypeError, ValueError, ArithmeticError):
         return multiply(floats(q1, 'q1', 4), floats(q2, 'q2', 4))
@@ -123,8 +123,7 @@ def conjugate(q: 'QuaternionLike') -> 'Quaternion':
     try:
         w, x, y, z = q
         s = 0.0 + w + x + y + z   # 0.0 first: a huge int or a Decimal raises here
-        s = s - s   # in the try: strings add up, but do not subtract
-        if s <= 0:   # an ordering, which complex values do not have (an array raises)
+        if s < 1e999 and s > -1e999:   # finite (1e999: inf); an ordering: complex raises
             return (w, -x, -y, -z)
     except (TypeError, ValueError, ArithmeticError):
         return conjugate(floats(q, 'quaternion', 4))
@@ -169,6 +168,15 @@ def normalize(q: 'QuaternionLike') -> 'Quaternion':
 
     :raises RotationError: if ``q`` is zero, not finite, or not four numbers
     """
+    # unit4's own first statements, inline (a call less); anything else is unit4's
+    if type(q) is tuple or type(q) is list:
+        try:
+            w, x, y, z = q
+            n = _hypot(w, x, y, z)
+            if n > 1e-150 and n < 1e150:
+                return (w / n, x / n, y / n, z / n)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
     return unit4(q)
 
 
@@ -249,6 +257,31 @@ def rotate(q: 'QuaternionLike', p: 'Vector3Like') -> 'Vector3':
     :returns: the rotated point
     :raises RotationError: if ``q`` is zero or not finite, or ``p`` is not finite
     """
+    # The fast path: the general path's statements where none of its checks fires
+    # (rotation_parts inline), returning only what it would return; all else goes there.
+    if (type(q) is tuple or type(q) is list) and (type(p) is tuple or type(p) is list):
+        try:
+            w, x, y, z = q
+            px, py, pz = p
+            n2 = 0.0 + w * w + x * x + y * y + z * z   # 0.0 first: a Decimal raises here
+            if n2 > 1e-290 and n2 < 1e290:
+                s = 2.0 / n2
+                tx = s * (y * pz - z * py)
+                ty = s * (z * px - x * pz)
+                tz = s * (x * py - y * px)
+                rx = px + w * tx + y * tz - z * ty
+                ry = py + w * ty + z * tx - x * tz
+                rz = pz + w * tz + x * ty - y * tx
+                t = rx + ry + rz
+                if t < 1e999 and t > -1e999:   # an ordering: a complex raises
+                    return (rx, ry, rz)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _rotate(q, p)
+
+
+def _rotate(q: 'QuaternionLike', p: 'Vector3Like') -> 'Vector3':
+    """Take the general path of :func:`rotate`: every input, every check."""
     w, x, y, z, n2 = rotation_parts(q)
     if type(p) is not tuple and type(p) is not list:
         return rotate((w, x, y, z), floats(p, 'point', 3))
@@ -372,6 +405,35 @@ def compose(q1: 'QuaternionLike', q2: 'QuaternionLike', frame: str = 'fixed') ->
     :returns: the composed unit quaternion
     :raises RotationError: for an unknown frame or a zero or non-finite input
     """
+    # The fast path: the general path's statements (multiply's inline) where none of
+    # its checks fires, returning only what it would return; all else goes there.
+    if ((type(q1) is tuple or type(q1) is list) and (type(q2) is tuple or type(q2) is list)
+            and (frame == 'fixed' or frame == 'moving')):
+        try:
+            if frame == 'fixed':
+                w1, x1, y1, z1 = q2
+                w2, x2, y2, z2 = q1
+            else:
+                w1, x1, y1, z1 = q1
+                w2, x2, y2, z2 = q2
+            w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
+            x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
+            y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
+            z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+            s = 0.0 + w + x + y + z   # multiply's check
+            if s < 1e999 and s > -1e999:
+                n2 = w * w + x * x + y * y + z * z
+                d = n2 - 1.0
+                if d < 1e-6 and d > -1e-6:   # _NEWTON_RANGE
+                    s = 1.0 - 0.5 * d + 0.375 * d * d
+                    return (w * s, x * s, y * s, z * s)
+        except (TypeError, ValueError, ArithmeticError):
+            pass
+    return _compose(q1, q2, frame)
+
+
+def _compose(q1: 'QuaternionLike', q2: 'QuaternionLike', frame: str) -> 'Quaternion':
+    """Take the general path of :func:`compose`: every input, every check."""
     if frame == 'fixed':
         a, b = q2, q1
     elif frame == 'moving':
