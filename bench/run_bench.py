@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(REPO, 'orientation_node'))
 
 import math_bench  # noqa: E402
 import node_bench  # noqa: E402
-from orientation_node.parameters import MAX_REQUEST_ELEMENTS  # noqa: E402
+from orientation_node.rules.parameters import MAX_REQUEST_ELEMENTS  # noqa: E402
 import sensor_bench  # noqa: E402
 import report  # noqa: E402
 from call_client import POINT_STEP  # noqa: E402
@@ -81,7 +81,7 @@ def bench_math(sections, targets):
     table = math_bench.table(results)
     ratios = {name: r['ours/floor'] for name, r in results.items()}
     worst = max(ratios.values())
-    over = ', '.join(f'{name} {ratio:.2f}' for name, ratio in
+    over = ', '.join(f'{name} {ratio:.3f}' for name, ratio in
                      sorted(ratios.items(), key=lambda item: -item[1]) if ratio > MATH_FLOOR)
     t3d = min(r['transforms3d'] / r['ours'] for r in results.values() if 'transforms3d' in r)
     sections.append(
