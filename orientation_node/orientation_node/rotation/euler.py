@@ -309,8 +309,8 @@ def quaternion_to_euler(q: 'QuaternionLike', sequence: str = 'xyz',
     """
     # The fast path: the general path's statements where none of its checks fires and
     # the angles are not locked, returning only what it would return; all else goes
-    # there. Its check 0 < |q|² < inf is replaced by one on |a, b| + |c, d| (at most
-    # 2 |q|, at least |q|), which holds only where that one does.
+    # there. Its check 0 < |q|² < inf is replaced by one on |a, b| and |c, d| (|q|² is
+    # the sum of their squares, or half of it), which holds only where that one does.
     if type(q) is tuple or type(q) is list:
         try:
             i, j, k, eps, proper, extrinsic = _SEQ[sequence]
@@ -334,8 +334,7 @@ def quaternion_to_euler(q: 'QuaternionLike', sequence: str = 'xyz',
                     d = vi - vk
             mag_ab = _hypot(a, b)
             mag_cd = _hypot(c, d)
-            m = mag_ab + mag_cd
-            if m > 1e-150 and m < 1e150:
+            if mag_ab < 1e150 and mag_cd < 1e150 and (mag_ab > 1e-150 or mag_cd > 1e-150):
                 middle = 2.0 * _atan2(mag_cd, mag_ab)
                 if middle > tol and middle < _PI - tol:
                     tp = _atan2(b, a)
