@@ -173,8 +173,9 @@ def test_the_example_verdict_line_is_what_make_bench_prints():
 
 def test_readme_headline_matches_the_committed_docs():
     headline = re.search(r'<!-- bench:start -->\n(.*)\n<!-- bench:end -->', README).group(1)
-    stamp = re.match(r'Headline of the last full `make bench-docs` run \(([\d-]+ [\d:]+)\): '
-                     r'(\d+) of (\d+) targets met', headline)
+    # the stamp of the full run, then perhaps which sections a later partial run gave
+    stamp = re.match(r'Headline of the last full `make bench-docs` run \(([\d-]+ [\d:]+)'
+                     r'(?:; [^()]+)?\): (\d+) of (\d+) targets met', headline)
     assert stamp, headline
     # written by report.headline_line: the summary, then the headline figures
     assert '. The headline figures: ' in headline, headline
