@@ -17,7 +17,10 @@ shift 2
 
 python -m pytest test -m "${marks}not alone" -n "$jobs" --dist loadgroup "$@"
 first=$?
-python -m pytest test -m "${marks}alone" "$@"
+# only the modules that mark themselves alone: collecting every test again would cost
+# make test-fast seconds for nothing (the alone ones are node tests, which it leaves out)
+mapfile -t alone < <(grep -l '^pytestmark = pytest.mark.alone' test/test_*.py)
+python -m pytest "${alone[@]}" -m "${marks}alone" "$@"
 second=$?
 
 if [ "$first" -eq 5 ] && [ "$second" -eq 5 ]; then
