@@ -10,7 +10,9 @@ checks), a bare ``~/rotate_points`` that echoes the points it gets (what
 (de)serializing them costs, the floor of any server of that type) and a bare
 ``~/rotate_cloud`` that echoes the cloud it gets (the same floor for a
 sensor_msgs/PointCloud2 of ``orientation_interfaces/srv/RotateCloud``); spun with
-``rclpy.spin``, the default executor.
+``rclpy.spin``, the default executor. ``bare_relay.py keep_all --ros-args ...`` is the
+same relay with the node's default input QoS (reliable, keep all: ``input_history``),
+as the CPU-per-input section compares them (bench/cpu_bench.py).
 
 ``bare_relay.py services --ros-args ...`` starts the start-up floor instead: one node
 ``orientation_node`` (so its services have the node's names under the namespace it is
@@ -32,6 +34,7 @@ from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertE
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile
 from std_srvs.srv import Trigger
 
 from orientation_node.ros import conversions as conv
@@ -55,10 +58,11 @@ SERVICES = (
 class BareRelay(Node):
     """Relay and trigger service."""
 
-    def __init__(self):
+    def __init__(self, keep_all=False):
         super().__init__('bare_relay')
         self.pub = self.create_publisher(Quaternion, 'quaternion', 10)
-        self.sub = self.create_subscription(AxisAngle, 'axis_angle', self.relay, 10)
+        qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_ALL) if keep_all else 10
+        self.sub = self.create_subscription(AxisAngle, 'axis_angle', self.relay, qos)
         self.srv = self.create_service(Trigger, '~/trigger', self.trigger)
         self.convert = self.create_service(ConvertAxisAngle, '~/convert_axis_angle',
                                            self.convert_axis_angle)
@@ -114,7 +118,8 @@ class BareServices(Node):
 
 def main():
     rclpy.init()
-    node = BareServices() if sys.argv[1:2] == ['services'] else BareRelay()
+    mode = sys.argv[1:2]
+    node = BareServices() if mode == ['services'] else BareRelay(mode == ['keep_all'])
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):

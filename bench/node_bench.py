@@ -41,8 +41,9 @@ def start(kind, namespace, extra=(), env=None):
     """
     Start a process in namespace ``namespace``; return it.
 
-    ``kind`` is ``node`` (the installed orientation_node), ``bare`` (bench/bare_relay.py)
-    or ``services`` (``bare_relay.py services``, the start-up floor); ``env`` replaces
+    ``kind`` is ``node`` (the installed orientation_node), ``bare`` (bench/bare_relay.py),
+    ``keep_all`` (``bare_relay.py keep_all``: its input keeps all, as the node's) or
+    ``services`` (``bare_relay.py services``, the start-up floor); ``env`` replaces
     the environment (e.g. :func:`profile_env`).
     """
     if kind == 'node':
@@ -55,7 +56,7 @@ def start(kind, namespace, extra=(), env=None):
                 *extra]
     else:
         args = [sys.executable, os.path.join(HERE, 'bare_relay.py'),
-                *(['services'] if kind == 'services' else []), '--ros-args', '-r',
+                *([kind] if kind in ('services', 'keep_all') else []), '--ros-args', '-r',
                 f'__ns:={namespace}', *extra]
     return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             env=env)

@@ -12,7 +12,7 @@ import re
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
-SECTIONS = ('math', 'node', 'stall', 'sensors', 'startup')
+SECTIONS = ('math', 'node', 'cpu', 'soak', 'stall', 'sensors', 'startup')
 RESULTS = os.path.join(HERE, 'results', 'benchmarks.md')
 DOCS = os.path.join(REPO, 'docs', 'benchmarks.md')
 README = os.path.join(REPO, 'README.md')

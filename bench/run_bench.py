@@ -24,6 +24,7 @@ REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(REPO, 'orientation_node'))
 
+import cpu_bench  # noqa: E402
 import math_bench  # noqa: E402
 import node_bench  # noqa: E402
 from orientation_node.rules.parameters import MAX_REQUEST_ELEMENTS  # noqa: E402
@@ -605,6 +606,13 @@ def main(argv=None):
     targets = Targets()
     if 'math' in args.only:
         bench_math(sections, targets)
+    if 'cpu' in args.only:
+        print('CPU per input ...', flush=True)
+        sections.append(cpu_bench.cpu_section(targets, *((10.0, 2) if QUICK else (60.0, 6))))
+    if 'soak' in args.only:
+        print('storm, then soak ...', flush=True)
+        storm_soak = (10.0, 20.0) if QUICK else (30.0, 120.0)
+        sections.append(cpu_bench.soak_section(targets, *storm_soak))
     if {'node', 'stall', 'startup', 'sensors'} & set(args.only):
         client = node_bench.Client()
         try:

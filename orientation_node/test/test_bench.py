@@ -132,7 +132,8 @@ def test_every_report_ends_with_the_hand_written_analysis(tmp_path):
 
 
 @pytest.mark.parametrize('argv,error', [
-    (['--only', 'lidar'], '--only lidar: sections are math, node, stall, sensors, startup'),
+    (['--only', 'lidar'],
+     '--only lidar: sections are math, node, cpu, soak, stall, sensors, startup'),
     (['--only', ','], '--only (empty): sections are'),
     (['--write-docs', '--only', 'node'], '--write-docs needs a full run'),
 ])

@@ -126,6 +126,37 @@ def test_axis_angle_topic_seed_example(topics):
     topics.reset()
 
 
+def test_a_burst_comes_back_whole_and_in_order(topics, harness):
+    # 300 inputs at once queue behind the one the executor takes: the node works through
+    # them in their order (node._create_input), losing none and composing each once
+    h = harness
+    topics.reset()
+    burst = h.node.create_publisher(AxisAngle, '/axis_angle', 1000)
+    got = h.collector(Quaternion, '/quaternion', 1000)
+    assert h.spin_until(lambda: burst.get_subscription_count() > 0, 20.0)
+    for _ in range(10):     # an identity until it comes back: the node has matched `got`
+        burst.publish(axis_angle(0, 0, 1, 0.0))
+        if h.spin_until(lambda: got, 1.0):
+            break
+    assert got and h.spin_until(lambda: topics.last_pose().orientation.w == 1.0, 5.0)
+    h.spin_for(0.2)
+    del got[:]
+    angles = [i * 1e-3 for i in range(1, 301)]
+    for angle in angles:
+        burst.publish(axis_angle(0, 0, 1, angle))
+    assert h.spin_until(lambda: len(got) >= len(angles), 30.0), len(got)
+    h.spin_for(0.2)
+    assert len(got) == len(angles)
+    for q, angle in zip(got, angles):
+        assert same(xyzw(q), (0.0, 0.0, math.sin(angle / 2), math.cos(angle / 2)))
+    total = sum(angles)
+    assert h.spin_until(lambda: same(xyzw(topics.last_pose().orientation),
+                                     (0.0, 0.0, math.sin(total / 2), math.cos(total / 2)),
+                                     1e-9), 5.0)
+    h.node.destroy_publisher(burst)
+    topics.reset()
+
+
 def test_euler_parameters_and_euler_angles_topics(topics):
     out = topics.send(topics.euler_parameters, EulerParameters(e0=S, e1=0.0, e2=0.0, e3=S))
     assert same(xyzw(out[0]), (0, 0, S, S))

@@ -56,9 +56,15 @@ from orientation_node.ros import startup
 from orientation_node.ros import stop
 from orientation_node.ros.euler_streams import EulerStreams
 from orientation_node.ros.parameters import NodeParameters, rclpy_refusal
+from orientation_node.ros.rclpy_private import take_queued
 from orientation_node.rules.policy import InputError
 from orientation_node.ros.streams import reframe_cloud, SensorStreams
 
+#: Most messages an input's callback takes from its queue after the one it was called with.
+#: Few: the services of the node's executor get their turn between two such batches, and
+#: the middleware keeps only the last 10 requests of each (the services' default QoS),
+#: so a long batch would let a client's calls be dropped while the inputs catch up.
+CATCH_UP = 10
 #: How long a refused start may take to tear down after its line [s]; then it exits anyway.
 REFUSED_EXIT_SEC = 1.5
 # nodes whose construction failed, torn down by main() after the refusal line
@@ -185,14 +191,15 @@ class OrientationNode(Node):
         # at once, so nothing keeps a reference)
         self._quaternion_msg = Quaternion()
         self._pose_msg = PoseStamped()
+        self._header_msg = Header()
         self.tf_timer = None
         self._schedule_tf(s.tf_rate)
 
-        self.axis_angle_sub = self.create_subscription(
+        self.axis_angle_sub = self._create_input(
             AxisAngle, 'axis_angle', self.axis_angle_callback, input_qos)
-        self.euler_parameters_sub = self.create_subscription(
+        self.euler_parameters_sub = self._create_input(
             EulerParameters, 'euler_parameters', self.euler_parameters_callback, input_qos)
-        self.euler_angles_sub = self.create_subscription(
+        self.euler_angles_sub = self._create_input(
             EulerAngles, 'euler_angles', self.euler_angles_callback, input_qos)
         # Imu, MagneticField and PointCloud2 streams re-framed through a mount, one per
         # name in the streams parameter; none by default (orientation_node.ros.streams).
@@ -258,6 +265,25 @@ class OrientationNode(Node):
             event_callbacks = SubscriptionEventCallbacks(use_default_callbacks=False)
         return super().create_subscription(*args, event_callbacks=event_callbacks, **kwargs)
 
+    def _create_input(self, msg_type, topic, callback, qos):
+        """
+        Subscribe ``callback`` to the input ``topic``; it also handles what queued behind.
+
+        An input that fell behind (a busy machine, a burst) costs one pass of the executor
+        per message otherwise: up to :data:`CATCH_UP` messages already queued are taken
+        after the one the executor took, as it would take them, in their order (as a
+        sensor stream does, orientation_node.ros.streams).
+        """
+        def handle(msg):
+            callback(msg)
+            for _ in range(CATCH_UP):
+                queued = take_queued(subscription)
+                if queued is None:
+                    return
+                callback(queued)
+        subscription = self.create_subscription(msg_type, topic, handle, qos)
+        return subscription
+
     def destroy_node(self):
         """Stop the service thread (a call in progress ends first), then destroy the node."""
         if not hasattr(self, 'worker'):   # half built: nothing of ours runs yet
@@ -306,8 +332,16 @@ class OrientationNode(Node):
     # ------------------------------------------------------------------ outputs
 
     def _header(self):
-        """Return a Header in frame_id, stamped now."""
-        return Header(frame_id=self.settings.frame_id, stamp=self.get_clock().now().to_msg())
+        """
+        Return the node's one Header, now in frame_id and stamped now.
+
+        Filled in place: every message it goes into is published before the next call.
+        """
+        header = self._header_msg
+        header.frame_id = self.settings.frame_id
+        stamp = header.stamp
+        stamp.sec, stamp.nanosec = divmod(self.get_clock().now().nanoseconds, 1_000_000_000)
+        return header
 
     def publish_pose(self, header=None):
         """
@@ -327,13 +361,16 @@ class OrientationNode(Node):
 
     def publish_tf(self, header=None, pose=None):
         """
-        Broadcast the composed pose on /tf as frame_id -> child_frame_id.
+        Broadcast the composed pose on /tf as frame_id -> child_frame_id, if anyone listens.
 
         ``header`` and ``pose`` (canonical) are the ones just published on ``pose``, or
         None for a re-stamp (the timer): a fresh header and the current composed pose.
+        /tf is volatile: a listener that is not there yet would not get this message
+        anyway, and gets the next re-stamp or change once it is (so nothing is built or
+        serialized for nobody).
         """
         s = self.settings
-        if not s.publish_tf:
+        if not s.publish_tf or not self.tf_pub.get_subscription_count():
             return
         if pose is None:
             position, q = self._composed

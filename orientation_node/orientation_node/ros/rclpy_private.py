@@ -11,9 +11,9 @@ misbehaves.
   ``~/rotate_points`` reads and fills up to ``max_request_elements`` points; the
   generated properties check each value and cost several times as much
   (docs/design/where-the-time-goes.md).
-- **Subscription.handle.take_message**: a sensor stream that fell behind takes the
-  messages already queued behind the one in its callback there, instead of one pass of
-  the executor per message.
+- **Subscription.handle.take_message**: an input topic or a sensor stream that fell
+  behind takes the messages already queued behind the one in its callback there,
+  instead of one pass of the executor per message.
 - **ParameterService's set callbacks and _get_node**: ``set_parameters`` tries a request
   as a whole first, and both set services answer every request instead of letting an
   error end the node (:class:`ParameterServiceHooks`).
