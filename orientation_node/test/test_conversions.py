@@ -53,11 +53,55 @@ def test_vector3_and_transform_both_ways():
     point = Point()
     assert conv.vector3_to_msg((4, 5, 6), point) is point and point == Point(x=4.0, y=5.0, z=6.0)
     assert conv.vector3_from_msg(point) == (4.0, 5.0, 6.0)
-    t = Transform()
-    assert conv.transform_to_msg(((1.0, 2.0, 3.0), (0.9, 0.1, 0.2, 0.3)), t) is t
-    assert t == Transform(translation=Vector3(x=1.0, y=2.0, z=3.0),
-                          rotation=Quaternion(x=0.1, y=0.2, z=0.3, w=0.9))
+    t = Transform(translation=Vector3(x=1.0, y=2.0, z=3.0),
+                  rotation=Quaternion(x=0.1, y=0.2, z=0.3, w=0.9))
     assert conv.transform_from_msg(t) == ((1.0, 2.0, 3.0), (0.9, 0.1, 0.2, 0.3))
+
+
+# ------------------------------------------------- the outputs per input, as bytes
+
+#: Frame names of every length modulo 8 around the alignments, and one not ASCII.
+FRAMES = ['', 'a', 'ab', 'abc', 'map', 'world', 'odom_1', 'base_lnk', 'orientation',
+          'w\u00f6rld_\u00e9']
+
+
+def test_quaternion_bytes_are_the_serialized_message():
+    from rclpy.serialization import deserialize_message, serialize_message
+    data = conv.quaternion_to_cdr((0.9, 0.1, 0.2, 0.3))
+    assert deserialize_message(data, Quaternion) == Quaternion(x=0.1, y=0.2, z=0.3, w=0.9)
+    assert data == serialize_message(Quaternion(x=0.1, y=0.2, z=0.3, w=0.9))
+
+
+@pytest.mark.parametrize('frame', FRAMES)
+def test_pose_stamped_bytes_are_the_serialized_message(frame):
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.serialization import deserialize_message, serialize_message
+    from std_msgs.msg import Header
+    header = Header(frame_id=frame)
+    header.stamp.sec, header.stamp.nanosec = -3, 999_999_999
+    pose = ((1.0, -2.0, 3.5), (0.9, 0.1, 0.2, 0.3))
+    data = conv.pose_stamped_to_cdr(header, pose)
+    expected = PoseStamped(header=header, pose=conv.pose_to_msg(pose))
+    assert deserialize_message(data, PoseStamped) == expected
+    assert len(data) == len(serialize_message(expected))
+
+
+@pytest.mark.parametrize('frame', FRAMES)
+@pytest.mark.parametrize('child', FRAMES[1:])
+def test_tf_message_bytes_are_the_serialized_message(frame, child):
+    from geometry_msgs.msg import Transform, TransformStamped, Vector3
+    from rclpy.serialization import deserialize_message, serialize_message
+    from std_msgs.msg import Header
+    from tf2_msgs.msg import TFMessage
+    header = Header(frame_id=frame)
+    header.stamp.sec, header.stamp.nanosec = 1797368043, 137205557
+    data = conv.tf_message_to_cdr(header, child, ((1.0, 2.0, 3.0), (0.9, 0.1, 0.2, 0.3)))
+    expected = TFMessage(transforms=[TransformStamped(
+        header=header, child_frame_id=child, transform=Transform(
+            translation=Vector3(x=1.0, y=2.0, z=3.0),
+            rotation=Quaternion(x=0.1, y=0.2, z=0.3, w=0.9)))])
+    assert deserialize_message(data, TFMessage) == expected
+    assert len(data) == len(serialize_message(expected))
 
 
 @pytest.mark.parametrize('q,sequence,lock', [

@@ -10,10 +10,19 @@ converter's command line). No arithmetic beyond the reordering lives here.
 
 The message classes are imported on first use, so the offline converter, which
 reads and prints x, y, z, w through this module too, needs no ROS installed.
+
+The node's outputs per input (``quaternion``, ``pose``, ``/tf``) are built as their
+serialized bytes by ``*_to_cdr`` (rclpy publishes ``bytes`` as they are): little-endian
+plain CDR (XCDR1, the encapsulation the ROS 2 middlewares write), each 8-byte value
+aligned to 8 counting from after the 4-byte encapsulation header, a string as its
+uint32 length with the NUL, its UTF-8 bytes and the NUL. Filling a message and letting
+rclpy convert it costs more than the publish itself (docs/benchmarks.md, "CPU per
+input").
 """
 
 import functools
 import importlib
+import struct
 
 from orientation_node import rotation as rot
 
@@ -28,7 +37,8 @@ __all__ = [
     'quaternion_from_msg', 'quaternion_to_msg',
     'euler_parameters_from_msg',
     'vector3_from_msg', 'vector3_to_msg',
-    'pose_from_msg', 'pose_to_msg', 'transform_to_msg', 'fill_orientation',
+    'pose_from_msg', 'pose_to_msg', 'fill_orientation',
+    'quaternion_to_cdr', 'pose_stamped_to_cdr', 'tf_message_to_cdr',
     'imu_from_msg', 'fill_imu',
     'magnetic_field_from_msg', 'fill_magnetic_field', 'transform_from_msg',
     'cloud_layout_from_msg', 'vector3_stamped_to_msg',
@@ -109,12 +119,58 @@ def transform_from_msg(msg):
     return (t.x, t.y, t.z), (r.w, r.x, r.y, r.z)
 
 
-def transform_to_msg(pose, msg):
-    """Fill a geometry_msgs/Transform from ``((px, py, pz), (w, x, y, z))``."""
-    position, q = pose
-    vector3_to_msg(position, msg.translation)
-    quaternion_to_msg(q, msg.rotation)
-    return msg
+# ---------------------------------------------------------------- serialized outputs
+
+#: The encapsulation header of little-endian plain CDR.
+_CDR_LE = b'\x00\x01\x00\x00'
+_QUATERNION = struct.Struct('<4s4d')
+
+
+def quaternion_to_cdr(q):
+    """Return the serialized geometry_msgs/Quaternion of ``(w, x, y, z)``."""
+    return _QUATERNION.pack(_CDR_LE, q[1], q[2], q[3], q[0])
+
+
+def _cdr_string(text, at, align):
+    """Return ``(bytes, padded length)`` of string ``text`` at ``at``, padded to ``align``."""
+    data = text.encode() + b'\x00'
+    return data, len(data) + -(at + len(data)) % align
+
+
+@functools.lru_cache(maxsize=8)
+def _pose_stamped_layout(frame_id):
+    name, room = _cdr_string(frame_id, 12, 8)
+    return struct.Struct(f'<4siII{room}s7d'), name
+
+
+def pose_stamped_to_cdr(header, pose):
+    """Return the serialized geometry_msgs/PoseStamped of ``header`` and ``pose``."""
+    layout, name = _pose_stamped_layout(header.frame_id)
+    (px, py, pz), (w, x, y, z) = pose
+    stamp = header.stamp
+    return layout.pack(_CDR_LE, stamp.sec, stamp.nanosec, len(name), name,
+                       px, py, pz, x, y, z, w)
+
+
+@functools.lru_cache(maxsize=8)
+def _tf_message_layout(frame_id, child_frame_id):
+    parent, room = _cdr_string(frame_id, 16, 4)
+    child, child_room = _cdr_string(child_frame_id, 16 + room + 4, 8)
+    return struct.Struct(f'<4sIiII{room}sI{child_room}s7d'), parent, child
+
+
+def tf_message_to_cdr(header, child_frame_id, pose):
+    """
+    Return the serialized tf2_msgs/TFMessage of one transform.
+
+    ``header.frame_id`` -> ``child_frame_id``, stamped ``header.stamp``, translation and
+    rotation ``pose`` = ``((x, y, z), (w, x, y, z))``.
+    """
+    layout, parent, child = _tf_message_layout(header.frame_id, child_frame_id)
+    (px, py, pz), (w, x, y, z) = pose
+    stamp = header.stamp
+    return layout.pack(_CDR_LE, 1, stamp.sec, stamp.nanosec, len(parent), parent, len(child),
+                       child, px, py, pz, x, y, z, w)
 
 
 def fill_orientation(msg, q, sequence):

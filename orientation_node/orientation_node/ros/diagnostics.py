@@ -66,6 +66,10 @@ class _Counted:
         self._publisher.publish(msg)
         self._count[self._topic] += 1
 
+    def get_subscription_count(self):
+        # asked per input of most publishers: not through __getattr__'s failed lookup
+        return self._publisher.get_subscription_count()
+
     def __getattr__(self, name):
         return getattr(self._publisher, name)
 

@@ -26,7 +26,7 @@ import time
 import traceback
 import warnings
 
-from geometry_msgs.msg import PoseStamped, Quaternion, TransformStamped
+from geometry_msgs.msg import PoseStamped, Quaternion
 from orientation_interfaces.msg import AxisAngle, EulerAngles, EulerParameters, Orientation
 from orientation_interfaces.srv import (ComposePoses, ConvertAxisAngle, ConvertEulerAngles,
                                         ConvertEulerParameters, ConvertQuaternion,
@@ -186,11 +186,8 @@ class OrientationNode(Node):
         # /tf is absolute, as tf2 expects, also under a namespace (remap it for
         # namespaced trees: -r /tf:=tf)
         self.tf_pub = out(self.create_publisher(TFMessage, '/tf', endpoints.TF), '/tf')
-        self._tf_msg = TFMessage(transforms=[TransformStamped()])
-        # the messages published per input, filled anew each time (publish() serializes
-        # at once, so nothing keeps a reference)
-        self._quaternion_msg = Quaternion()
-        self._pose_msg = PoseStamped()
+        # the header of the outputs per input, filled anew each time (what goes out with
+        # it is published, so serialized, at once: nothing keeps a reference)
         self._header_msg = Header()
         self.tf_timer = None
         self._schedule_tf(s.tf_rate)
@@ -349,12 +346,10 @@ class OrientationNode(Node):
 
         ``header`` is the input's (one clock read per input), or None for a fresh one.
         """
-        msg = self._pose_msg
-        msg.header = header = header if header is not None else self._header()
+        header = header if header is not None else self._header()
         position, q = self._composed
         pose = (position, rot.canonical(q))
-        conv.pose_to_msg(pose, msg.pose)
-        self.pose_pub.publish(msg)
+        self.pose_pub.publish(conv.pose_stamped_to_cdr(header, pose))
         self.publish_tf(header, pose)
         if self.settings.publish_markers and self.markers_pub.get_subscription_count():
             self.publish_markers(header)
@@ -375,11 +370,8 @@ class OrientationNode(Node):
         if pose is None:
             position, q = self._composed
             pose = (position, rot.canonical(q))
-        t = self._tf_msg.transforms[0]
-        t.header = header if header is not None else self._header()
-        t.child_frame_id = s.child_frame_id
-        conv.transform_to_msg(pose, t.transform)
-        self.tf_pub.publish(self._tf_msg)
+        header = header if header is not None else self._header()
+        self.tf_pub.publish(conv.tf_message_to_cdr(header, s.child_frame_id, pose))
 
     def publish_markers(self, header):
         """Publish the composed pose's axes and the last input's axis as markers."""
@@ -399,8 +391,9 @@ class OrientationNode(Node):
 
         The quaternion goes out first (what a client waits for), the secondary outputs
         after it; one header (one clock read) serves the Euler angles, pose and /tf.
+        quaternion, pose and /tf go out as their serialized bytes (conversions.*_to_cdr).
         """
-        self.quaternion_pub.publish(conv.quaternion_to_msg(q, self._quaternion_msg))
+        self.quaternion_pub.publish(conv.quaternion_to_cdr(q))
         s = self.settings
         if self.orientation_pub.get_subscription_count():
             self.orientation_pub.publish(
