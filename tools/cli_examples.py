@@ -17,7 +17,6 @@ one line saying so, with the ROS_DOMAIN_ID it looked in, and exits with code 1. 
 """
 
 import argparse
-import os
 import sys
 import time
 
@@ -49,17 +48,10 @@ class Stopped(Exception):
     """Ctrl-C or SIGTERM arrived (:data:`orientation_node.ros.stop.requested`)."""
 
 
-def where():
-    """Return the DDS domain and discovery range this process looks in, as text."""
-    return (f"ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID', '0 (unset)')}, "
-            f"ROS_AUTOMATIC_DISCOVERY_RANGE="
-            f"{os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'SUBNET (unset)')}")
-
-
 def no_answer_line(what, timeout):
     """Return the one line printed when the node does not answer."""
-    return (f'cli_examples: {what} within {timeout:g} s on {where()}: start the node with '
-            '`make run` in another shell with the same ROS_DOMAIN_ID')
+    return (f'cli_examples: {what} within {timeout:g} s on {tool_node.where()}: start the node '
+            'with `make run` in another shell with the same ROS_DOMAIN_ID')
 
 
 def main(argv=None):

@@ -12,6 +12,7 @@ comes out along +x within the yaw stated: the block works.
 import importlib.util
 import json
 import math
+import os
 from pathlib import Path
 import signal
 import subprocess
@@ -143,8 +144,12 @@ def test_no_publisher_is_refused_after_the_wait():
     out = subprocess.run(['orientation-calibrate', '--live', '/nobody/publishes/this',
                           '--wait', '0.5'], capture_output=True, text=True, timeout=60)
     assert out.returncode == 1
-    assert out.stderr.startswith('orientation-calibrate: error: no publisher of topic '
-                                 '/nobody/publishes/this found within 0.5 s')
+    # where it looked, as tools/cli_examples.py says it (ros/tool_node.where)
+    assert out.stderr == ('orientation-calibrate: error: no publisher of topic '
+                          '/nobody/publishes/this found within 0.5 s on '
+                          f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}, '
+                          'ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: does it run with the same '
+                          'ROS_DOMAIN_ID? discovery can take longer, try a longer --wait\n')
 
 
 def test_the_printed_stream_block_makes_the_real_node_level(harness, tmp_path):

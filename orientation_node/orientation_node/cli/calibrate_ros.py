@@ -60,7 +60,8 @@ def _publishers(node, topic, wait):
         if infos:
             return infos
         if time.monotonic() >= deadline:
-            raise DataError(f'no publisher of topic {topic} found within {wait:g} s: '
+            raise DataError(f'no publisher of topic {topic} found within {wait:g} s on '
+                            f'{tool_node.where()}: does it run with the same ROS_DOMAIN_ID? '
                             'discovery can take longer, try a longer --wait')
         time.sleep(GRAPH_POLL_SEC)
     return []

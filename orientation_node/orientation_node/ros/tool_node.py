@@ -5,7 +5,8 @@ orientation-echo, ``orientation-calibrate --live`` and tools/cli_examples.py sta
 here. Security is decided before ``rclpy.init`` as the node decides it
 (:func:`orientation_node.ros.startup.decide_security`); a refusal by rcl or the
 middleware, at ``rclpy.init`` or when the node is created, is one line
-(:func:`orientation_node.ros.startup.tool_failure`) instead of their own lines.
+(:func:`orientation_node.ros.startup.tool_failure`) instead of their own lines. When
+nothing answers, a tool's line says where it looked (:func:`where`).
 """
 
 import os
@@ -43,3 +44,10 @@ def start(prog, name):
         except RuntimeError as error:   # e.g. no secure participant: the middleware's refusal
             raise startup.StartupError(
                 startup.tool_failure(os.environ, secured, error, created=True)) from None
+
+
+def where():
+    """Return the DDS domain and discovery range this process looks in, as text."""
+    return (f"ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID', '0 (unset)')}, "
+            f"ROS_AUTOMATIC_DISCOVERY_RANGE="
+            f"{os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'SUBNET (unset)')}")
