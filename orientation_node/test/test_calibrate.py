@@ -484,6 +484,18 @@ def _write_other_bag(path, topics):
     ('never-still', ['--bag', 'bag'], 'never still: no 2 s without motion'),
     ('imu', ['--bag', 'bag', '--forward', '1', '3'], 'no motion in forward 1 3'),
     ('not-a-bag', ['--bag', 'bag'], "bag 'bag' cannot be read: "),
+    # a folder without metadata.yaml: what is missing, in the user's terms (rosbags said
+    # "Expected metadata file 'bag' does not exist.")
+    ('folder', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml and no "
+     '.db3 or .mcap file: it is not a bag (a folder written by ros2 bag record has '
+     'metadata.yaml beside its data)\n'),
+    ('no-metadata', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml "
+     'beside bag.db3 (a folder written by ros2 bag record has one; was the recording '
+     'interrupted? ros2 bag reindex bag writes it again)\n'),
+    ('no-metadata-mcap', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml "
+     'beside bag.mcap (a folder written by ros2 bag record has one; was the recording '
+     'interrupted? give the file itself (--bag bag/bag.mcap), or ros2 bag reindex bag writes '
+     'it again)\n'),
 ])
 def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, args, text):
     bag = tmp_path / 'bag'
@@ -498,11 +510,21 @@ def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, 
     elif make == 'not-a-bag':
         bag.mkdir()
         (bag / 'metadata.yaml').write_text('not: a bag\n')
+    elif make == 'folder':
+        bag.mkdir()
+        (bag / 'notes.txt').write_text('not a bag\n')
+    elif make and make.startswith('no-metadata'):
+        _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), 'mcap' if make.endswith('mcap') else 'sqlite3',
+             seed=15)
+        (bag / 'metadata.yaml').unlink()
     out = _run(*args, cwd=tmp_path)
     assert out.returncode == 1, (out.stdout, out.stderr)
     assert out.stdout == ''
     assert out.stderr.startswith(f'orientation-calibrate: error: {text}'), out.stderr
     assert out.stderr.count('\n') == 1 and 'Traceback' not in out.stderr
+    if make in ('folder', 'no-metadata-mcap'):   # the file it names is the one to give
+        again = _run('--bag', 'bag/bag.mcap', cwd=tmp_path)
+        assert again.returncode == (0 if make == 'no-metadata-mcap' else 1), again.stderr
 
 
 @pytest.mark.parametrize('args, text', [

@@ -177,6 +177,8 @@ def read_bag(path, topic=None):
     from pathlib import Path
     if not Path(path).exists():
         raise DataError(f'bag {path!r}: no such file or folder')
+    if Path(path).is_dir() and not (Path(path) / 'metadata.yaml').is_file():
+        raise DataError(f'bag {path!r} cannot be read: ' + _without_metadata(Path(path)))
     try:   # loaded only to read a bag
         from rosbags.highlevel import AnyReader, AnyReaderError
         from rosbags.typesys import get_typestore, Stores
@@ -193,6 +195,20 @@ def read_bag(path, topic=None):
         return _read_imu(reader, path, topic, AnyReaderError)
     finally:
         reader.close()
+
+
+def _without_metadata(folder):
+    """Return what a folder without metadata.yaml is, and what to do, as words."""
+    stored = sorted(p.name for p in folder.iterdir() if p.suffix in ('.db3', '.mcap'))
+    if not stored:
+        return ('it has no metadata.yaml and no .db3 or .mcap file: it is not a bag (a '
+                'folder written by ros2 bag record has metadata.yaml beside its data)')
+    mcap = next((name for name in stored if name.endswith('.mcap')), None)
+    also = (f'give the file itself (--bag {shlex.quote(str(folder / mcap))}), or '
+            if mcap else '')
+    return (f'it has no metadata.yaml beside {", ".join(stored)} (a folder written by ros2 '
+            f'bag record has one; was the recording interrupted? {also}ros2 bag reindex '
+            f'{shlex.quote(str(folder))} writes it again)')
 
 
 def _read_imu(reader, path, topic, reader_error):
