@@ -196,6 +196,11 @@ def test_the_segments_can_be_given_by_time():
     assert est.still.start == pytest.approx(1.0, abs=0.01)
     assert est.forward.end == pytest.approx(12.0, abs=0.01)
     _within(est, true)
+    # the shortest taken: as long as the search takes them
+    least = cal.estimate(*arrays, still=(3.0, 3.0 + cal.MIN_STILL),
+                         forward=(10.0, 10.0 + cal.MIN_FORWARD))
+    assert least.still.count == 201 and least.forward.count == 51
+    _within(least, true)
 
 
 @pytest.mark.parametrize('kwargs, text', [
@@ -203,6 +208,9 @@ def test_the_segments_can_be_given_by_time():
     (dict(still=(100.0, 200.0)), 'still 100 200 holds 0 samples (the data run from 0 to'),
     (dict(still=(13.0, 16.0)), 'still 13 16 is not still: turning at '),
     (dict(still=(0.0, 5.0), accel_noise=1e5), 'still 0 5 is not still: accelerometer spread'),
+    (dict(still=(0.0, 1.99)), 'still 0 1.99 is 1.99 s long: a still segment is at least 2 s'),
+    (dict(forward=(10.0, 10.49)), 'forward 10 10.49 is 0.49 s long: a forward segment is at '
+     'least 0.5 s'),
 ])
 def test_given_segments_that_cannot_serve_are_refused(kwargs, text):
     noise = kwargs.pop('accel_noise', 200.0)
@@ -540,6 +548,11 @@ def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, 
     (['--bag', 'x', '--still', '5', '3'],
      'argument --still: 5 3 is not START END with 0 <= START < END [s]'),
     (['--bag', 'x', '--forward', '1', 'soon'], "argument --forward: 'soon' is not a number"),
+    # shorter than the search takes one: a few samples would give the mount (it took 2)
+    (['--bag', 'x', '--still', '0', '0.01'], 'argument --still: 0 0.01 is 0.01 s long: a '
+     'still segment is at least 2 s (as the search takes one) (see --help)\n'),
+    (['--bag', 'x', '--forward', '10', '10.25'], 'argument --forward: 10 10.25 is 0.25 s '
+     'long: a forward segment is at least 0.5 s (as the search takes one)'),
     (['--bag', 'x', '--frame', '/base_link'],
      "argument --frame: frame id '/base_link' must not start with '/'"),
     (['--bag', 'x', '--frame', 'base_link '],

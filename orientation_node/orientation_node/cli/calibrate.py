@@ -122,10 +122,11 @@ def parser():
                    help="the IMU's frame (default: the messages' "
                    f'header.frame_id, else {DEFAULT_SENSOR_FRAME})')
     p.add_argument('--still', nargs=2, type=cli.number, metavar=('START', 'END'),
-                   help='the still segment [s from the first message] instead of finding it')
+                   help='the still segment [s from the first message, at least '
+                   f'{cal.MIN_STILL:g} s] instead of finding it')
     p.add_argument('--forward', nargs=2, type=cli.number, metavar=('START', 'END'),
                    help='the segment of driving forward, speeding up [s from the first '
-                   'message] instead of finding it')
+                   f'message, at least {cal.MIN_FORWARD:g} s] instead of finding it')
     p.add_argument('--accel-bias', type=cli.at_least_zero('m/s²', 'no bias'),
                    default=cal.ACCEL_BIAS, metavar='M_S2',
                    help='bound of the accelerometer bias to allow for [m/s²] (default '
@@ -153,6 +154,8 @@ def _parse(argv):
             except ValueError:
                 p.error(f'argument --{name}: {value[0]:g} {value[1]:g} is not START END with '
                         '0 <= START < END [s]')
+            if cal.span_problem(name, value):
+                p.error(f'argument --{name}: {cal.span_problem(name, value)}')
     for name, default in LIVE_DEFAULTS.items():
         if getattr(args, name) is None:
             setattr(args, name, default)

@@ -45,6 +45,7 @@ import numpy
 from orientation_node import rotation as rot
 
 __all__ = ['CalibrationError', 'Segment', 'Estimate', 'estimate', 'sample_times', 'RECEIVED',
+           'span_problem',
            'G', 'WINDOW',
            'ACCEL_BIAS', 'FORWARD_ACCELERATION', 'QUIET_FACTOR', 'MIN_STILL', 'MIN_FORWARD',
            'SIGMAS']
@@ -71,6 +72,22 @@ TURN_RATE = 0.2
 ACCEL_BIAS = 0.05
 #: The uncertainties stated are this many standard deviations of the noise.
 SIGMAS = 3.0
+
+
+def span_problem(name, span):
+    """
+    Return why a ``name`` segment ('still' or 'forward') given by time cannot serve, or ''.
+
+    A segment given by time is at least as long as the search takes one
+    (:data:`MIN_STILL`, :data:`MIN_FORWARD`): shorter, a few samples would give the
+    mount and their spread its uncertainty.
+    """
+    start, end = span
+    least = {'still': MIN_STILL, 'forward': MIN_FORWARD}[name]
+    if end - start >= least:
+        return ''
+    return (f'{start:g} {end:g} is {end - start:g} s long: a {name} segment is at least '
+            f'{least:g} s (as the search takes one)')
 
 
 class CalibrationError(ValueError):
@@ -235,6 +252,8 @@ def estimate(t, gyro, accel, still=None, forward=None, accel_bias=ACCEL_BIAS):
     if still is None:
         first, last, rests = _find_still(t, gyro, accel, size)
     else:
+        if span_problem('still', still):
+            raise CalibrationError('still ' + span_problem('still', still))
         first, last = _by_time(t, still, 'still')
         _check_still(gyro[first:last + 1], accel[first:last + 1], still)
         rests = [last]
@@ -259,6 +278,8 @@ def estimate(t, gyro, accel, still=None, forward=None, accel_bias=ACCEL_BIAS):
             if span is not None:
                 break
     else:
+        if span_problem('forward', forward):
+            raise CalibrationError('forward ' + span_problem('forward', forward))
         span = _by_time(t, forward, 'forward')
     fwd_seg = None
     a_h_norm = a_v = 0.0
