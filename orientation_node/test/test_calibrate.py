@@ -360,12 +360,37 @@ def test_the_printed_stream_block_is_a_valid_stream_configuration(tmp_path):
     assert rot.angular_distance(rot.euler_to_quaternion(rpy, 'xyz'), config.mount.body) < 1e-8
 
 
+def _three_ways(text):
+    """Return the stream block (YAML), the URDF joint (XML) and the tf line's words."""
+    import shlex
+    import xml.etree.ElementTree as ET
+    block = yaml.safe_load(text[text.index('/**:'):text.index('URDF:')])
+    joint = ET.fromstring(text[text.index('URDF:\n') + 6:text.index('static transform')])
+    return block, joint, shlex.split(text.splitlines()[-1], comments=True)
+
+
 def test_no_forward_motion_is_said_in_the_output(tmp_path):
     bag = _bag(tmp_path, 'run', (0.0, 90.0 - 30.0, 0.0), forward=0.0, seed=14)
     out = _run('--bag', bag)
     assert out.returncode == 0, out.stderr
     assert 'forward: none found after the still segment: the yaw is not observable' in out.stdout
     assert ', not observable (yaw set to 0)' in out.stdout
+    # each of the three ways to give the mount says so itself, for whoever copies only it,
+    # and still reads as the same mount
+    text = out.stdout
+    comment = 'yaw assumed 0, not measured (no forward push in the data)'
+    block = text[text.index('/**:'):text.index('URDF:')]
+    assert f'      mount:\n        # {comment}\n        representation: quaternion\n' in block
+    assert f'    <child link="imu_link"/>\n    <!-- {comment} -->\n    <origin ' in text
+    assert text.splitlines()[-1].endswith(f' --child-frame-id imu_link   # {comment}')
+    measured = _run('--bag', _bag(tmp_path, 'pushed', (0.0, 90.0 - 30.0, 0.0), seed=14)).stdout
+    assert comment not in measured and '#' not in measured.splitlines()[-1]
+    (params, joint, words), (params_m, joint_m, words_m) = map(_three_ways, (text, measured))
+    mount = params['/**']['ros__parameters']['imu0']['mount']
+    assert mount.keys() == params_m['/**']['ros__parameters']['imu0']['mount'].keys()
+    assert mount['rotation'] == [float(w) for w in words[5:12:2]] and len(words) == 16
+    assert [e.tag for e in joint] == [e.tag for e in joint_m] == ['parent', 'child', 'origin']
+    assert [w for w in words if w.startswith('--')] == [w for w in words_m if w.startswith('--')]
 
 
 def _write_stamped(path, data, stamped):

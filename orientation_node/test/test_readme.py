@@ -161,7 +161,7 @@ def test_every_param_set_and_load_is_shown_with_its_output():
 def test_run_and_launch_commands_name_installed_things():
     from orientation_node.rules.parameters import DEFAULTS
     for command in COMMANDS:
-        words = shlex.split(command)
+        words = shlex.split(command, comments=True)   # as a shell reads it: '# ...' is not
         if words[1:4] == ['run', 'tf2_ros', 'static_transform_publisher']:
             # orientation-calibrate's line: tf2_ros jazzy's named options, each given once
             options = words[4::2]

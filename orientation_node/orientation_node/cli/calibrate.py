@@ -295,6 +295,11 @@ def _yaml(text):
     return text if plain else json.dumps(text, ensure_ascii=False)
 
 
+#: The comment beside each way of giving a mount whose yaw was not observable: whoever
+#: copies only the stream block, the URDF joint or the tf line keeps it.
+YAW_ASSUMED = 'yaw assumed 0, not measured (no forward push in the data)'
+
+
 def report(est, topic, source, frame, sensor_frame, stream, output, clock='header.stamp'):
     """Return the text orientation-calibrate prints for an :class:`Estimate`."""
     qw, qx, qy, qz = est.quaternion
@@ -356,18 +361,21 @@ def report(est, topic, source, frame, sensor_frame, stream, output, clock='heade
         f'      output: {_yaml(output)}',
         f'      frame_id: {_yaml(frame)}',
         '      mount:',
+        *([] if est.yaw_observable else [f'        # {YAW_ASSUMED}']),
         '        representation: quaternion',
         f'        rotation: [{", ".join(xyzw)}]   # x y z w',
         'URDF:',
         f'  <joint name="{_xml(sensor_frame)}_joint" type="fixed">',
         f'    <parent link="{_xml(frame)}"/>',
         f'    <child link="{_xml(sensor_frame)}"/>',
+        *([] if est.yaw_observable else [f'    <!-- {YAW_ASSUMED} -->']),
         f'    <origin xyz="0 0 0" rpy="{_n(roll)} {_n(pitch)} {_n(yaw)}"/>',
         '  </joint>',
         'static transform (translation 0: measure it and add --x --y --z):',
         f'  ros2 run tf2_ros static_transform_publisher --qx {xyzw[0]} --qy {xyzw[1]} '
         f'--qz {xyzw[2]} --qw {xyzw[3]} --frame-id {shlex.quote(frame)} '
-        f'--child-frame-id {shlex.quote(sensor_frame)}',
+        f'--child-frame-id {shlex.quote(sensor_frame)}'
+        + ('' if est.yaw_observable else f'   # {YAW_ASSUMED}'),
     ]
     return '\n'.join(lines)
 
