@@ -4,6 +4,7 @@ Write a rosbag2 of synthetic sensor_msgs/Imu data from a known mount, to try ori
 
     python tools/synthetic_imu_bag.py demo_bag --mount-rpy 180 0 90
     python tools/synthetic_imu_bag.py long.mcap --rate 400 --still 600 --storage mcap
+    python tools/synthetic_imu_bag.py --publish          # live, to a running node
 
 The robot (REP-103: x forward, z up) stands still on level ground for ``--still``
 seconds, speeds up straight ahead at ``--accel`` m/s² for ``--forward`` seconds,
@@ -16,15 +17,34 @@ constant accelerometer bias of ``--accel-bias`` m/s² and gyro bias of
 ``--gyro-bias`` rad/s, each in a seeded random direction. Written with the same
 ``rosbags`` library orientation-calibrate reads with; the noise comes from Python's
 ``random`` with ``--seed``, so a bag is the same on every machine.
+
+The bag is written into a hidden folder beside PATH and renamed to PATH when complete:
+Ctrl-C (or SIGTERM) while it writes leaves nothing, and ends with exit code 130 and no
+output. A PATH that exists already is refused (exit 1), as are numbers that give no
+data (exit 2, one line each).
+
+``--publish`` publishes the same messages on ``--topic`` instead (rclpy, reliable), at
+their own times (``--rate``), stamped from the wall clock at the start, once something
+subscribes (within ``--wait`` seconds): what ``ros2 bag play`` of the bag does on a real
+Jazzy install, here where there is no ``ros2``.
 """
 
-import argparse
 import math
+import os
 from pathlib import Path
 import random
+import shutil
 import sys
+import tempfile
+import time
 
+from orientation_node.cli import args as cli
 from orientation_node import rotation as rot
+from orientation_node.ros import stop
+
+PROG = 'synthetic_imu_bag.py'
+#: The exit code of a run ended by Ctrl-C or SIGTERM (a shell's for SIGINT).
+STOPPED = 130
 
 G = 9.80665
 MICRO_G = 1e-6 * G
@@ -70,56 +90,192 @@ def samples(mount, rate=100.0, still=10.0, forward=2.0, accel=0.5, turn=3.0,
     return out
 
 
+def _imu_message(types, stamp_ns, w, a, frame_id):
+    """Return one sensor_msgs/Imu of ``types`` (rosbags' or rclpy's: the same fields)."""
+    imu, header, stamp, quaternion, vector = types
+    unknown = [-1.0] + [0.0] * 8   # orientation not provided (an IMU without AHRS)
+    sec, nanosec = divmod(stamp_ns, 1_000_000_000)
+    return imu(header=header(stamp=stamp(sec=sec, nanosec=nanosec), frame_id=frame_id),
+               orientation=quaternion(x=0.0, y=0.0, z=0.0, w=0.0),
+               orientation_covariance=unknown,
+               angular_velocity=vector(x=w[0], y=w[1], z=w[2]),
+               angular_velocity_covariance=[0.0] * 9,
+               linear_acceleration=vector(x=a[0], y=a[1], z=a[2]),
+               linear_acceleration_covariance=[0.0] * 9)
+
+
 def write_bag(path, data, topic='/imu/data_raw', frame_id='imu_link', storage='sqlite3',
               start=1_700_000_000.0):
-    """Write ``data`` (:func:`samples`) as sensor_msgs/msg/Imu messages on ``topic``."""
+    """
+    Write ``data`` (:func:`samples`) as sensor_msgs/msg/Imu messages on ``topic``.
+
+    Into a hidden folder beside ``path``, renamed to ``path`` when complete. Return
+    True, or False when a stop was requested (:mod:`orientation_node.ros.stop`)
+    meanwhile: then nothing is left.
+    """
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import get_typestore, Stores
+    import numpy
     store = get_typestore(Stores.ROS2_JAZZY)
     types = store.types
-    imu = types['sensor_msgs/msg/Imu']
-    header, stamp = types['std_msgs/msg/Header'], types['builtin_interfaces/msg/Time']
-    quaternion, vector = types['geometry_msgs/msg/Quaternion'], types['geometry_msgs/msg/Vector3']
-    import numpy
-    unknown = numpy.array([-1.0] + [0.0] * 8)   # orientation not provided (an IMU without AHRS)
-    zero = numpy.zeros(9)
+    names = ('sensor_msgs/msg/Imu', 'std_msgs/msg/Header', 'builtin_interfaces/msg/Time',
+             'geometry_msgs/msg/Quaternion', 'geometry_msgs/msg/Vector3')
+    classes = tuple(types[name] for name in names)
+
+    def imu(**fields):   # rosbags wants the covariances as numpy arrays
+        for name in ('orientation_covariance', 'angular_velocity_covariance',
+                     'linear_acceleration_covariance'):
+            fields[name] = numpy.array(fields[name])
+        return classes[0](**fields)
     plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
-    with Writer(Path(path), version=9, storage_plugin=plugin) as writer:
-        connection = writer.add_connection(topic, imu.__msgtype__, typestore=store)
+    path = Path(path)
+    hidden = Path(tempfile.mkdtemp(prefix=f'.{path.name}.', suffix='.partial', dir=path.parent))
+    try:
+        with Writer(hidden / path.name, version=9, storage_plugin=plugin) as writer:
+            connection = writer.add_connection(topic, 'sensor_msgs/msg/Imu', typestore=store)
+            for t, w, a in data:
+                if stop.requested:
+                    return False
+                ns = int(round((start + t) * 1e9))
+                msg = _imu_message((imu,) + classes[1:], ns, w, a, frame_id)
+                writer.write(connection, ns, store.serialize_cdr(msg, 'sensor_msgs/msg/Imu'))
+        os.rename(hidden / path.name, path)
+        return True
+    finally:
+        shutil.rmtree(hidden, ignore_errors=True)
+
+
+def publish(data, topic, wait, frame_id='imu_link'):
+    """
+    Publish ``data`` as sensor_msgs/Imu on ``topic`` at its times, once a subscriber is there.
+
+    Return the exit code: 0 published (and acknowledged), 1 nothing subscribed within
+    ``wait`` seconds or rclpy could not start, :data:`STOPPED` on Ctrl-C.
+    """
+    import rclpy
+    from rclpy.duration import Duration
+    from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import Quaternion, Vector3
+    from sensor_msgs.msg import Imu
+    from std_msgs.msg import Header
+    from orientation_node.ros import startup, tool_node
+    node = None
+    try:
+        try:
+            node = tool_node.start(PROG, f'_synthetic_imu_{os.getpid()}')
+        except startup.StartupError as error:
+            print(f'{PROG}: error: {error}', file=sys.stderr)
+            return 1
+        if node is None:
+            return STOPPED
+        pub = node.create_publisher(Imu, topic, QoSProfile(
+            depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE))
+        deadline = time.monotonic() + wait
+        while pub.get_subscription_count() == 0:
+            if stop.requested:
+                return STOPPED
+            if time.monotonic() >= deadline:
+                print(f'{PROG}: error: nothing subscribed to {topic} within {wait:g} s on '
+                      f'{tool_node.where()}: start the node first, with the same '
+                      'ROS_DOMAIN_ID', file=sys.stderr)
+                return 1
+            time.sleep(0.05)
+        seconds = data[-1][0] - data[0][0]
+        print(f'publishing {len(data)} messages on {topic} for {seconds:.2f} s', flush=True)
+        types = (Imu, Header, Time, Quaternion, Vector3)
+        begin, stamp = time.monotonic(), time.time_ns()
         for t, w, a in data:
-            ns = int(round((start + t) * 1e9))
-            msg = imu(header(stamp(ns // 1_000_000_000, ns % 1_000_000_000), frame_id),
-                      quaternion(0.0, 0.0, 0.0, 0.0), unknown, vector(*w), zero, vector(*a),
-                      zero)
-            writer.write(connection, ns, store.serialize_cdr(msg, imu.__msgtype__))
+            delay = begin + t - time.monotonic()
+            if delay > 0.0:
+                time.sleep(delay)
+            if stop.requested:
+                return STOPPED
+            pub.publish(_imu_message(types, stamp + int(round(t * 1e9)), w, a, frame_id))
+        pub.wait_for_all_acked(Duration(seconds=10.0))
+        print(f'published {len(data)} messages on {topic}')
+        return 0
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def parser():
+    """Return the argument parser: one-line usage errors, exit code 2."""
+    p = cli.Parser(prog=PROG, description=__doc__.split('\n\n')[0].strip())
+    p.add_argument('path', nargs='?',
+                   help='the bag to write (a folder that does not exist yet); or --publish')
+    p.add_argument('--publish', action='store_true',
+                   help='publish the messages on --topic at their times instead of writing a bag')
+    p.add_argument('--wait', type=cli.at_least_zero('seconds', 'no wait'),
+                   help='--publish: how long to wait for a subscriber (default 10)')
+    p.add_argument('--mount-rpy', nargs=3, type=cli.finite('degrees'), default=(180.0, 0.0, 90.0),
+                   metavar=('ROLL', 'PITCH', 'YAW'), help='the mount [deg] (default 180 0 90)')
+    p.add_argument('--rate', type=cli.more_than_zero('Hz'), default=100.0,
+                   help='Hz (default 100)')
+    for name, default, text in (('still', 10.0, 's still'), ('forward', 2.0, 's speeding up'),
+                                ('turn', 3.0, 's turning in place')):
+        p.add_argument(f'--{name}', type=cli.at_least_zero('s', 'none'), default=default,
+                       help=f'{text} (default {default:g})')
+    p.add_argument('--accel', type=cli.finite('m/s²'), default=0.5,
+                   help='m/s² forward (default 0.5)')
+    for name, default, unit in (('accel-noise', 200.0, 'µg/√Hz'), ('gyro-noise', 0.005, '°/s/√Hz'),
+                                ('accel-bias', 0.02, 'm/s²'), ('gyro-bias', 0.002, 'rad/s')):
+        p.add_argument(f'--{name}', type=cli.at_least_zero(unit, 'none'), default=default,
+                       help=f'{unit} (default {default:g})')
+    p.add_argument('--seed', type=int, default=1)
+    p.add_argument('--storage', choices=('sqlite3', 'mcap'),
+                   help='the bag\'s storage (default sqlite3)')
+    p.add_argument('--topic', default='/imu/data_raw')
+    return p
 
 
 def main(argv=None):
-    """Write the bag the command line asks for; return 0."""
-    p = argparse.ArgumentParser(description=__doc__.split('\n\n')[0].strip())
-    p.add_argument('path', help='the bag to write (a folder; must not exist)')
-    p.add_argument('--mount-rpy', nargs=3, type=float, default=(180.0, 0.0, 90.0),
-                   metavar=('ROLL', 'PITCH', 'YAW'), help='the mount [deg] (default 180 0 90)')
-    p.add_argument('--rate', type=float, default=100.0, help='Hz (default 100)')
-    p.add_argument('--still', type=float, default=10.0, help='s still (default 10)')
-    p.add_argument('--forward', type=float, default=2.0, help='s speeding up (default 2)')
-    p.add_argument('--accel', type=float, default=0.5, help='m/s² forward (default 0.5)')
-    p.add_argument('--turn', type=float, default=3.0, help='s turning in place (default 3)')
-    p.add_argument('--accel-noise', type=float, default=200.0, help='µg/√Hz (default 200)')
-    p.add_argument('--gyro-noise', type=float, default=0.005, help='°/s/√Hz (default 0.005)')
-    p.add_argument('--accel-bias', type=float, default=0.02, help='m/s² (default 0.02)')
-    p.add_argument('--gyro-bias', type=float, default=0.002, help='rad/s (default 0.002)')
-    p.add_argument('--seed', type=int, default=1)
-    p.add_argument('--storage', choices=('sqlite3', 'mcap'), default='sqlite3')
-    p.add_argument('--topic', default='/imu/data_raw')
+    """Write the bag (or publish the messages) the command line asks for; return the exit code."""
+    stop.install()   # Ctrl-C: a flag, checked while writing; never a traceback
+    p = parser()
     args = p.parse_args(argv)
+    if (args.path is None) == (not args.publish):
+        p.error('give the bag\'s PATH or --publish, one of them')
+    if args.publish and args.storage:
+        p.error('argument --storage: only for a bag (--publish writes none)')
+    if not args.publish and args.wait is not None:
+        p.error('argument --wait: only with --publish')
     mount = rot.euler_to_quaternion([math.radians(a) for a in args.mount_rpy], 'xyz')
+    if args.path is not None:
+        path = Path(args.path)
+        if path.exists() or path.is_symlink():
+            return _error(f'{args.path} exists already: remove it, or choose another name')
+        if not path.parent.is_dir():
+            return _error(f'{args.path}: folder {str(path.parent)!r} does not exist')
     data = samples(mount, args.rate, args.still, args.forward, args.accel, args.turn,
                    args.accel_noise, args.gyro_noise, args.accel_bias, args.gyro_bias,
                    args.seed)
-    write_bag(args.path, data, args.topic, storage=args.storage)
+    if not data:
+        p.error(f'--rate {args.rate:g} Hz gives no message in these {args.still:g} + '
+                f'{args.forward:g} + 1 + {args.turn:g} + 2 s')
+    if stop.requested:
+        return STOPPED
+    if args.publish:
+        return publish(data, args.topic, 10.0 if args.wait is None else args.wait)
+    try:
+        written = write_bag(path, data, args.topic, storage=args.storage or 'sqlite3')
+    except ImportError:
+        from orientation_node.cli.calibrate import INSTALL_ROSBAGS
+        return _error('writing a bag needs the rosbags package, which is not installed: '
+                      + INSTALL_ROSBAGS)
+    except OSError as error:
+        return _error(f'{args.path}: {error.strerror or error}')
+    if not written:
+        return STOPPED
     print(f'wrote {len(data)} messages on {args.topic} to {args.path}')
     return 0
+
+
+def _error(text):
+    print(f'{PROG}: error: {text}', file=sys.stderr)
+    return 1
 
 
 if __name__ == '__main__':

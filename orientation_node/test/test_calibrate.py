@@ -715,3 +715,74 @@ def test_the_script_is_installed_on_path_and_for_ros2_run():
         REPO / 'install' / 'orientation_node' / 'bin' / 'orientation-calibrate')
     assert (REPO / 'install' / 'orientation_node' / 'lib' / 'orientation_node'
             / 'orientation-calibrate').exists()
+
+
+# ------------------------------------------------------- tools/synthetic_imu_bag.py itself
+
+def _tool(*args, cwd):
+    import sys
+    return subprocess.run([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
+                           *args], capture_output=True, text=True, timeout=120, cwd=cwd)
+
+
+@pytest.mark.parametrize('args, code, text', [
+    (['bag', '--rate', '0'], 2, "argument --rate: '0' is not a finite number of Hz > 0"),
+    (['bag', '--rate', 'nan'], 2, "argument --rate: 'nan' is not a finite number of Hz > 0"),
+    (['bag', '--still', '-1'], 2, "argument --still: '-1' is not a finite number of s >= 0"),
+    (['bag', '--turn', 'inf'], 2, "argument --turn: 'inf' is not a finite number of s >= 0"),
+    (['bag', '--accel', 'inf'], 2, "argument --accel: 'inf' is not a finite number of m/s²"),
+    (['bag', '--accel-noise', '-5'], 2, "argument --accel-noise: '-5' is not a finite number"),
+    (['bag', '--mount-rpy', '0', 'nan', '0'], 2,
+     "argument --mount-rpy: 'nan' is not a finite number of degrees"),
+    (['bag', '--rate', '1e-9'], 2, '--rate 1e-09 Hz gives no message in these 10 + 2 + 1 + 3 '
+     '+ 2 s'),
+    ([], 2, "give the bag's PATH or --publish, one of them"),
+    (['bag', '--publish'], 2, "give the bag's PATH or --publish, one of them"),
+    (['--publish', '--storage', 'mcap'], 2, 'argument --storage: only for a bag'),
+    (['bag', '--wait', '3'], 2, 'argument --wait: only with --publish'),
+    (['nowhere/bag'], 1, "nowhere/bag: folder 'nowhere' does not exist"),
+])
+def test_the_tool_refuses_what_gives_no_bag_in_one_line(tmp_path, args, code, text):
+    # (--rate 0 was a ZeroDivisionError traceback)
+    out = _tool(*args, cwd=tmp_path)
+    assert (out.returncode, out.stdout) == (code, ''), out.stderr
+    assert out.stderr.startswith(f'synthetic_imu_bag.py: error: {text}'), out.stderr
+    assert out.stderr.count('\n') == 1
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_tool_does_not_overwrite_a_bag(tmp_path):
+    first = _tool('demo_bag', '--still', '3', cwd=tmp_path)
+    assert (first.returncode, first.stderr) == (0, '')
+    assert first.stdout == 'wrote 1100 messages on /imu/data_raw to demo_bag\n'
+    # a bag as ros2 bag record names its files, and nothing else beside it
+    assert sorted(p.name for p in (tmp_path / 'demo_bag').iterdir()) == [
+        'demo_bag.db3', 'metadata.yaml']
+    again = _tool('demo_bag', cwd=tmp_path)
+    # (was rosbags' "WriterError: demo_bag exists already, not overwriting." traceback)
+    assert (again.returncode, again.stdout) == (1, '')
+    assert again.stderr == ('synthetic_imu_bag.py: error: demo_bag exists already: remove it, '
+                            'or choose another name\n')
+    assert [p.name for p in tmp_path.iterdir()] == ['demo_bag']
+
+
+def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
+    import signal
+    import sys
+    import time
+    proc = subprocess.Popen([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
+                             'long', '--rate', '400', '--still', '300'], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # once the bag is open: its folder, hidden beside where it goes
+        while proc.poll() is None and not list(tmp_path.glob('.long.*.partial/long')):
+            time.sleep(0.02)
+        assert proc.poll() is None, 'the tool ended before it wrote'
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(5)
+    assert (proc.returncode, out, err) == (130, '', '')
+    assert list(tmp_path.iterdir()) == []   # no half-written bag, no hidden folder

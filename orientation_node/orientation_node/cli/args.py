@@ -17,8 +17,8 @@ import sys
 from orientation_node.ros.stop import SIGNALS
 from orientation_node.rules.words import with_closest
 
-__all__ = ['Parser', 'number', 'at_least_zero', 'end_by_signals', 'quiet_on_broken_pipe',
-           'BROKEN_PIPE']
+__all__ = ['Parser', 'number', 'at_least_zero', 'more_than_zero', 'finite', 'end_by_signals',
+           'quiet_on_broken_pipe', 'BROKEN_PIPE']
 
 #: The exit code of a tool whose reader went away (``| head``): a shell's for SIGPIPE.
 BROKEN_PIPE = 128 + signal.SIGPIPE
@@ -80,11 +80,24 @@ def at_least_zero(unit, zero):
     Its refusal names the word as given and the rule, e.g. ``'-1' is not a finite
     number of Hz >= 0 (0 = every message)``.
     """
+    return _finite(unit, lambda value: value >= 0.0, f' >= 0 (0 = {zero})')
+
+
+def more_than_zero(unit):
+    """Return an argparse type: a finite number of ``unit`` > 0 (``'0' is not ... > 0``)."""
+    return _finite(unit, lambda value: value > 0.0, ' > 0')
+
+
+def finite(unit):
+    """Return an argparse type: a finite number of ``unit`` (``'inf' is not ...``)."""
+    return _finite(unit, lambda value: True, '')
+
+
+def _finite(unit, allowed, rule):
     def parse(text):
         value = number(text)
-        if not (math.isfinite(value) and value >= 0.0):
-            raise argparse.ArgumentTypeError(
-                f'{text!r} is not a finite number of {unit} >= 0 (0 = {zero})')
+        if not (math.isfinite(value) and allowed(value)):
+            raise argparse.ArgumentTypeError(f'{text!r} is not a finite number of {unit}{rule}')
         return value
     return parse
 
