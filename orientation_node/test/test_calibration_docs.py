@@ -91,9 +91,21 @@ def test_the_stream_block_shown_is_a_valid_stream():
 
 
 def test_the_node_command_names_the_installed_node():
-    line = next(line for b in BLOCKS for line in b.splitlines()
-                if '--params-file imu_mount.yaml' in line and line.startswith('install/'))
+    block = next(b for b in BLOCKS if '--params-file imu_mount.yaml' in b and 'install/' in b)
+    # the start script runs in the environment env.sh sets (without it: ModuleNotFoundError)
+    first, line = block.splitlines()
+    assert first == '. ./env.sh' and line.startswith('install/')
     assert (REPO / line.split()[0]).exists()
+
+
+def test_what_the_page_writes_in_the_repository_root_is_ignored_by_git():
+    # the bags its commands write and the parameters file it has the user make
+    written = [f'{bag}/' for bag in re.findall(r'synthetic_imu_bag\.py ([\w.]+)', TEXT)]
+    written.append('imu_mount.yaml')
+    assert {'demo_bag/', 'still_bag/', 'long/'} <= set(written), written
+    out = subprocess.run(['git', 'check-ignore', '--no-index', *written], capture_output=True,
+                         text=True, cwd=REPO, timeout=60)
+    assert sorted(out.stdout.split()) == sorted(set(written)), out.stderr
 
 
 def test_the_python_example_runs_as_shown():

@@ -6,7 +6,10 @@ their sensor stamps) faster than real time; the installed script records them wi
 ``--messages`` and must give the mount they were made from, within what it states. Then
 the node is started with the stream block the script printed: an Imu at rest published
 to it comes out level (gravity along +z of base_link), and the push of driving forward
-comes out along +x within the yaw stated: the block works.
+comes out along +x within the yaw stated: the block works. And docs/calibration.md's
+check, as written: the node started with the page's block, the demo's data published
+into it by ``tools/synthetic_imu_bag.py --publish``, and ``orientation-calibrate --live``
+of its output, which must be the identity mount.
 """
 
 import importlib.util
@@ -24,6 +27,7 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu
 
 from orientation_node import rotation as rot
+import pages
 import ros_harness
 from ros_harness import node_with_params
 
@@ -190,3 +194,96 @@ def test_the_printed_stream_block_makes_the_real_node_level(harness, tmp_path):
     assert f.x > 0.4, f   # forward, not backward
     heading = math.degrees(math.atan2(f.y, f.x))
     assert abs(heading) <= yaw_stated, (f, heading, yaw_stated)
+
+
+def _check_commands():
+    """Return the page's check: the stream block, the three commands and what they print."""
+    text = pages.text('docs/calibration.md')
+    shown = text[text.index('$ orientation-calibrate --bag demo_bag\n'):]
+    block = shown[shown.index('/**:'):shown.index('URDF:')]
+    blocks = pages.code_blocks(pages.section(text, '## From the output to a working stream'))
+
+    def find(start):
+        return next(b for b in blocks if start in b)
+    return (block, find('--params-file imu_mount.yaml'), find('orientation-calibrate --live'),
+            find('synthetic_imu_bag.py --publish'), find('\npublished '),
+            find('\nread: /imu/data in a live recording'))
+
+
+def test_the_page_check_of_the_node_output_gives_the_identity(harness, tmp_path):
+    block, start_node, record, play, played, recorded = _check_commands()
+    # the repository root as the page has it, with the page's imu_mount.yaml in it
+    for name in ('env.sh', '.venv', 'install', 'tools'):
+        (tmp_path / name).symlink_to(REPO / name)
+    (tmp_path / 'imu_mount.yaml').write_text(block)
+    assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
+    patience = ros_harness.PATIENCE
+    with open(tmp_path / 'node.log', 'w') as log:
+        node = subprocess.Popen(['bash', '-c', start_node], cwd=tmp_path, stdout=log,
+                                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                start_new_session=True)
+    recorder = None
+    try:
+        assert harness.wait_for_graph(30.0), (tmp_path / 'node.log').read_text()
+        recorder = subprocess.Popen(['bash', '-c', record], cwd=tmp_path, text=True,
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        began = recorder.stderr.readline()
+        assert began.startswith('orientation-calibrate: recording /imu/data '), began
+        player = subprocess.run(['bash', '-c', play], cwd=tmp_path, capture_output=True,
+                                text=True, timeout=120 * patience)
+        assert (player.returncode, player.stderr) == (0, ''), player.stderr
+        assert player.stdout == played
+        out, err = recorder.communicate(timeout=120 * patience)
+    finally:
+        if recorder is not None and recorder.poll() is None:
+            recorder.kill()
+            recorder.wait(5)
+        os.killpg(node.pid, signal.SIGINT)
+        code = node.wait(30 * patience)
+        harness.wait_gone()
+    assert code == 0, (tmp_path / 'node.log').read_text()
+    assert (recorder.returncode, err) == (0, ''), err
+    lines = [began.rstrip('\n')] + out.splitlines()
+    shown = recorded.splitlines()
+    if lines[1] == shown[1]:   # all 1800 came: what the page shows, literally
+        assert lines[:len(shown)] == shown
+    # (else a busy machine lost some on the way, as the page says: still the identity)
+    euler = next(x for x in lines if x.startswith('  euler xyz'))
+    angles = [float(v) for v in euler.split(': ')[1].split()]
+    stated = next(x for x in lines if x.startswith('  uncertainty'))
+    bounds = [float(v.lstrip('±')) for v in stated.split('): ')[1].split(', ')]
+    assert all(abs(a) <= b for a, b in zip(angles, bounds)), (angles, bounds)
+    assert 'mount of imu_data in base_link (v_base_link = R v_imu_data):' in lines
+
+
+def _publisher(*args):
+    import sys
+    return [sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'), '--publish', *args]
+
+
+def test_the_publisher_without_a_subscriber_says_where_it_looked():
+    out = subprocess.run(_publisher('--topic', '/nobody/subscribes/this', '--wait', '0.5'),
+                         capture_output=True, text=True, timeout=60)
+    assert (out.returncode, out.stdout) == (1, '')
+    assert out.stderr == ('synthetic_imu_bag.py: error: nothing subscribed to '
+                          '/nobody/subscribes/this within 0.5 s on '
+                          f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}, '
+                          'ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: start the node first, with '
+                          'the same ROS_DOMAIN_ID\n')
+
+
+def test_ctrl_c_ends_the_publisher_quietly(harness):
+    proc = subprocess.Popen(_publisher('--topic', '/nobody/subscribes/this', '--wait', '600'),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # once its node is on the graph, it is waiting for a subscriber
+        name = f'_synthetic_imu_{proc.pid}'
+        assert harness.spin_until(lambda: name in [
+            n for n, _ in harness.node.get_node_names_and_namespaces()], 60.0)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(5)
+    assert (proc.returncode, out, err) == (130, '', '')
