@@ -196,6 +196,11 @@ def test_the_segments_can_be_given_by_time():
     assert est.still.start == pytest.approx(1.0, abs=0.01)
     assert est.forward.end == pytest.approx(12.0, abs=0.01)
     _within(est, true)
+    # the shortest taken: as long as the search takes them
+    least = cal.estimate(*arrays, still=(3.0, 3.0 + cal.MIN_STILL),
+                         forward=(10.0, 10.0 + cal.MIN_FORWARD))
+    assert least.still.count == 201 and least.forward.count == 51
+    _within(least, true)
 
 
 @pytest.mark.parametrize('kwargs, text', [
@@ -203,6 +208,9 @@ def test_the_segments_can_be_given_by_time():
     (dict(still=(100.0, 200.0)), 'still 100 200 holds 0 samples (the data run from 0 to'),
     (dict(still=(13.0, 16.0)), 'still 13 16 is not still: turning at '),
     (dict(still=(0.0, 5.0), accel_noise=1e5), 'still 0 5 is not still: accelerometer spread'),
+    (dict(still=(0.0, 1.99)), 'still 0 1.99 is 1.99 s long: a still segment is at least 2 s'),
+    (dict(forward=(10.0, 10.49)), 'forward 10 10.49 is 0.49 s long: a forward segment is at '
+     'least 0.5 s'),
 ])
 def test_given_segments_that_cannot_serve_are_refused(kwargs, text):
     noise = kwargs.pop('accel_noise', 200.0)
@@ -352,12 +360,37 @@ def test_the_printed_stream_block_is_a_valid_stream_configuration(tmp_path):
     assert rot.angular_distance(rot.euler_to_quaternion(rpy, 'xyz'), config.mount.body) < 1e-8
 
 
+def _three_ways(text):
+    """Return the stream block (YAML), the URDF joint (XML) and the tf line's words."""
+    import shlex
+    import xml.etree.ElementTree as ET
+    block = yaml.safe_load(text[text.index('/**:'):text.index('URDF:')])
+    joint = ET.fromstring(text[text.index('URDF:\n') + 6:text.index('static transform')])
+    return block, joint, shlex.split(text.splitlines()[-1], comments=True)
+
+
 def test_no_forward_motion_is_said_in_the_output(tmp_path):
     bag = _bag(tmp_path, 'run', (0.0, 90.0 - 30.0, 0.0), forward=0.0, seed=14)
     out = _run('--bag', bag)
     assert out.returncode == 0, out.stderr
     assert 'forward: none found after the still segment: the yaw is not observable' in out.stdout
     assert ', not observable (yaw set to 0)' in out.stdout
+    # each of the three ways to give the mount says so itself, for whoever copies only it,
+    # and still reads as the same mount
+    text = out.stdout
+    comment = 'yaw assumed 0, not measured (no forward push in the data)'
+    block = text[text.index('/**:'):text.index('URDF:')]
+    assert f'      mount:\n        # {comment}\n        representation: quaternion\n' in block
+    assert f'    <child link="imu_link"/>\n    <!-- {comment} -->\n    <origin ' in text
+    assert text.splitlines()[-1].endswith(f' --child-frame-id imu_link   # {comment}')
+    measured = _run('--bag', _bag(tmp_path, 'pushed', (0.0, 90.0 - 30.0, 0.0), seed=14)).stdout
+    assert comment not in measured and '#' not in measured.splitlines()[-1]
+    (params, joint, words), (params_m, joint_m, words_m) = map(_three_ways, (text, measured))
+    mount = params['/**']['ros__parameters']['imu0']['mount']
+    assert mount.keys() == params_m['/**']['ros__parameters']['imu0']['mount'].keys()
+    assert mount['rotation'] == [float(w) for w in words[5:12:2]] and len(words) == 16
+    assert [e.tag for e in joint] == [e.tag for e in joint_m] == ['parent', 'child', 'origin']
+    assert [w for w in words if w.startswith('--')] == [w for w in words_m if w.startswith('--')]
 
 
 def _write_stamped(path, data, stamped):
@@ -484,6 +517,18 @@ def _write_other_bag(path, topics):
     ('never-still', ['--bag', 'bag'], 'never still: no 2 s without motion'),
     ('imu', ['--bag', 'bag', '--forward', '1', '3'], 'no motion in forward 1 3'),
     ('not-a-bag', ['--bag', 'bag'], "bag 'bag' cannot be read: "),
+    # a folder without metadata.yaml: what is missing, in the user's terms (rosbags said
+    # "Expected metadata file 'bag' does not exist.")
+    ('folder', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml and no "
+     '.db3 or .mcap file: it is not a bag (a folder written by ros2 bag record has '
+     'metadata.yaml beside its data)\n'),
+    ('no-metadata', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml "
+     'beside bag.db3 (a folder written by ros2 bag record has one; was the recording '
+     'interrupted? ros2 bag reindex bag writes it again)\n'),
+    ('no-metadata-mcap', ['--bag', 'bag'], "bag 'bag' cannot be read: it has no metadata.yaml "
+     'beside bag.mcap (a folder written by ros2 bag record has one; was the recording '
+     'interrupted? give the file itself (--bag bag/bag.mcap), or ros2 bag reindex bag writes '
+     'it again)\n'),
 ])
 def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, args, text):
     bag = tmp_path / 'bag'
@@ -498,11 +543,21 @@ def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, 
     elif make == 'not-a-bag':
         bag.mkdir()
         (bag / 'metadata.yaml').write_text('not: a bag\n')
+    elif make == 'folder':
+        bag.mkdir()
+        (bag / 'notes.txt').write_text('not a bag\n')
+    elif make and make.startswith('no-metadata'):
+        _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), 'mcap' if make.endswith('mcap') else 'sqlite3',
+             seed=15)
+        (bag / 'metadata.yaml').unlink()
     out = _run(*args, cwd=tmp_path)
     assert out.returncode == 1, (out.stdout, out.stderr)
     assert out.stdout == ''
     assert out.stderr.startswith(f'orientation-calibrate: error: {text}'), out.stderr
     assert out.stderr.count('\n') == 1 and 'Traceback' not in out.stderr
+    if make in ('folder', 'no-metadata-mcap'):   # the file it names is the one to give
+        again = _run('--bag', 'bag/bag.mcap', cwd=tmp_path)
+        assert again.returncode == (0 if make == 'no-metadata-mcap' else 1), again.stderr
 
 
 @pytest.mark.parametrize('args, text', [
@@ -518,6 +573,11 @@ def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, 
     (['--bag', 'x', '--still', '5', '3'],
      'argument --still: 5 3 is not START END with 0 <= START < END [s]'),
     (['--bag', 'x', '--forward', '1', 'soon'], "argument --forward: 'soon' is not a number"),
+    # shorter than the search takes one: a few samples would give the mount (it took 2)
+    (['--bag', 'x', '--still', '0', '0.01'], 'argument --still: 0 0.01 is 0.01 s long: a '
+     'still segment is at least 2 s (as the search takes one) (see --help)\n'),
+    (['--bag', 'x', '--forward', '10', '10.25'], 'argument --forward: 10 10.25 is 0.25 s '
+     'long: a forward segment is at least 0.5 s (as the search takes one)'),
     (['--bag', 'x', '--frame', '/base_link'],
      "argument --frame: frame id '/base_link' must not start with '/'"),
     (['--bag', 'x', '--frame', 'base_link '],
@@ -655,3 +715,74 @@ def test_the_script_is_installed_on_path_and_for_ros2_run():
         REPO / 'install' / 'orientation_node' / 'bin' / 'orientation-calibrate')
     assert (REPO / 'install' / 'orientation_node' / 'lib' / 'orientation_node'
             / 'orientation-calibrate').exists()
+
+
+# ------------------------------------------------------- tools/synthetic_imu_bag.py itself
+
+def _tool(*args, cwd):
+    import sys
+    return subprocess.run([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
+                           *args], capture_output=True, text=True, timeout=120, cwd=cwd)
+
+
+@pytest.mark.parametrize('args, code, text', [
+    (['bag', '--rate', '0'], 2, "argument --rate: '0' is not a finite number of Hz > 0"),
+    (['bag', '--rate', 'nan'], 2, "argument --rate: 'nan' is not a finite number of Hz > 0"),
+    (['bag', '--still', '-1'], 2, "argument --still: '-1' is not a finite number of s >= 0"),
+    (['bag', '--turn', 'inf'], 2, "argument --turn: 'inf' is not a finite number of s >= 0"),
+    (['bag', '--accel', 'inf'], 2, "argument --accel: 'inf' is not a finite number of m/s²"),
+    (['bag', '--accel-noise', '-5'], 2, "argument --accel-noise: '-5' is not a finite number"),
+    (['bag', '--mount-rpy', '0', 'nan', '0'], 2,
+     "argument --mount-rpy: 'nan' is not a finite number of degrees"),
+    (['bag', '--rate', '1e-9'], 2, '--rate 1e-09 Hz gives no message in these 10 + 2 + 1 + 3 '
+     '+ 2 s'),
+    ([], 2, "give the bag's PATH or --publish, one of them"),
+    (['bag', '--publish'], 2, "give the bag's PATH or --publish, one of them"),
+    (['--publish', '--storage', 'mcap'], 2, 'argument --storage: only for a bag'),
+    (['bag', '--wait', '3'], 2, 'argument --wait: only with --publish'),
+    (['nowhere/bag'], 1, "nowhere/bag: folder 'nowhere' does not exist"),
+])
+def test_the_tool_refuses_what_gives_no_bag_in_one_line(tmp_path, args, code, text):
+    # (--rate 0 was a ZeroDivisionError traceback)
+    out = _tool(*args, cwd=tmp_path)
+    assert (out.returncode, out.stdout) == (code, ''), out.stderr
+    assert out.stderr.startswith(f'synthetic_imu_bag.py: error: {text}'), out.stderr
+    assert out.stderr.count('\n') == 1
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_tool_does_not_overwrite_a_bag(tmp_path):
+    first = _tool('demo_bag', '--still', '3', cwd=tmp_path)
+    assert (first.returncode, first.stderr) == (0, '')
+    assert first.stdout == 'wrote 1100 messages on /imu/data_raw to demo_bag\n'
+    # a bag as ros2 bag record names its files, and nothing else beside it
+    assert sorted(p.name for p in (tmp_path / 'demo_bag').iterdir()) == [
+        'demo_bag.db3', 'metadata.yaml']
+    again = _tool('demo_bag', cwd=tmp_path)
+    # (was rosbags' "WriterError: demo_bag exists already, not overwriting." traceback)
+    assert (again.returncode, again.stdout) == (1, '')
+    assert again.stderr == ('synthetic_imu_bag.py: error: demo_bag exists already: remove it, '
+                            'or choose another name\n')
+    assert [p.name for p in tmp_path.iterdir()] == ['demo_bag']
+
+
+def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
+    import signal
+    import sys
+    import time
+    proc = subprocess.Popen([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
+                             'long', '--rate', '400', '--still', '300'], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # once the bag is open: its folder, hidden beside where it goes
+        while proc.poll() is None and not list(tmp_path.glob('.long.*.partial/long')):
+            time.sleep(0.02)
+        assert proc.poll() is None, 'the tool ended before it wrote'
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(5)
+    assert (proc.returncode, out, err) == (130, '', '')
+    assert list(tmp_path.iterdir()) == []   # no half-written bag, no hidden folder

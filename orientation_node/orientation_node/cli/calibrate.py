@@ -122,10 +122,11 @@ def parser():
                    help="the IMU's frame (default: the messages' "
                    f'header.frame_id, else {DEFAULT_SENSOR_FRAME})')
     p.add_argument('--still', nargs=2, type=cli.number, metavar=('START', 'END'),
-                   help='the still segment [s from the first message] instead of finding it')
+                   help='the still segment [s from the first message, at least '
+                   f'{cal.MIN_STILL:g} s] instead of finding it')
     p.add_argument('--forward', nargs=2, type=cli.number, metavar=('START', 'END'),
                    help='the segment of driving forward, speeding up [s from the first '
-                   'message] instead of finding it')
+                   f'message, at least {cal.MIN_FORWARD:g} s] instead of finding it')
     p.add_argument('--accel-bias', type=cli.at_least_zero('m/s²', 'no bias'),
                    default=cal.ACCEL_BIAS, metavar='M_S2',
                    help='bound of the accelerometer bias to allow for [m/s²] (default '
@@ -153,6 +154,8 @@ def _parse(argv):
             except ValueError:
                 p.error(f'argument --{name}: {value[0]:g} {value[1]:g} is not START END with '
                         '0 <= START < END [s]')
+            if cal.span_problem(name, value):
+                p.error(f'argument --{name}: {cal.span_problem(name, value)}')
     for name, default in LIVE_DEFAULTS.items():
         if getattr(args, name) is None:
             setattr(args, name, default)
@@ -177,6 +180,8 @@ def read_bag(path, topic=None):
     from pathlib import Path
     if not Path(path).exists():
         raise DataError(f'bag {path!r}: no such file or folder')
+    if Path(path).is_dir() and not (Path(path) / 'metadata.yaml').is_file():
+        raise DataError(f'bag {path!r} cannot be read: ' + _without_metadata(Path(path)))
     try:   # loaded only to read a bag
         from rosbags.highlevel import AnyReader, AnyReaderError
         from rosbags.typesys import get_typestore, Stores
@@ -193,6 +198,20 @@ def read_bag(path, topic=None):
         return _read_imu(reader, path, topic, AnyReaderError)
     finally:
         reader.close()
+
+
+def _without_metadata(folder):
+    """Return what a folder without metadata.yaml is, and what to do, as words."""
+    stored = sorted(p.name for p in folder.iterdir() if p.suffix in ('.db3', '.mcap'))
+    if not stored:
+        return ('it has no metadata.yaml and no .db3 or .mcap file: it is not a bag (a '
+                'folder written by ros2 bag record has metadata.yaml beside its data)')
+    mcap = next((name for name in stored if name.endswith('.mcap')), None)
+    also = (f'give the file itself (--bag {shlex.quote(str(folder / mcap))}), or '
+            if mcap else '')
+    return (f'it has no metadata.yaml beside {", ".join(stored)} (a folder written by ros2 '
+            f'bag record has one; was the recording interrupted? {also}ros2 bag reindex '
+            f'{shlex.quote(str(folder))} writes it again)')
 
 
 def _read_imu(reader, path, topic, reader_error):
@@ -276,6 +295,11 @@ def _yaml(text):
     return text if plain else json.dumps(text, ensure_ascii=False)
 
 
+#: The comment beside each way of giving a mount whose yaw was not observable: whoever
+#: copies only the stream block, the URDF joint or the tf line keeps it.
+YAW_ASSUMED = 'yaw assumed 0, not measured (no forward push in the data)'
+
+
 def report(est, topic, source, frame, sensor_frame, stream, output, clock='header.stamp'):
     """Return the text orientation-calibrate prints for an :class:`Estimate`."""
     qw, qx, qy, qz = est.quaternion
@@ -337,18 +361,21 @@ def report(est, topic, source, frame, sensor_frame, stream, output, clock='heade
         f'      output: {_yaml(output)}',
         f'      frame_id: {_yaml(frame)}',
         '      mount:',
+        *([] if est.yaw_observable else [f'        # {YAW_ASSUMED}']),
         '        representation: quaternion',
         f'        rotation: [{", ".join(xyzw)}]   # x y z w',
         'URDF:',
         f'  <joint name="{_xml(sensor_frame)}_joint" type="fixed">',
         f'    <parent link="{_xml(frame)}"/>',
         f'    <child link="{_xml(sensor_frame)}"/>',
+        *([] if est.yaw_observable else [f'    <!-- {YAW_ASSUMED} -->']),
         f'    <origin xyz="0 0 0" rpy="{_n(roll)} {_n(pitch)} {_n(yaw)}"/>',
         '  </joint>',
         'static transform (translation 0: measure it and add --x --y --z):',
         f'  ros2 run tf2_ros static_transform_publisher --qx {xyzw[0]} --qy {xyzw[1]} '
         f'--qz {xyzw[2]} --qw {xyzw[3]} --frame-id {shlex.quote(frame)} '
-        f'--child-frame-id {shlex.quote(sensor_frame)}',
+        f'--child-frame-id {shlex.quote(sensor_frame)}'
+        + ('' if est.yaw_observable else f'   # {YAW_ASSUMED}'),
     ]
     return '\n'.join(lines)
 
