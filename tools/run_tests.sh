@@ -14,12 +14,28 @@ set -uo pipefail
 cd "$(dirname "$0")/../orientation_node"
 jobs=$1 marks=${2:+($2) and }
 shift 2
+for arg in "$@"; do
+    case $arg in
+        -m | -m* | -n | -n* | --numprocesses* | --dist*)
+            echo "make test: PYTEST_ARGS must not choose markers or workers ($arg): the make" \
+                "targets choose them (TEST_JOBS=N, FAST_JOBS=N); for your own selection run" \
+                "python -m pytest test ... from orientation_node/ inside . ./env.sh" >&2
+            exit 2 ;;
+    esac
+done
+# Ctrl-C (or SIGTERM) stops the run: pytest ends its part with its summary, and the other
+# part does not start
+trap 'exit 130' INT
+trap 'exit 143' TERM
 
 python -m pytest test -m "${marks}not alone" -n "$jobs" --dist loadgroup "$@"
 first=$?
-# only the modules that mark themselves alone: collecting every test again would cost
+if [ "$first" -eq 2 ] || [ "$first" -eq 3 ] || [ "$first" -eq 4 ]; then
+    exit "$first"   # interrupted, an internal error, or a usage error: the same in part 2
+fi
+# only the modules that mention the alone marker: collecting every test again would cost
 # make test-fast seconds for nothing (the alone ones are node tests, which it leaves out)
-mapfile -t alone < <(grep -l '^pytestmark = pytest.mark.alone' test/test_*.py)
+mapfile -t alone < <(grep -l 'mark\.alone' test/test_*.py)
 python -m pytest "${alone[@]}" -m "${marks}alone" "$@"
 second=$?
 

@@ -64,13 +64,13 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.path.name.startswith('test_node_'):
             item.add_marker(pytest.mark.dds)
-            # with `-n N --dist loadgroup` (tools/run_tests.sh) the shared_node modules run
-            # on one worker, and so do the tests of a module that share a module-scoped
-            # node (or other process) there; the rest go to any worker one by one
-            if _shares_node(item):
-                item.add_marker(pytest.mark.xdist_group('shared_node'))
-            elif _uses_module_fixture(item):
-                item.add_marker(pytest.mark.xdist_group(item.path.stem))
+        # with `-n N --dist loadgroup` (tools/run_tests.sh) the shared_node modules run on
+        # one worker, and so do the tests of a module that share a module-scoped fixture
+        # (a node, a build, a page's outputs: made once); the rest go to any worker one by one
+        if _shares_node(item):
+            item.add_marker(pytest.mark.xdist_group('shared_node'))
+        elif _uses_module_fixture(item):
+            item.add_marker(pytest.mark.xdist_group(item.path.stem))
     first = next((k for k, item in enumerate(items) if _shares_node(item)), None)
     if first is not None:
         rest = [item for item in items if not _shares_node(item)]

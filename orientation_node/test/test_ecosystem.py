@@ -269,3 +269,26 @@ def test_the_installed_files_point_to_pages_and_headings_that_exist():
         assert (pages.REPO / page).is_file(), (name, page)
         if heading:
             assert f'## {heading}\n' in pages.text(page), (name, page, heading)
+
+
+@pytest.mark.parametrize('option', ['-m', '-mdds', '-n', '-n4', '--numprocesses=2', '--dist=load'])
+def test_make_test_refuses_markers_and_workers_in_pytest_args(option):
+    # tools/run_tests.sh chooses them (the alone part must run with nothing beside it)
+    out = subprocess.run([str(REPO / 'tools' / 'run_tests.sh'), '2', '', '-q', option, 'x'],
+                         capture_output=True, text=True, timeout=30)
+    assert out.returncode == 2 and out.stdout == ''
+    assert out.stderr == (
+        f'make test: PYTEST_ARGS must not choose markers or workers ({option}): the make '
+        'targets choose them (TEST_JOBS=N, FAST_JOBS=N); for your own selection run '
+        'python -m pytest test ... from orientation_node/ inside . ./env.sh\n')
+
+
+def test_the_alone_part_of_make_test_finds_every_module_marked_alone():
+    # run_tests.sh finds the second part's files by their text; the marker set any other
+    # way (a conftest, a plugin) would leave a module out of both parts
+    script = (REPO / 'tools' / 'run_tests.sh').read_text()
+    assert "grep -l 'mark\\.alone' test/test_*.py" in script
+    marked = {p.name for p in (PKG / 'test').glob('test_*.py') if 'mark.alone' in p.read_text()}
+    assert marked >= {'test_node_load.py', 'test_node_signals.py', 'test_node_dead_clients.py',
+                      'test_node_refused_starts.py'}
+    assert 'alone' not in (PKG / 'test' / 'conftest.py').read_text()
