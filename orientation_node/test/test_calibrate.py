@@ -4,28 +4,39 @@ orientation-calibrate: a known mount recovered from synthetic IMU data, within w
 The data come from tools/synthetic_imu_bag.py (a robot standing, speeding up straight
 ahead, turning in place; MEMS-like white noise and constant biases, seeded), as arrays
 for the estimate itself and as bags (sqlite3 and MCAP, written with rosbags) read back
-through the installed console script. The recovered mount, put into a stream's
+through the tool's main function, run in this process with a command line (a bag that
+tests only read is written once for the module). The recovered mount, put into a stream's
 parameters, must make the robot level and heading forward through the node's own
 re-framing rules. The refusals are one line each with exit code 1 (the data) or 2 (the
-command line). No DDS.
+command line). A few run the installed console script itself: that it starts, ends with
+the codes a shell sees and prints what main prints, and ends quietly when its reader has
+gone. No DDS.
 """
 
+import contextlib
 import importlib.util
+import io
 import json
 import math
+import os
 from pathlib import Path
+import shutil
+import signal
 import subprocess
+import sys
 
 import numpy
 import pytest
 import yaml
 
 from orientation_node.cli import calibrate as cli
+from orientation_node.cli.args import BROKEN_PIPE
 from orientation_node.rules import calibration as cal
 from orientation_node.rules import reframe
 from orientation_node.rules.imu_cdr import imu_sample, ImuCdrError
 from orientation_node.rules.parameters import Settings
 from orientation_node.rules.stream_config import parse_stream, STREAM_PARAMETERS
+from orientation_node.ros.stop import SIGNALS
 from orientation_node import rotation as rot
 
 REPO = Path(__file__).resolve().parents[2]
@@ -310,13 +321,52 @@ def _bag(tmp_path, name, rpy, storage='sqlite3', **kwargs):
     return path
 
 
+@pytest.fixture(scope='module')
+def bag(tmp_path_factory):
+    """Return the bag the tests only read: 90° yaw, sqlite3, named bag in a folder of its own."""
+    return _bag(tmp_path_factory.mktemp('calibrate'), 'bag', MOUNTS['yaw-90'], seed=15)
+
+
+def _in_process(main, args, cwd=None):
+    """
+    Return what ``main(args)`` gives, run in this process, as a finished command's result.
+
+    stdout and stderr are captured, a SystemExit (argparse: 2, --help: 0) is the exit code,
+    and ``cwd`` is the working directory meanwhile. The signal handlers and mask are put
+    back after (synthetic_imu_bag.py's main installs its Ctrl-C handler first), as are the
+    working directory and sys.stdout and sys.stderr.
+    """
+    args = [str(a) for a in args]
+    handlers = {sig: signal.getsignal(sig) for sig in SIGNALS}
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, [])
+    out, err = io.StringIO(), io.StringIO()
+    try:
+        with contextlib.chdir(cwd or os.getcwd()), contextlib.redirect_stdout(out), \
+                contextlib.redirect_stderr(err):
+            try:
+                code = main(args)
+            except SystemExit as end:
+                code = 0 if end.code is None else end.code
+    finally:
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+    return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
+
+
 def _run(*args, cwd=None):
-    return subprocess.run(['orientation-calibrate', *map(str, args)], capture_output=True,
-                          text=True, timeout=120, cwd=cwd)
+    """Return what ``orientation-calibrate ARGS`` gives, its main function run in this process."""
+    return _in_process(cli.main, args, cwd)
+
+
+def _script(*args, cwd=None, **kwargs):
+    """Return what the installed ``orientation-calibrate ARGS`` gives, run as a shell runs it."""
+    return subprocess.run(['orientation-calibrate', *map(str, args)], text=True, timeout=120,
+                          cwd=cwd, **(kwargs or {'capture_output': True}))
 
 
 @pytest.mark.parametrize('storage', ['sqlite3', 'mcap'])
-def test_a_bag_read_back_through_the_installed_script_gives_the_mount(tmp_path, storage):
+def test_a_bag_read_back_through_the_tool_gives_the_mount(tmp_path, storage):
     rpy = MOUNTS['arbitrary-3']
     bag = _bag(tmp_path, 'run', rpy, storage, rate=200.0, seed=12)
     out = _run('--bag', bag, '--json')
@@ -337,8 +387,7 @@ def test_a_bag_read_back_through_the_installed_script_gives_the_mount(tmp_path, 
         assert json.loads(again.stdout)['quaternion_xyzw'] == result['quaternion_xyzw']
 
 
-def test_the_printed_stream_block_is_a_valid_stream_configuration(tmp_path):
-    bag = _bag(tmp_path, 'run', MOUNTS['yaw-90'], seed=13)
+def test_the_printed_stream_block_is_a_valid_stream_configuration(bag):
     out = _run('--bag', bag, '--frame', 'base_footprint', '--stream', 'imu1')
     assert out.returncode == 0, out.stderr
     text = out.stdout
@@ -456,9 +505,9 @@ def test_how_long_live_records_is_said_in_words(duration, messages, words):
     assert cli.recording_span(duration, messages) == words
 
 
-def test_a_truncated_message_is_named_with_its_index(tmp_path):
+def test_a_truncated_message_is_named_with_its_index(tmp_path, bag):
     import sqlite3
-    bag = _bag(tmp_path, 'bag', MOUNTS['yaw-90'], seed=15)
+    bag = Path(shutil.copytree(bag, tmp_path / 'bag'))
     db = next(bag.glob('*.db3'))
     with sqlite3.connect(db) as connection:
         ids = [row[0] for row in connection.execute('SELECT id FROM messages ORDER BY '
@@ -473,14 +522,11 @@ def test_a_truncated_message_is_named_with_its_index(tmp_path):
     assert out.stderr.count('\n') == 1 and 'Traceback' not in out.stderr
 
 
-def test_without_rosbags_reading_a_bag_says_how_to_install_it(tmp_path):
-    import sys
-    bag = _bag(tmp_path, 'bag', MOUNTS['yaw-90'], seed=15)
-    code = ("import sys; sys.modules['rosbags'] = None\n"
-            'from orientation_node.cli import calibrate\n'
-            f'sys.exit(calibrate.main(["--bag", {str(bag)!r}]))')
-    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
-                         timeout=120)
+def test_without_rosbags_reading_a_bag_says_how_to_install_it(bag, monkeypatch):
+    # as if rosbags were not installed: every import of it or of its modules fails
+    for name in ['rosbags'] + [n for n in sys.modules if n.startswith('rosbags.')]:
+        monkeypatch.setitem(sys.modules, name, None)
+    out = _run('--bag', bag)
     assert (out.returncode, out.stdout) == (1, ''), out.stderr
     assert out.stderr == ('orientation-calibrate: error: reading a bag needs the rosbags '
                           'package, which is not installed: ' + cli.INSTALL_ROSBAGS + '\n')
@@ -488,8 +534,34 @@ def test_without_rosbags_reading_a_bag_says_how_to_install_it(tmp_path):
 
 
 def test_help_is_exit_0():
-    out = _run('--help')
+    out = _script('--help')   # the installed console script starts
     assert out.returncode == 0 and '--bag PATH' in out.stdout and '--live TOPIC' in out.stdout
+    assert out.stderr == ''
+
+
+@pytest.mark.parametrize('args, code', [
+    (['--bag', 'bag', '--json'], 0), (['--bag', 'nowhere'], 1), (['--bag', 'bag', '--bagg'], 2)])
+def test_the_installed_script_ends_as_its_main_function_returns(bag, args, code):
+    # what the tests here run in this process (the source tree's package) is what a shell
+    # gets from the installed script (after a change, once rebuilt: make test builds first)
+    shell = _script(*args, cwd=bag.parent)
+    assert shell.returncode == code, shell.stderr
+    assert 'Traceback' not in shell.stderr and shell.stderr.count('\n') == (code != 0)
+    inside = _run(*args, cwd=bag.parent)
+    assert (inside.returncode, inside.stdout, inside.stderr) == (
+        shell.returncode, shell.stdout, shell.stderr)
+
+
+def test_a_reader_that_stopped_ends_the_installed_script_quietly(bag):
+    # `orientation-calibrate --bag bag | head -1`: the reader's end of the pipe is closed
+    # before anything is written, so the write fails every time, not by chance
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        out = _script('--bag', bag, stdout=write, stderr=subprocess.PIPE)
+    finally:
+        os.close(write)
+    assert (out.returncode, out.stderr) == (BROKEN_PIPE, '')
 
 
 def _write_other_bag(path, topics):
@@ -530,14 +602,16 @@ def _write_other_bag(path, topics):
      'interrupted? give the file itself (--bag bag/bag.mcap), or ros2 bag reindex bag writes '
      'it again)\n'),
 ])
-def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, args, text):
+def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(request, tmp_path, make, args,
+                                                                text):
+    cwd = tmp_path
     bag = tmp_path / 'bag'
     if make == 'empty':
         _write_other_bag(bag, [('/imu/data_raw', 'sensor_msgs/msg/Imu', 0)])
     elif make == 'vector':
         _write_other_bag(bag, [('/v', 'geometry_msgs/msg/Vector3', 3)])
-    elif make == 'imu':
-        _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), seed=15)
+    elif make == 'imu':   # read only: the module's bag
+        cwd = request.getfixturevalue('bag').parent
     elif make == 'never-still':
         _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), seed=16, accel_noise=100000.0)
     elif make == 'not-a-bag':
@@ -546,11 +620,13 @@ def test_data_that_cannot_give_the_mount_is_one_line_and_exit_1(tmp_path, make, 
     elif make == 'folder':
         bag.mkdir()
         (bag / 'notes.txt').write_text('not a bag\n')
-    elif make and make.startswith('no-metadata'):
-        _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), 'mcap' if make.endswith('mcap') else 'sqlite3',
-             seed=15)
+    elif make == 'no-metadata':
+        shutil.copytree(request.getfixturevalue('bag'), bag)
         (bag / 'metadata.yaml').unlink()
-    out = _run(*args, cwd=tmp_path)
+    elif make == 'no-metadata-mcap':
+        _bag(tmp_path, 'bag', (0.0, 0.0, 0.0), 'mcap', seed=15)
+        (bag / 'metadata.yaml').unlink()
+    out = _run(*args, cwd=cwd)
     assert out.returncode == 1, (out.stdout, out.stderr)
     assert out.stdout == ''
     assert out.stderr.startswith(f'orientation-calibrate: error: {text}'), out.stderr
@@ -610,18 +686,21 @@ def test_a_malformed_command_line_is_one_line_and_exit_2(args, text):
     ('imu_link', ['--sensor-frame', 'base_link'], "the sensor frame 'base_link' is the robot "
      'frame: give the IMU its own frame with --sensor-frame'),
 ])
-def test_frames_and_the_stream_block_follow_the_node_rules(tmp_path, frame_id, args, text):
-    bag = tmp_path / 'bag'
-    syn.write_bag(bag, syn.samples(_mount(MOUNTS['yaw-90']), seed=15), frame_id=frame_id)
+def test_frames_and_the_stream_block_follow_the_node_rules(request, tmp_path, frame_id, args,
+                                                           text):
+    if frame_id == 'imu_link':   # the frame id bags are written with: the module's bag
+        bag = request.getfixturevalue('bag')
+    else:
+        bag = tmp_path / 'bag'
+        syn.write_bag(bag, syn.samples(_mount(MOUNTS['yaw-90']), seed=15), frame_id=frame_id)
     out = _run('--bag', bag, *args)
     assert (out.returncode, out.stdout) == (1, ''), out.stderr
     assert out.stderr.startswith(f'orientation-calibrate: error: {text}'), out.stderr
     assert out.stderr.count('\n') == 1
 
 
-def test_the_static_transform_line_quotes_the_frames(tmp_path):
+def test_the_static_transform_line_quotes_the_frames(bag):
     import shlex
-    bag = _bag(tmp_path, 'bag', MOUNTS['yaw-90'], seed=15)
     out = _run('--bag', bag, '--sensor-frame', "imu link's", '--frame', 'base;rm')
     assert out.returncode == 0, out.stderr
     line = out.stdout.splitlines()[-1]
@@ -636,11 +715,10 @@ def test_the_static_transform_line_quotes_the_frames(tmp_path):
     ('yes', 'null'),                          # plain YAML would read a bool and a null
     ('base_link', 'imu\tlink'),              # a tab, which an XML attribute reads as a space
 ])
-def test_the_urdf_and_the_stream_block_name_the_frames_exactly(tmp_path, frame, sensor_frame):
+def test_the_urdf_and_the_stream_block_name_the_frames_exactly(bag, frame, sensor_frame):
     # frame ids tf2 takes may hold what XML and YAML give a meaning to: both still read back
     # as the frames given (and the static_transform_publisher line quotes them, above)
     import xml.etree.ElementTree as ET
-    bag = _bag(tmp_path, 'bag', MOUNTS['yaw-90'], seed=15)
     out = _run('--bag', bag, '--frame', frame, '--sensor-frame', sensor_frame)
     assert out.returncode == 0, out.stderr
     text = out.stdout
@@ -655,7 +733,7 @@ def test_the_urdf_and_the_stream_block_name_the_frames_exactly(tmp_path, frame, 
     assert '      frame_id: base_link\n' in plain and '<child link="imu_link"/>' in plain
 
 
-def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path):
+def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path, bag):
     # the robot stood on a slope of 2° (about its x) while still, then turned on level
     # ground: the up axis from gravity is off by more than the stated tilt
     slope = rot.axis_angle_to_quaternion((1.0, 0.0, 0.0), math.radians(2.0))
@@ -668,7 +746,7 @@ def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path):
     assert out.stderr.count('\n') == 1 and 'may not have stood level' in out.stderr
     angle = float(out.stderr.split('the turn axis is ')[1].split('°')[0])
     assert angle == pytest.approx(2.0, abs=0.3)
-    level = _run('--bag', _bag(tmp_path, 'level', MOUNTS['yaw-90'], seed=15))
+    level = _run('--bag', bag)   # the same mount, level throughout
     assert (level.returncode, level.stderr) == (0, '')
     assert 'turning: the turn axis is' in level.stdout
 
@@ -720,7 +798,7 @@ def test_the_script_is_installed_on_path_and_for_ros2_run():
 # ------------------------------------------------------- tools/synthetic_imu_bag.py itself
 
 def _tool(*args, cwd):
-    import sys
+    """Return what ``python tools/synthetic_imu_bag.py ARGS`` gives, run as a shell runs it."""
     return subprocess.run([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
                            *args], capture_output=True, text=True, timeout=120, cwd=cwd)
 
@@ -744,7 +822,7 @@ def _tool(*args, cwd):
 ])
 def test_the_tool_refuses_what_gives_no_bag_in_one_line(tmp_path, args, code, text):
     # (--rate 0 was a ZeroDivisionError traceback)
-    out = _tool(*args, cwd=tmp_path)
+    out = _in_process(syn.main, args, cwd=tmp_path)
     assert (out.returncode, out.stdout) == (code, ''), out.stderr
     assert out.stderr.startswith(f'synthetic_imu_bag.py: error: {text}'), out.stderr
     assert out.stderr.count('\n') == 1
@@ -752,13 +830,13 @@ def test_the_tool_refuses_what_gives_no_bag_in_one_line(tmp_path, args, code, te
 
 
 def test_the_tool_does_not_overwrite_a_bag(tmp_path):
-    first = _tool('demo_bag', '--still', '3', cwd=tmp_path)
+    first = _in_process(syn.main, ['demo_bag', '--still', '3'], cwd=tmp_path)
     assert (first.returncode, first.stderr) == (0, '')
     assert first.stdout == 'wrote 1100 messages on /imu/data_raw to demo_bag\n'
     # a bag as ros2 bag record names its files, and nothing else beside it
     assert sorted(p.name for p in (tmp_path / 'demo_bag').iterdir()) == [
         'demo_bag.db3', 'metadata.yaml']
-    again = _tool('demo_bag', cwd=tmp_path)
+    again = _tool('demo_bag', cwd=tmp_path)   # as a shell sees it: exit 1, one line
     # (was rosbags' "WriterError: demo_bag exists already, not overwriting." traceback)
     assert (again.returncode, again.stdout) == (1, '')
     assert again.stderr == ('synthetic_imu_bag.py: error: demo_bag exists already: remove it, '
@@ -767,8 +845,6 @@ def test_the_tool_does_not_overwrite_a_bag(tmp_path):
 
 
 def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
-    import signal
-    import sys
     import time
     proc = subprocess.Popen([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),
                              'long', '--rate', '400', '--still', '300'], cwd=tmp_path,
