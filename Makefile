@@ -72,7 +72,8 @@ test: build
 
 # The tests that need no DDS (math, edges, policy, parameters, conversions, converter,
 # transformations, lint), in seconds: every test_node_* module is marked dds (conftest.py),
-# and the slow ones (mypy, test_typing.py) are left to `make test`.
+# and the slow ones (seconds each: mypy, the calibration page's commands) are left to
+# `make test`.
 test-fast: build
 	. ./env.sh && tools/run_tests.sh $(FAST_JOBS) 'not dds and not slow' $(PYTEST_ARGS)
 

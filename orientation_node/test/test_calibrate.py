@@ -844,6 +844,7 @@ def test_the_tool_does_not_overwrite_a_bag(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ['demo_bag']
 
 
+@pytest.mark.slow   # seconds: a bag long enough to be stopped while it is written, surely
 def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
     import time
     proc = subprocess.Popen([sys.executable, str(REPO / 'tools' / 'synthetic_imu_bag.py'),

@@ -59,12 +59,17 @@ def outputs(tmp_path_factory):
     return done
 
 
+# seconds: every command is a process of its own, as the user's shell runs it; and on one
+# pytest-xdist worker, so that the commands run once
+@pytest.mark.slow
+@pytest.mark.xdist_group('calibration_docs')
 @pytest.mark.parametrize('index', range(len(STEPS)), ids=[c for c, _ in STEPS])
 def test_each_command_prints_what_the_page_shows(outputs, index):
     command, expected = STEPS[index]
     assert outputs[index] == expected, command
 
 
+@pytest.mark.slow   # 18 bags written and read back through the installed script
 def test_the_validation_table_is_what_the_tool_prints():
     start = TEXT.index('<!-- table: python tools/calibration_table.py -->\n')
     end = TEXT.index('<!-- end of table -->')
