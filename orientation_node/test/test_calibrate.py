@@ -534,7 +534,7 @@ def test_without_rosbags_reading_a_bag_says_how_to_install_it(bag, monkeypatch):
 
 
 def test_help_is_exit_0():
-    out = _script('--help')   # the installed console script starts
+    out = _run('--help')
     assert out.returncode == 0 and '--bag PATH' in out.stdout and '--live TOPIC' in out.stdout
     assert out.stderr == ''
 
