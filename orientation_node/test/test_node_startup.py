@@ -224,6 +224,22 @@ def test_streams_that_are_not_names_or_share_an_output_are_refused(tmp_path):
                          '-p', 'imu0.output:=quaternion', '-p', 'imu0.frame_id:=base_link'),
                    "imu0.output 'quaternion' is the node's own topic /quaternion "
                    '(geometry_msgs/msg/Quaternion): a stream needs topics of its own')
+    # and the ones it makes after its streams: the inputs' Euler angles, another Imu
+    # stream's Euler angles, /diagnostics
+    two = tmp_path / 'euler.yaml'
+    two.write_text('/**:\n  ros__parameters:\n    streams: [imu0, imu1]\n'
+                   '    imu0: ' + block.format('a', 'imu/data') + '\n'
+                   '    imu1: ' + block.format('imu/data/euler', 'b') + '\n')
+    assert_refused(start('--params-file', str(two)),
+                   "imu1.input 'imu/data/euler' is the node's own topic /imu/data/euler "
+                   '(geometry_msgs/msg/Vector3Stamped): a stream needs topics of its own')
+    for topic, kind in (('euler', 'geometry_msgs/msg/Vector3Stamped'),
+                        ('/diagnostics', 'diagnostic_msgs/msg/DiagnosticArray')):
+        assert_refused(start('-p', 'streams:=[imu0]', '-p', 'imu0.type:=imu', '-p',
+                             'imu0.input:=a', '-p', f'imu0.output:={topic}', '-p',
+                             'imu0.frame_id:=base_link'),
+                       f"imu0.output {topic!r} is the node's own topic /{topic.lstrip('/')} "
+                       f'({kind}): a stream needs topics of its own')
     # sensor-streams.md shows both lines
     shown = pages.text('docs/sensor-streams.md').splitlines()
     assert (PREFIX + "streams entry '' is not a name (a letter, then letters, digits or _)"

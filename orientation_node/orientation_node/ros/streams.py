@@ -13,6 +13,7 @@ A message that cannot be re-framed is dropped with a throttled warning that name
 the stream, the topic and the field; the node keeps running.
 """
 
+import contextlib
 import traceback
 
 from rcl_interfaces.msg import SetParametersResult
@@ -24,6 +25,7 @@ from orientation_node.rules import cloud
 from orientation_node.rules import policy
 from orientation_node.ros import conversions as conv
 from orientation_node.ros import endpoints
+from orientation_node.ros import euler_streams
 from orientation_node.rules import reframe
 from orientation_node.rules import stream_config as config
 from orientation_node.ros.parameters import declare_given, descriptor
@@ -216,9 +218,36 @@ class Stream:
         self.publisher.publish(out)
 
 
-def _check_topics(node, stream):
+#: The topics the node makes after its streams, or that rcl makes: ``{topic: type}``.
+LATER_TOPICS = {euler_streams.INPUTS_TOPIC: 'geometry_msgs/msg/Vector3Stamped',
+                '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+                '/tf_static': 'tf2_msgs/msg/TFMessage', '/rosout': 'rcl_interfaces/msg/Log'}
+
+
+def _own_topics(node, configs):
     """
-    Refuse a stream whose input or output rcl cannot resolve, or that would read its output.
+    Return ``{resolved topic: message type}`` of every topic the node has besides its streams.
+
+    Those made already (its inputs and outputs), those made after the streams
+    (:data:`LATER_TOPICS`) and each Imu stream's Euler angles (``<output>/euler``).
+    """
+    own = {endpoint.topic_name: _type_name(endpoint.msg_type)
+           for endpoint in (*node.publishers, *node.subscriptions)}
+    for topic, type_name in LATER_TOPICS.items():
+        own[endpoints.resolve_topic(node, topic)] = type_name
+    for stream in configs.values():
+        if stream.type == 'imu':
+            with contextlib.suppress(ValueError):   # an output rcl refuses: named after
+                own[endpoints.resolve_topic(node, stream.output + euler_streams.SUFFIX)] = (
+                    'geometry_msgs/msg/Vector3Stamped')
+    return own
+
+
+def _check_topics(node, stream, own):
+    """
+    Refuse a stream whose topics rcl cannot resolve, are one, or are the node's own.
+
+    ``own``: the node's topics besides the streams (:func:`_own_topics`).
 
     :returns: the output, resolved
     :raises orientation_node.ros.startup.StartupError: naming the parameter
@@ -233,8 +262,6 @@ def _check_topics(node, stream):
     if resolved[0] == resolved[1]:
         raise StartupError(f'{stream.name}.output {stream.output!r} and {stream.name}.input '
                            f'{stream.input!r} are the same topic, {resolved[0]}')
-    own = {endpoint.topic_name: _type_name(endpoint.msg_type)
-           for endpoint in (*node.publishers, *node.subscriptions)}
     try:
         config.check_own_topics(stream.name, [('input', stream.input, resolved[0]),
                                               ('output', stream.output, resolved[1])], own)
@@ -310,7 +337,8 @@ class SensorStreams:
                 configs[name] = config.parse_stream(name, self._values(name))
             except ValueError as error:
                 raise StartupError(str(error)) from None
-        outputs = [(name, stream.output, _check_topics(node, stream))
+        own = _own_topics(node, configs)
+        outputs = [(name, stream.output, _check_topics(node, stream, own))
                    for name, stream in configs.items()]
         try:
             config.check_outputs(outputs)
