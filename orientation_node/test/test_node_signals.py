@@ -19,6 +19,7 @@ import time
 from geometry_msgs.msg import Point, Pose, Quaternion
 from orientation_interfaces.srv import ComposePoses, RotatePoints
 import pytest
+from orientation_node.ros.batch import STOP_TIMEOUT_SEC
 from orientation_node.rules.parameters import MAX_REQUEST_ELEMENTS
 from ros_harness import catches_sigterm, default_params_file, executable, NodeProcess
 
@@ -193,6 +194,30 @@ def _big_request(service, n):
     return ComposePoses, ComposePoses.Request(poses=poses, frame='fixed'), check
 
 
+def _fitting_size(harness, proc, service):
+    """
+    Return how many elements a call of ``service`` may have to end within the stop's wait.
+
+    The default limit, at most, and at most 0.7 of the wait (batch.STOP_TIMEOUT_SEC) by a
+    call of a tenth of it timed first: at the default limit compose_poses takes about 4 s
+    on a quiet machine, but longer than the wait on one whose cores are all taken, and the
+    stop then abandons it, as it is made to (test_batch.py tests that path).
+    """
+    probe = MAX_REQUEST_ELEMENTS // 10
+    srv_type, request, check = _big_request(service, probe)
+    serving = f'/orientation_node/{service}: serving a call'
+    before = proc.output().count(serving)
+    t0 = time.monotonic()
+    check(harness.call(srv_type, service, request, timeout=60.0))
+    took = time.monotonic() - t0
+    # its debug line, before the big call's is counted (the log stream is buffered)
+    assert harness.spin_until(lambda: proc.output().count(serving) > before, 10.0), \
+        proc.output()
+    n = min(MAX_REQUEST_ELEMENTS, int(probe * 0.7 * STOP_TIMEOUT_SEC / took))
+    print(f'{service}: {probe} elements took {took:.2f} s; the call has {n}')
+    return n
+
+
 @pytest.mark.parametrize('service', ['rotate_points', 'compose_poses'])
 @pytest.mark.parametrize('executor', ['single_threaded', 'events'])
 def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
@@ -202,14 +227,14 @@ def test_the_answer_to_the_one_call_in_progress_at_a_signal_reaches_its_client(
     # it (its debug line; with executor:=events the call runs in the spin loop, with no
     # thread, and logs the same line): the call ends, its answer is sent during the
     # stop, and the node stays long enough (batch.ANSWER_GRACE_SEC) for it to reach the
-    # client.
-    n = MAX_REQUEST_ELEMENTS
+    # client. On a busy machine the call is made smaller, to fit the wait (_fitting_size).
     assert harness.wait_gone(), 'a node of an earlier test is still on the graph'
     proc = NodeProcess('-p', f'executor:={executor}',
                        '--log-level', 'orientation_node.ros.batch:=debug')
     serving = f'/orientation_node/{service}: serving a call'
     try:
         _up_and_answering(harness, proc)
+        n = _fitting_size(harness, proc, service)
         served = proc.output().count(serving)
         srv_type, request, check = _big_request(service, n)
         future = harness.client(srv_type, service).call_async(request)
