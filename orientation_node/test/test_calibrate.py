@@ -173,14 +173,58 @@ def test_a_steady_push_longer_than_the_rest_is_not_taken_for_it(still, forward, 
 
 
 def test_a_push_before_any_rest_leaves_the_yaw_unobservable():
-    # the recording starts while speeding up: the still segment is the rest at the end,
-    # and no push follows a rest
+    # the recording starts while speeding up, for less than a still segment takes: the
+    # still segment is the rest at the end, and no push follows a rest
     true = _mount(MOUNTS['arbitrary-1'])
-    est = cal.estimate(*_arrays(syn.samples(true, still=0.0, seed=23)))
+    est = cal.estimate(*_arrays(syn.samples(true, still=0.0, forward=1.5, seed=23)))
     assert est.still.start > 5.0 and not est.yaw_observable
     # (taken for the rest, the push gave a tilt of 2.9° and a yaw 180° off)
     ex, ey, _ = _error(est.quaternion, _mount((12.5, -7.0, 0.0)))
     assert abs(ex) <= est.uncertainty[0] and abs(ey) <= est.uncertainty[1]
+
+
+@pytest.mark.parametrize('still, forward, accel, turn, given', [
+    # the push outlasts the rests before and after it together
+    (2.5, 10.0, 0.25, 0.0, (0.0, 2.49)),
+    (2.5, 8.0, 0.3, 0.0, (0.0, 2.49)),
+    # standing for less than a still segment takes, then a long push
+    (1.5, 10.0, 0.25, 0.0, (11.5, 14.49)),
+    # and no rest as long as a still segment after it either (cruise 1 s, turn, stand 2 s)
+    (1.9, 10.0, 0.25, 3.0, None),
+    # the recording starts with a push as long as a still segment
+    (0.0, 2.0, 0.5, 0.0, (2.0, 4.99)),
+])
+def test_a_steady_push_that_could_be_the_rest_is_refused_unless_still_is_given(
+        still, forward, accel, turn, given):
+    # a steady push is as quiet as standing: when the quiet stretch with the most time and
+    # the first one are two means apart horizontally, either could be the rest (taken for
+    # the rest, the push of the first case gave a mount 179.8° off, the yaw "observable"
+    # within ±0.63°, exit 0), so it is refused in one line naming the way out
+    true = _mount(MOUNTS['arbitrary-1'])
+    arrays = _arrays(syn.samples(true, still=still, forward=forward, accel=accel, turn=turn,
+                                 seed=22))
+    with pytest.raises(cal.CalibrationError) as caught:
+        cal.estimate(*arrays)
+    text = str(caught.value)
+    assert text.startswith('which quiet stretch is the robot standing is ambiguous: '), text
+    assert text.endswith(': give the still segment with --still START END'), text
+    assert '\n' not in text
+    # the push is one of the two stretches it names (by time, to a window)
+    pushed = text.split(': ')[1].split(' are both')[0].split(' and ')
+    assert any(abs(float(p.split(' s to ')[0]) - still) <= cal.WINDOW for p in pushed), text
+    if given is None:   # (no stretch of 2 s standing in these data)
+        return
+    # given by time, the rest is taken: the first one (the push follows it), or with none
+    # as long as a still segment before the push, the stand after it (cruise, then stop;
+    # no push follows it)
+    est = cal.estimate(*arrays, still=given)
+    if given[0] < still:
+        assert est.forward.start == pytest.approx(still, abs=0.3)
+        _within(est, true)
+    else:
+        assert not est.yaw_observable
+        ex, ey, _ = _error(est.quaternion, _mount((12.5, -7.0, 0.0)))
+        assert abs(ex) <= est.uncertainty[0] and abs(ey) <= est.uncertainty[1]
 
 
 @pytest.mark.parametrize('forward', [2.0, 0.0])
@@ -407,6 +451,26 @@ def test_the_printed_stream_block_is_a_valid_stream_configuration(bag):
     # the URDF rpy and the quaternion are one rotation
     rpy = [float(v) for v in text.split('rpy="')[1].split('"')[0].split()]
     assert rot.angular_distance(rot.euler_to_quaternion(rpy, 'xyz'), config.mount.body) < 1e-8
+
+
+def test_an_ambiguous_rest_is_exit_1_and_still_given_resolves_it(tmp_path):
+    # the push outlasts the rests: which quiet stretch is standing, the tool cannot tell
+    bag = _bag(tmp_path, 'bag', MOUNTS['arbitrary-1'], still=2.5, forward=10.0, accel=0.25,
+               turn=0.0, seed=22)
+    out = _run('--bag', bag)
+    assert (out.returncode, out.stdout) == (1, ''), out.stderr
+    assert out.stderr == ('orientation-calibrate: error: which quiet stretch is the robot '
+                          'standing is ambiguous: 0.00 s to 2.49 s and 2.50 s to 12.49 s are '
+                          'both quiet, their means 0.25 m/s² apart horizontally (one may be a '
+                          'steady push, as quiet as standing): give the still segment with '
+                          '--still START END\n')
+    given = _run('--bag', bag, '--still', '0', '2.49', '--json')
+    assert given.returncode == 0, given.stderr
+    result = json.loads(given.stdout)
+    x, y, z, w = result['quaternion_xyzw']
+    error = _error((w, x, y, z), _mount(MOUNTS['arbitrary-1']))
+    assert result['yaw_observable'] and result['forward_s'][0] == pytest.approx(2.5, abs=0.3)
+    assert all(abs(e) <= math.radians(u) for e, u in zip(error, result['uncertainty_deg']))
 
 
 def _three_ways(text):

@@ -27,8 +27,9 @@ zstd for compressed bags). ``--live TOPIC`` records a topic instead, for
 ``--duration`` seconds (or ``--messages`` messages; Ctrl-C ends it early), with
 :mod:`orientation_node.cli.calibrate_ros`. Exit codes: 0 estimated; 1 the data cannot give
 the mount (one line on stderr naming why: no bag there, an empty bag, no Imu topic or
-a topic of another type, never still, no motion in ``--forward``); 2 a malformed
-command line (one line, as orientation-convert's).
+a topic of another type, never still, two quiet stretches either of which could be the
+rest, no motion in ``--forward``); 2 a malformed command line (one line, as
+orientation-convert's).
 """
 
 import argparse

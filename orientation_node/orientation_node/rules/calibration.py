@@ -23,11 +23,14 @@ accelerometer and gyro spread within :data:`QUIET_FACTOR` of the quietest tenth 
 the windows (and below the absolute caps). A steady push is as quiet, with a mean of
 its own, so runs of quiet windows are grouped by their mean: the rests are the group
 with the most quiet time (standing and cruising read gravity alone), and the still
-segment is their longest run. The forward segment is the first run of windows after
-a rest (the still segment or an earlier one) whose horizontal acceleration exceeds
-:data:`FORWARD_ACCELERATION` while the robot is not turning. It is assumed to be
-speeding up forward: a robot that first reverses, or brakes, gives a yaw off by 180°;
-give ``forward`` by time then.
+segment is their longest run. A push that outlasts the rests has the most quiet time:
+when the first quiet run is of another group, more than :data:`FORWARD_ACCELERATION`
+apart horizontally, either could be the rest, and it is refused (give ``still`` by
+time); a recording that starts with such a push is read the wrong way round. The
+forward segment is the first run of windows after a rest (the still segment or an
+earlier one) whose horizontal acceleration exceeds :data:`FORWARD_ACCELERATION` while
+the robot is not turning. It is assumed to be speeding up forward: a robot that first
+reverses, or brakes, gives a yaw off by 180°; give ``forward`` by time then.
 
 What this cannot see, stated with each estimate: an accelerometer bias ``b`` tilts the
 measured gravity by ``atan(b / g)``, indistinguishable from a tilted mount unless the
@@ -374,19 +377,50 @@ def _find_still(t, gyro, accel, size):
             groups.append(group)
         group[1] += seconds(run)
         group[2].append(run)
-    groups = [g for g in groups if seconds(g[2][0]) >= MIN_STILL]
-    if not groups:
+    held = [g for g in groups if seconds(g[2][0]) >= MIN_STILL]
+    if not held:
         raise CalibrationError(
             f'never still: no {MIN_STILL:g} s without motion (the quietest windows have an '
             f'accelerometer spread of {quiet_a:.3g} m/s² and a gyro spread of '
             f'{quiet_w:.3g} rad/s; still needs at most {STILL_ACCEL_SPREAD:g} and '
             f'{STILL_GYRO_SPREAD:g}, and at most {STILL_TURN_RATE:g} rad/s of turn): '
             'record the robot standing, or give the still segment by time')
-    rest_runs = max(groups, key=lambda g: g[1])[2]
-    best = rest_runs[0]
+    rest = max(held, key=lambda g: g[1])
+    _refuse_two_rests(t, size, seconds, groups, rest)
+    best = rest[2][0]
     # the ends of the rests (runs of the group of at least MIN_FORWARD), in time order
-    rests = sorted((r[1] + 1) * size - 1 for r in rest_runs if seconds(r) >= MIN_FORWARD)
+    rests = sorted((r[1] + 1) * size - 1 for r in rest[2] if seconds(r) >= MIN_FORWARD)
     return best[0] * size, (best[1] + 1) * size - 1, rests
+
+
+def _refuse_two_rests(t, size, seconds, groups, rest):
+    """
+    Raise CalibrationError when another group of quiet runs could be the rest as well.
+
+    A push that outlasts the rests has the most quiet time: the group ``rest`` (the most
+    quiet time) is taken only if the first quiet run of :data:`MIN_FORWARD` in a group of
+    :data:`MIN_STILL` of quiet time is one of its own, or the two means are within
+    :data:`FORWARD_ACCELERATION` horizontally. Otherwise either could be the rest, and
+    the push read as the rest turns the mount by 180°. (A recording that starts with a
+    steady push cannot be told from one that starts standing this way.)
+    """
+    def early(group):
+        return min((r for r in group[2] if seconds(r) >= MIN_FORWARD), default=None,
+                   key=lambda r: r[0])
+    could = [g for g in groups if g[1] >= MIN_STILL and early(g) is not None]
+    first = min(could, key=lambda g: early(g)[0])
+    apart = first[0] - rest[0]
+    up = rest[0] / numpy.linalg.norm(rest[0])
+    horizontal = float(numpy.linalg.norm(apart - (apart @ up) * up))
+    if first is rest or horizontal <= FORWARD_ACCELERATION:
+        return
+    stretches = ' and '.join(
+        f'{t[r[0] * size] - t[0]:.2f} s to {t[(r[1] + 1) * size - 1] - t[0]:.2f} s'
+        for r in sorted([early(first), rest[2][0]]))
+    raise CalibrationError(
+        f'which quiet stretch is the robot standing is ambiguous: {stretches} are both quiet, '
+        f'their means {horizontal:.3g} m/s² apart horizontally (one may be a steady push, as '
+        'quiet as standing): give the still segment with --still START END')
 
 
 def _check_still(gyro, accel, span):
