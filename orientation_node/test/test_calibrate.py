@@ -14,6 +14,7 @@ gone. No DDS.
 """
 
 import contextlib
+import functools
 import importlib.util
 import io
 import json
@@ -795,6 +796,50 @@ def test_the_urdf_and_the_stream_block_name_the_frames_exactly(bag, frame, senso
     # names that need nothing are printed as they are
     plain = _run('--bag', bag).stdout
     assert '      frame_id: base_link\n' in plain and '<child link="imu_link"/>' in plain
+
+
+#: Names rcl's parameter parser would type if they stood plain (it reads y and n as bools,
+#: and what C's strtol(text, 0) or strtod read whole as numbers), names plain YAML would
+#: type, characters a YAML reader refuses raw (DEL, C1, a BOM), and one beyond U+FFFF.
+TYPED_NAMES = ['y', 'n', 'Y', 'N', 'yes', 'on', 'inf', '-inf', 'nan', 'infinity', 'NaN',
+               '1e3', '-1E5', '0x1p3', '0x10', '010', '08', '.5', 'null', '~',
+               'a\x7fb', 'a\x85b', 'a\x9fb', '\ufeffimu', 'a: 😀', '😀 #1']
+
+
+@pytest.mark.parametrize('name', TYPED_NAMES)
+def test_the_stream_block_reads_back_as_the_node_reads_it(name):
+    # the node reads a parameters file with rcl's parser, whose typing of plain scalars is
+    # not PyYAML's: rules/parameters.file_entries reads as rcl does (the one home of that
+    # rule); both must read the names back as the strings given
+    from orientation_node.rules.parameters import file_entries
+    est = _estimate()
+    text = cli.report(est, name, 'bag', name, 'imu_link', 'imu0', name)
+    block = text[text.index('/**:'):text.index('URDF:')]
+    read = {key: value for _, key, value in file_entries(block)}
+    assert read['imu0.input'] == read['imu0.output'] == read['imu0.frame_id'] == name, block
+    # PyYAML, and libyaml (rcl's parser: it refuses a surrogate escape, which PyYAML reads)
+    for loader in (yaml.SafeLoader, yaml.CSafeLoader):
+        params = yaml.load(block, Loader=loader)['/**']['ros__parameters']['imu0']
+        assert params['input'] == params['output'] == params['frame_id'] == name
+    # readable: what is not printable is an escape, not the raw character
+    assert all(c.isprintable() or c == '\n' for c in block), ascii(block)
+
+
+@functools.cache
+def _estimate():
+    return cal.estimate(*_arrays(syn.samples(_mount(MOUNTS['yaw-90']), seed=15)))
+
+
+def test_a_frame_rcl_would_type_is_quoted_in_the_printed_block(bag):
+    # the command line as a user gives it: --frame y was printed plain, and the node
+    # refused the block at start (frame_id must be a string, not a bool)
+    from orientation_node.rules.parameters import file_entries
+    out = _run('--bag', bag, '--frame', 'y', '--output', 'inf')
+    assert out.returncode == 0, out.stderr
+    block = out.stdout[out.stdout.index('/**:'):out.stdout.index('URDF:')]
+    assert '      frame_id: "y"\n' in block and '      output: "inf"\n' in block
+    read = {key: value for _, key, value in file_entries(block)}
+    assert (read['imu0.frame_id'], read['imu0.output']) == ('y', 'inf')
 
 
 def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path, bag):

@@ -43,6 +43,7 @@ import yaml
 
 from orientation_node.cli import args as cli
 from orientation_node.rules import calibration as cal
+from orientation_node.rules.parameters import file_entries
 from orientation_node.rules.policy import check_frame_id
 from orientation_node.rules.stream_config import check_names, parse_stream, STREAM_PARAMETERS
 from orientation_node.rules.imu_cdr import imu_sample, ImuCdrError
@@ -288,12 +289,27 @@ def _xml(text):
 
 
 def _yaml(text):
-    """Return ``text`` as a YAML scalar that reads back as this string: plain, or quoted."""
+    r"""
+    Return ``text`` as a YAML scalar that reads back as this string: plain, or quoted.
+
+    Plain only where it is all printable (no line break, no invisible character) and both
+    PyYAML and the node read it so: the node reads a parameters file with rcl's parser,
+    which types plain ``y``, ``n``, ``inf``, ``1e3``, ``0x1p3``, ... (as
+    :func:`orientation_node.rules.parameters.file_entries` reads). Quoted, a character
+    that is not printable is an escape (``\u007f``): DEL and C1 characters are not YAML's
+    raw, and ``json.dumps(ensure_ascii=True)`` would write a character beyond U+FFFF as
+    two surrogate escapes, which libyaml (rcl's parser) refuses.
+    """
     try:
-        plain = '\n' not in text and yaml.safe_load(f'key: {text}') == {'key': text}
-    except yaml.YAMLError:
+        plain = (text.isprintable() and yaml.safe_load(f'key: {text}') == {'key': text}
+                 and file_entries(f'/**:\n  ros__parameters:\n    key: {text}\n')
+                 == [('/**', 'key', text)])
+    except (yaml.YAMLError, ValueError):
         plain = False
-    return text if plain else json.dumps(text, ensure_ascii=False)
+    if plain:
+        return text
+    return ''.join(c if c.isprintable() else f'\\u{ord(c):04x}' if ord(c) <= 0xFFFF
+                   else f'\\U{ord(c):08x}' for c in json.dumps(text, ensure_ascii=False))
 
 
 #: The comment beside each way of giving a mount whose yaw was not observable: whoever
