@@ -276,6 +276,39 @@ def test_given_segments_that_cannot_serve_are_refused(kwargs, text):
     assert str(caught.value).startswith(text)
 
 
+@pytest.mark.parametrize('name, span, short', [
+    # END - START in floating point is a little under the least: 0.49999999999999994
+    ('forward', (0.2, 0.7), False), ('still', (0.3, 2.3), False),
+    ('still', (2.1, 4.1), False),
+    # and just too short, by 0.1 ms
+    ('forward', (0.2, 0.6999), True), ('still', (0.3, 2.2999), True),
+])
+def test_a_segment_as_long_as_the_least_is_taken_whatever_the_rounding(name, span, short):
+    least = {'still': cal.MIN_STILL, 'forward': cal.MIN_FORWARD}[name]
+    assert span[1] - span[0] < least
+    problem = cal.span_problem(name, span)
+    if short:
+        assert problem == (f'{span[0]:g} {span[1]:g} is {span[1] - span[0]:g} s long: a '
+                           f'{name} segment is at least {least:g} s (as the search takes one)')
+    else:
+        assert problem == ''
+
+
+def test_a_segment_as_long_as_the_least_is_taken_on_the_command_line(bag):
+    # (both were "0.2 0.7 is 0.5 s long: a forward segment is at least 0.5 s", exit 2)
+    still = _run('--bag', bag, '--still', '0.3', '2.3')
+    assert (still.returncode, still.stderr) == (0, '')
+    assert 'still: 0.30 s to 2.30 s (201 samples)' in still.stdout
+    forward = _run('--bag', bag, '--forward', '0.2', '0.7')   # taken, and standing there
+    assert (forward.returncode, forward.stdout) == (1, '')
+    assert forward.stderr.startswith('orientation-calibrate: error: no motion in forward 0.2 '
+                                     '0.7: '), forward.stderr
+    short = _run('--bag', bag, '--still', '0.3', '2.2999')
+    assert short.returncode == 2 and short.stderr.startswith(
+        'orientation-calibrate: error: argument --still: 0.3 2.2999 is 1.9999 s long: '), \
+        short.stderr
+
+
 def test_never_still_is_refused():
     rng = numpy.random.default_rng(8)
     t = numpy.arange(2000) / 100.0

@@ -77,17 +77,24 @@ ACCEL_BIAS = 0.05
 SIGMAS = 3.0
 
 
+#: [s] what times may be off by from rounding alone, allowed for where a segment is given
+#: by time: 0.7 - 0.2 is 0.49999999999999994, and a stamp of 1.7e9 s as a double is
+#: 2.4e-7 s apart from the next (a sample at 0.3 s may be at 0.29999995 s from the first)
+_ROUNDING = 1e-6
+
+
 def span_problem(name, span):
     """
     Return why a ``name`` segment ('still' or 'forward') given by time cannot serve, or ''.
 
     A segment given by time is at least as long as the search takes one
     (:data:`MIN_STILL`, :data:`MIN_FORWARD`): shorter, a few samples would give the
-    mount and their spread its uncertainty.
+    mount and their spread its uncertainty. ``END - START`` may fall short of it by the
+    rounding of floating-point numbers (:data:`_ROUNDING`, 1 µs).
     """
     start, end = span
     least = {'still': MIN_STILL, 'forward': MIN_FORWARD}[name]
-    if end - start >= least:
+    if end - start >= least - _ROUNDING:
         return ''
     return (f'{start:g} {end:g} is {end - start:g} s long: a {name} segment is at least '
             f'{least:g} s (as the search takes one)')
@@ -173,7 +180,7 @@ def _by_time(t, span, name):
     """Return (first, last) sample indices of the times ``span`` [s from t[0]]."""
     start, end = span
     rel = t - t[0]
-    inside = numpy.nonzero((rel >= start) & (rel <= end))[0]
+    inside = numpy.nonzero((rel >= start - _ROUNDING) & (rel <= end + _ROUNDING))[0]
     if len(inside) < 2:
         raise CalibrationError(f'{name} {start:g} {end:g} holds {len(inside)} samples (the '
                                f'data run from 0 to {rel[-1]:.3f} s)')
