@@ -14,6 +14,7 @@ gone. No DDS.
 """
 
 import contextlib
+import functools
 import importlib.util
 import io
 import json
@@ -173,14 +174,58 @@ def test_a_steady_push_longer_than_the_rest_is_not_taken_for_it(still, forward, 
 
 
 def test_a_push_before_any_rest_leaves_the_yaw_unobservable():
-    # the recording starts while speeding up: the still segment is the rest at the end,
-    # and no push follows a rest
+    # the recording starts while speeding up, for less than a still segment takes: the
+    # still segment is the rest at the end, and no push follows a rest
     true = _mount(MOUNTS['arbitrary-1'])
-    est = cal.estimate(*_arrays(syn.samples(true, still=0.0, seed=23)))
+    est = cal.estimate(*_arrays(syn.samples(true, still=0.0, forward=1.5, seed=23)))
     assert est.still.start > 5.0 and not est.yaw_observable
     # (taken for the rest, the push gave a tilt of 2.9° and a yaw 180° off)
     ex, ey, _ = _error(est.quaternion, _mount((12.5, -7.0, 0.0)))
     assert abs(ex) <= est.uncertainty[0] and abs(ey) <= est.uncertainty[1]
+
+
+@pytest.mark.parametrize('still, forward, accel, turn, given', [
+    # the push outlasts the rests before and after it together
+    (2.5, 10.0, 0.25, 0.0, (0.0, 2.49)),
+    (2.5, 8.0, 0.3, 0.0, (0.0, 2.49)),
+    # standing for less than a still segment takes, then a long push
+    (1.5, 10.0, 0.25, 0.0, (11.5, 14.49)),
+    # and no rest as long as a still segment after it either (cruise 1 s, turn, stand 2 s)
+    (1.9, 10.0, 0.25, 3.0, None),
+    # the recording starts with a push as long as a still segment
+    (0.0, 2.0, 0.5, 0.0, (2.0, 4.99)),
+])
+def test_a_steady_push_that_could_be_the_rest_is_refused_unless_still_is_given(
+        still, forward, accel, turn, given):
+    # a steady push is as quiet as standing: when the quiet stretch with the most time and
+    # the first one are two means apart horizontally, either could be the rest (taken for
+    # the rest, the push of the first case gave a mount 179.8° off, the yaw "observable"
+    # within ±0.63°, exit 0), so it is refused in one line naming the way out
+    true = _mount(MOUNTS['arbitrary-1'])
+    arrays = _arrays(syn.samples(true, still=still, forward=forward, accel=accel, turn=turn,
+                                 seed=22))
+    with pytest.raises(cal.CalibrationError) as caught:
+        cal.estimate(*arrays)
+    text = str(caught.value)
+    assert text.startswith('which quiet stretch is the robot standing is ambiguous: '), text
+    assert text.endswith(': give the still segment with --still START END'), text
+    assert '\n' not in text
+    # the push is one of the two stretches it names (by time, to a window)
+    pushed = text.split(': ')[1].split(' are both')[0].split(' and ')
+    assert any(abs(float(p.split(' s to ')[0]) - still) <= cal.WINDOW for p in pushed), text
+    if given is None:   # (no stretch of 2 s standing in these data)
+        return
+    # given by time, the rest is taken: the first one (the push follows it), or with none
+    # as long as a still segment before the push, the stand after it (cruise, then stop;
+    # no push follows it)
+    est = cal.estimate(*arrays, still=given)
+    if given[0] < still:
+        assert est.forward.start == pytest.approx(still, abs=0.3)
+        _within(est, true)
+    else:
+        assert not est.yaw_observable
+        ex, ey, _ = _error(est.quaternion, _mount((12.5, -7.0, 0.0)))
+        assert abs(ex) <= est.uncertainty[0] and abs(ey) <= est.uncertainty[1]
 
 
 @pytest.mark.parametrize('forward', [2.0, 0.0])
@@ -229,6 +274,39 @@ def test_given_segments_that_cannot_serve_are_refused(kwargs, text):
     with pytest.raises(cal.CalibrationError) as caught:
         cal.estimate(*arrays, **kwargs)
     assert str(caught.value).startswith(text)
+
+
+@pytest.mark.parametrize('name, span, short', [
+    # END - START in floating point is a little under the least: 0.49999999999999994
+    ('forward', (0.2, 0.7), False), ('still', (0.3, 2.3), False),
+    ('still', (2.1, 4.1), False),
+    # and just too short, by 0.1 ms
+    ('forward', (0.2, 0.6999), True), ('still', (0.3, 2.2999), True),
+])
+def test_a_segment_as_long_as_the_least_is_taken_whatever_the_rounding(name, span, short):
+    least = {'still': cal.MIN_STILL, 'forward': cal.MIN_FORWARD}[name]
+    assert span[1] - span[0] < least
+    problem = cal.span_problem(name, span)
+    if short:
+        assert problem == (f'{span[0]:g} {span[1]:g} is {span[1] - span[0]:g} s long: a '
+                           f'{name} segment is at least {least:g} s (as the search takes one)')
+    else:
+        assert problem == ''
+
+
+def test_a_segment_as_long_as_the_least_is_taken_on_the_command_line(bag):
+    # (both were "0.2 0.7 is 0.5 s long: a forward segment is at least 0.5 s", exit 2)
+    still = _run('--bag', bag, '--still', '0.3', '2.3')
+    assert (still.returncode, still.stderr) == (0, '')
+    assert 'still: 0.30 s to 2.30 s (201 samples)' in still.stdout
+    forward = _run('--bag', bag, '--forward', '0.2', '0.7')   # taken, and standing there
+    assert (forward.returncode, forward.stdout) == (1, '')
+    assert forward.stderr.startswith('orientation-calibrate: error: no motion in forward 0.2 '
+                                     '0.7: '), forward.stderr
+    short = _run('--bag', bag, '--still', '0.3', '2.2999')
+    assert short.returncode == 2 and short.stderr.startswith(
+        'orientation-calibrate: error: argument --still: 0.3 2.2999 is 1.9999 s long: '), \
+        short.stderr
 
 
 def test_never_still_is_refused():
@@ -407,6 +485,26 @@ def test_the_printed_stream_block_is_a_valid_stream_configuration(bag):
     # the URDF rpy and the quaternion are one rotation
     rpy = [float(v) for v in text.split('rpy="')[1].split('"')[0].split()]
     assert rot.angular_distance(rot.euler_to_quaternion(rpy, 'xyz'), config.mount.body) < 1e-8
+
+
+def test_an_ambiguous_rest_is_exit_1_and_still_given_resolves_it(tmp_path):
+    # the push outlasts the rests: which quiet stretch is standing, the tool cannot tell
+    bag = _bag(tmp_path, 'bag', MOUNTS['arbitrary-1'], still=2.5, forward=10.0, accel=0.25,
+               turn=0.0, seed=22)
+    out = _run('--bag', bag)
+    assert (out.returncode, out.stdout) == (1, ''), out.stderr
+    assert out.stderr == ('orientation-calibrate: error: which quiet stretch is the robot '
+                          'standing is ambiguous: 0.00 s to 2.49 s and 2.50 s to 12.49 s are '
+                          'both quiet, their means 0.25 m/s² apart horizontally (one may be a '
+                          'steady push, as quiet as standing): give the still segment with '
+                          '--still START END\n')
+    given = _run('--bag', bag, '--still', '0', '2.49', '--json')
+    assert given.returncode == 0, given.stderr
+    result = json.loads(given.stdout)
+    x, y, z, w = result['quaternion_xyzw']
+    error = _error((w, x, y, z), _mount(MOUNTS['arbitrary-1']))
+    assert result['yaw_observable'] and result['forward_s'][0] == pytest.approx(2.5, abs=0.3)
+    assert all(abs(e) <= math.radians(u) for e, u in zip(error, result['uncertainty_deg']))
 
 
 def _three_ways(text):
@@ -731,6 +829,50 @@ def test_the_urdf_and_the_stream_block_name_the_frames_exactly(bag, frame, senso
     # names that need nothing are printed as they are
     plain = _run('--bag', bag).stdout
     assert '      frame_id: base_link\n' in plain and '<child link="imu_link"/>' in plain
+
+
+#: Names rcl's parameter parser would type if they stood plain (it reads y and n as bools,
+#: and what C's strtol(text, 0) or strtod read whole as numbers), names plain YAML would
+#: type, characters a YAML reader refuses raw (DEL, C1, a BOM), and one beyond U+FFFF.
+TYPED_NAMES = ['y', 'n', 'Y', 'N', 'yes', 'on', 'inf', '-inf', 'nan', 'infinity', 'NaN',
+               '1e3', '-1E5', '0x1p3', '0x10', '010', '08', '.5', 'null', '~',
+               'a\x7fb', 'a\x85b', 'a\x9fb', '\ufeffimu', 'a: 😀', '😀 #1']
+
+
+@pytest.mark.parametrize('name', TYPED_NAMES)
+def test_the_stream_block_reads_back_as_the_node_reads_it(name):
+    # the node reads a parameters file with rcl's parser, whose typing of plain scalars is
+    # not PyYAML's: rules/parameters.file_entries reads as rcl does (the one home of that
+    # rule); both must read the names back as the strings given
+    from orientation_node.rules.parameters import file_entries
+    est = _estimate()
+    text = cli.report(est, name, 'bag', name, 'imu_link', 'imu0', name)
+    block = text[text.index('/**:'):text.index('URDF:')]
+    read = {key: value for _, key, value in file_entries(block)}
+    assert read['imu0.input'] == read['imu0.output'] == read['imu0.frame_id'] == name, block
+    # PyYAML, and libyaml (rcl's parser: it refuses a surrogate escape, which PyYAML reads)
+    for loader in (yaml.SafeLoader, yaml.CSafeLoader):
+        params = yaml.load(block, Loader=loader)['/**']['ros__parameters']['imu0']
+        assert params['input'] == params['output'] == params['frame_id'] == name
+    # readable: what is not printable is an escape, not the raw character
+    assert all(c.isprintable() or c == '\n' for c in block), ascii(block)
+
+
+@functools.cache
+def _estimate():
+    return cal.estimate(*_arrays(syn.samples(_mount(MOUNTS['yaw-90']), seed=15)))
+
+
+def test_a_frame_rcl_would_type_is_quoted_in_the_printed_block(bag):
+    # the command line as a user gives it: --frame y was printed plain, and the node
+    # refused the block at start (frame_id must be a string, not a bool)
+    from orientation_node.rules.parameters import file_entries
+    out = _run('--bag', bag, '--frame', 'y', '--output', 'inf')
+    assert out.returncode == 0, out.stderr
+    block = out.stdout[out.stdout.index('/**:'):out.stdout.index('URDF:')]
+    assert '      frame_id: "y"\n' in block and '      output: "inf"\n' in block
+    read = {key: value for _, key, value in file_entries(block)}
+    assert (read['imu0.frame_id'], read['imu0.output']) == ('y', 'inf')
 
 
 def test_a_turn_axis_off_the_up_axis_is_warned_of(tmp_path, bag):
