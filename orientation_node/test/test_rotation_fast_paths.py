@@ -13,10 +13,13 @@ the same error, type and message. And the fast path is the one taken for random 
 No ROS.
 """
 
+import ast
 from decimal import Decimal
 from fractions import Fraction
+import inspect
 import math
 import random
+import textwrap
 
 import numpy
 import pytest
@@ -254,6 +257,19 @@ def test_the_literals_of_the_fast_paths_are_the_named_constants():
     assert (_base.SAFE_NORM_MIN, _base.SAFE_NORM_MAX) == (1e-150, 1e150)
     assert (_base.SAFE_SQUARED_MIN, _base.SAFE_SQUARED_MAX) == (1e-290, 1e290)
     assert quaternion._NEWTON_RANGE == 1e-6
+    # and every such literal in a public function's source is one of the named ranges
+    named = {_base.SAFE_NORM_MIN, _base.SAFE_NORM_MAX, _base.SAFE_SQUARED_MIN,
+             _base.SAFE_SQUARED_MAX}
+    seen = set()
+    for public, _, _ in PAIRS:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(public)))
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Constant) and type(node.value) is float
+                    and math.isfinite(node.value) and node.value != 0.0
+                    and not 1e-100 < abs(node.value) < 1e100):
+                assert node.value in named, (public.__name__, node.value)
+                seen.add(node.value)
+    assert seen == named, seen
 
 
 @pytest.mark.parametrize('scale', [1e-150, 1e150, 1e-145, 1e145, 3e-146, 1e-290 ** 0.5,
