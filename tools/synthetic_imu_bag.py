@@ -19,9 +19,10 @@ constant accelerometer bias of ``--accel-bias`` m/s² and gyro bias of
 ``random`` with ``--seed``, so a bag is the same on every machine.
 
 The bag is written into a hidden folder beside PATH and renamed to PATH when complete:
-Ctrl-C (or SIGTERM) while it writes leaves nothing, and ends with exit code 130 and no
-output. A PATH that exists already is refused (exit 1), as are numbers that give no
-data (exit 2, one line each).
+Ctrl-C (or SIGTERM) while it makes the samples or writes them leaves nothing, and ends
+with exit code 130 and no output. A PATH that exists already is refused (exit 1), as
+are numbers that give no data or more than :data:`MAX_MESSAGES` messages (1 000 000,
+held in memory: 42 min at 400 Hz) (exit 2, one line each).
 
 ``--publish`` publishes the same messages on ``--topic`` instead (rclpy, reliable), at
 their own times (``--rate``), stamped from the wall clock at the start, once something
@@ -48,16 +49,31 @@ STOPPED = 130
 
 G = 9.80665
 MICRO_G = 1e-6 * G
+#: The most messages it makes: they are held in memory before they are written (about
+#: 0.42 KB each: 460 MB for these, and a bag of 375 MB; 42 min at 400 Hz).
+MAX_MESSAGES = 1_000_000
+
+
+def _phases(still, forward, accel, turn):
+    """Return the ``(length [s], forward acceleration, turn rate)`` of each phase."""
+    return [(still, 0.0, 0.0), (forward, accel, 0.0), (1.0, 0.0, 0.0), (turn, 0.0, 0.5),
+            (2.0, 0.0, 0.0)]
+
+
+def message_count(rate, still, forward, turn):
+    """Return how many messages :func:`motion` gives (``math.inf`` beyond any float)."""
+    counts = [length * rate for length, _, _ in _phases(still, forward, 0.0, turn)]
+    if not all(math.isfinite(c) for c in counts):
+        return math.inf
+    return sum(int(round(c)) for c in counts)
 
 
 def motion(rate, still, forward, accel, turn):
     """Yield ``(t, specific force, angular velocity)`` in the robot frame."""
     dt = 1.0 / rate
-    phases = [(still, 0.0, 0.0), (forward, accel, 0.0), (1.0, 0.0, 0.0), (turn, 0.0, 0.5),
-              (2.0, 0.0, 0.0)]
     t = 0.0
     i = 0
-    for length, a, w in phases:
+    for length, a, w in _phases(still, forward, accel, turn):
         for _ in range(int(round(length * rate))):
             yield t, (a, 0.0, G), (0.0, 0.0, w)
             i += 1
@@ -66,7 +82,12 @@ def motion(rate, still, forward, accel, turn):
 
 def samples(mount, rate=100.0, still=10.0, forward=2.0, accel=0.5, turn=3.0,
             accel_noise=200.0, gyro_noise=0.005, accel_bias=0.02, gyro_bias=0.002, seed=1):
-    """Return ``[(t, gyro, accel), ...]`` measured by an IMU mounted as ``mount`` (w, x, y, z)."""
+    """
+    Return ``[(t, gyro, accel), ...]`` measured by an IMU mounted as ``mount`` (w, x, y, z).
+
+    A stop requested meanwhile (:mod:`orientation_node.ros.stop`: Ctrl-C once installed)
+    ends it at the next sample, with the samples made so far.
+    """
     rng = random.Random(seed)
     sigma_a = accel_noise * MICRO_G * math.sqrt(rate / 2.0)
     sigma_w = math.radians(gyro_noise) * math.sqrt(rate / 2.0)
@@ -80,6 +101,8 @@ def samples(mount, rate=100.0, still=10.0, forward=2.0, accel=0.5, turn=3.0,
     out = []
     gauss = rng.gauss
     for t, (fx, fy, fz), (wx, wy, wz) in motion(rate, still, forward, accel, turn):
+        if stop.requested:
+            break
         f = (a0 * fx + a1 * fy + a2 * fz + b_a[0] + gauss(0.0, sigma_a),
              a3 * fx + a4 * fy + a5 * fz + b_a[1] + gauss(0.0, sigma_a),
              a6 * fx + a7 * fy + a8 * fz + b_a[2] + gauss(0.0, sigma_a))
@@ -249,12 +272,18 @@ def main(argv=None):
             return _error(f'{args.path} exists already: remove it, or choose another name')
         if not path.parent.is_dir():
             return _error(f'{args.path}: folder {str(path.parent)!r} does not exist')
+    count = message_count(args.rate, args.still, args.forward, args.turn)
+    seconds = f'{args.still:g} + {args.forward:g} + 1 + {args.turn:g} + 2 s'
+    if not count:
+        p.error(f'--rate {args.rate:g} Hz gives no message in these {seconds}')
+    if count > MAX_MESSAGES:
+        shown = (str(count) if count < 10 ** 9 else f'{count:.3g}' if math.isfinite(count)
+                 else f'more than {sys.float_info.max:.2g}')
+        p.error(f'--rate {args.rate:g} Hz for {seconds} is {shown} messages: at most '
+                f'{MAX_MESSAGES} (they are held in memory before they are written)')
     data = samples(mount, args.rate, args.still, args.forward, args.accel, args.turn,
                    args.accel_noise, args.gyro_noise, args.accel_bias, args.gyro_bias,
                    args.seed)
-    if not data:
-        p.error(f'--rate {args.rate:g} Hz gives no message in these {args.still:g} + '
-                f'{args.forward:g} + 1 + {args.turn:g} + 2 s')
     if stop.requested:
         return STOPPED
     if args.publish:

@@ -971,6 +971,50 @@ def test_the_tool_refuses_what_gives_no_bag_in_one_line(tmp_path, args, code, te
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize('args, text', [
+    (['--rate', '1e9'], '--rate 1e+09 Hz for 10 + 2 + 1 + 3 + 2 s is 1.8e+10 messages'),
+    (['--still', '1e6'], '--rate 100 Hz for 1e+06 + 2 + 1 + 3 + 2 s is 100000800 messages'),
+    # rate × duration beyond any float
+    (['--rate', '1e308'], '--rate 1e+308 Hz for 10 + 2 + 1 + 3 + 2 s is more than 1.8e+308 '
+     'messages'),
+])
+def test_the_tool_refuses_more_messages_than_it_holds(tmp_path, args, text):
+    # (was a MemoryError, or the machine out of memory, after minutes)
+    out = _in_process(syn.main, ['bag', *args], cwd=tmp_path)
+    assert (out.returncode, out.stdout) == (2, ''), out.stderr
+    assert out.stderr == (f'synthetic_imu_bag.py: error: {text}: at most {syn.MAX_MESSAGES} '
+                          '(they are held in memory before they are written) (see --help)\n')
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_bound_on_messages_is_inclusive(tmp_path, monkeypatch):
+    monkeypatch.setattr(syn, 'MAX_MESSAGES', 1100)   # what --still 3 gives
+    assert _in_process(syn.main, ['at', '--still', '3'], cwd=tmp_path).returncode == 0
+    over = _in_process(syn.main, ['over', '--still', '3.01'], cwd=tmp_path)
+    assert over.returncode == 2 and 'is 1101 messages: at most 1100 (' in over.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ['at']
+
+
+def test_ctrl_c_while_the_tool_makes_its_samples_ends_it_there(tmp_path, monkeypatch):
+    # the signal arrives while samples() runs (as a long --still does for seconds): the
+    # loop stops at the next sample, and the tool ends with 130, no output, no bag
+    monkeypatch.setattr(syn.stop, 'requested', False)   # (put back after)
+    drawn = []
+    motion = syn.motion
+
+    def signalled(*args):
+        for i, item in enumerate(motion(*args)):
+            if i == 100:
+                os.kill(os.getpid(), signal.SIGINT)
+            drawn.append(i)
+            yield item
+    monkeypatch.setattr(syn, 'motion', signalled)
+    out = _in_process(syn.main, ['bag', '--still', '600'], cwd=tmp_path)
+    assert (out.returncode, out.stdout, out.stderr) == (syn.STOPPED, '', '')
+    assert len(drawn) <= 102, len(drawn)   # not the 61 800 of the whole run
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_the_tool_does_not_overwrite_a_bag(tmp_path):
     first = _in_process(syn.main, ['demo_bag', '--still', '3'], cwd=tmp_path)
     assert (first.returncode, first.stderr) == (0, '')
