@@ -24,10 +24,12 @@ with exit code 130 and no output. A PATH that exists already is refused (exit 1)
 are numbers that give no data or more than :data:`MAX_MESSAGES` messages (1 000 000,
 held in memory: 42 min at 400 Hz) (exit 2, one line each).
 
-``--publish`` publishes the same messages on ``--topic`` instead (rclpy, reliable), at
-their own times (``--rate``), stamped from the wall clock at the start, once something
-subscribes (within ``--wait`` seconds): what ``ros2 bag play`` of the bag does on a real
-Jazzy install, here where there is no ``ros2``.
+``--publish`` makes the same messages (the same options, the same seed) and publishes
+them on ``--topic`` instead (rclpy, reliable), at their own times (``--rate``), stamped
+from the wall clock at the start, once something subscribes (within ``--wait``
+seconds), then waits for them to be acknowledged (:data:`ACKNOWLEDGED` seconds, else
+exit 1): what ``ros2 bag play`` of the bag it would write does on a real Jazzy install,
+here where there is no ``ros2``. It reads no bag.
 """
 
 import math
@@ -49,6 +51,8 @@ STOPPED = 130
 
 G = 9.80665
 MICRO_G = 1e-6 * G
+#: How long --publish waits [s] for its subscribers to acknowledge the messages sent.
+ACKNOWLEDGED = 10.0
 #: The most messages it makes: they are held in memory before they are written (about
 #: 0.42 KB each: 460 MB for these, and a bag of 375 MB; 42 min at 400 Hz).
 MAX_MESSAGES = 1_000_000
@@ -172,8 +176,10 @@ def publish(data, topic, wait, frame_id='imu_link'):
     """
     Publish ``data`` as sensor_msgs/Imu on ``topic`` at its times, once a subscriber is there.
 
-    Return the exit code: 0 published (and acknowledged), 1 nothing subscribed within
-    ``wait`` seconds or rclpy could not start, :data:`STOPPED` on Ctrl-C.
+    Return the exit code: 0 published and acknowledged, 1 nothing subscribed within
+    ``wait`` seconds, the subscribers did not acknowledge every message within
+    :data:`ACKNOWLEDGED` seconds of the last, or rclpy could not start; :data:`STOPPED`
+    on Ctrl-C.
     """
     import rclpy
     from rclpy.duration import Duration
@@ -215,7 +221,11 @@ def publish(data, topic, wait, frame_id='imu_link'):
             if stop.requested:
                 return STOPPED
             pub.publish(_imu_message(types, stamp + int(round(t * 1e9)), w, a, frame_id))
-        pub.wait_for_all_acked(Duration(seconds=10.0))
+        if not pub.wait_for_all_acked(Duration(seconds=ACKNOWLEDGED)):
+            print(f'{PROG}: error: {len(data)} messages published on {topic}, but its '
+                  f'subscribers did not acknowledge them all within {ACKNOWLEDGED:g} s',
+                  file=sys.stderr)
+            return 1
         print(f'published {len(data)} messages on {topic}')
         return 0
     finally:

@@ -1030,6 +1030,45 @@ def test_the_tool_does_not_overwrite_a_bag(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ['demo_bag']
 
 
+@pytest.mark.parametrize('acknowledged', [True, False])
+def test_published_messages_not_acknowledged_are_exit_1(monkeypatch, acknowledged):
+    # --publish waits until the subscribers have acknowledged what it sent (reliable); when
+    # they have not within 10 s it says so, exit 1 (was: "published", exit 0). A stand-in
+    # for the node and its publisher: no DDS here (test_node_calibrate publishes for real)
+    from orientation_node.ros import tool_node
+    sent, waited = [], []
+
+    class Publisher:
+        def get_subscription_count(self):
+            return 1
+
+        def publish(self, msg):
+            sent.append(msg)
+
+        def wait_for_all_acked(self, timeout):
+            waited.append(timeout.nanoseconds)
+            return acknowledged
+
+    class Node:
+        def create_publisher(self, *args):
+            return Publisher()
+
+        def destroy_node(self):
+            pass
+    monkeypatch.setattr(tool_node, 'start', lambda *args: Node())
+    data = [(i / 100.0, (0.0, 0.0, 0.0), (0.0, 0.0, 9.8)) for i in range(3)]
+    out = _in_process(lambda args: syn.publish(data, '/imu/t', 1.0), [])
+    assert len(sent) == 3 and waited == [10_000_000_000]
+    assert out.stdout.startswith('publishing 3 messages on /imu/t for 0.02 s\n')
+    if acknowledged:
+        assert (out.returncode, out.stderr) == (0, '')
+        assert out.stdout.endswith('\npublished 3 messages on /imu/t\n')
+    else:
+        assert (out.returncode, out.stdout.count('\n')) == (1, 1)
+        assert out.stderr == ('synthetic_imu_bag.py: error: 3 messages published on /imu/t, '
+                              'but its subscribers did not acknowledge them all within 10 s\n')
+
+
 @pytest.mark.slow   # seconds: a bag long enough to be stopped while it is written, surely
 def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
     import time
