@@ -105,12 +105,13 @@ def test_the_node_command_names_the_installed_node():
 
 def test_what_the_page_writes_in_the_repository_root_is_ignored_by_git():
     # the bags its commands write and the parameters file it has the user make
-    written = [f'{bag}/' for bag in re.findall(r'synthetic_imu_bag\.py ([\w.]+)', TEXT)]
-    written.append('imu_mount.yaml')
+    # (each once: the page may name one twice)
+    written = sorted({f'{bag}/' for bag in re.findall(r'synthetic_imu_bag\.py ([\w.]+)', TEXT)}
+                     | {'imu_mount.yaml'})
     assert {'demo_bag/', 'still_bag/', 'long/'} <= set(written), written
     out = subprocess.run(['git', 'check-ignore', '--no-index', *written], capture_output=True,
                          text=True, cwd=REPO, timeout=60)
-    assert sorted(out.stdout.split()) == sorted(set(written)), out.stderr
+    assert sorted(out.stdout.split()) == written, out.stderr
 
 
 def test_the_python_example_runs_as_shown():
