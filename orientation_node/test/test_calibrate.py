@@ -1076,8 +1076,11 @@ def test_ctrl_c_while_the_tool_writes_leaves_nothing(tmp_path):
                              'long', '--rate', '400', '--still', '300'], cwd=tmp_path,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        # once the bag is open: its folder, hidden beside where it goes
+        # once the bag is open: its folder, hidden beside where it goes (after about a
+        # second of making samples; a tool that never opens one fails here, not hangs)
+        deadline = time.monotonic() + 120.0
         while proc.poll() is None and not list(tmp_path.glob('.long.*.partial/long')):
+            assert time.monotonic() < deadline, 'no bag opened within 120 s'
             time.sleep(0.02)
         assert proc.poll() is None, 'the tool ended before it wrote'
         proc.send_signal(signal.SIGINT)

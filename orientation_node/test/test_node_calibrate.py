@@ -20,6 +20,7 @@ from pathlib import Path
 import signal
 import subprocess
 import time
+import warnings
 
 from geometry_msgs.msg import Quaternion, Vector3
 import pytest
@@ -245,9 +246,18 @@ def test_the_page_check_of_the_node_output_gives_the_identity(harness, tmp_path)
     assert (recorder.returncode, err) == (0, ''), err
     lines = [began.rstrip('\n')] + out.splitlines()
     shown = recorded.splitlines()
-    if lines[1] == shown[1]:   # all 1800 came: what the page shows, literally
+    # 'read: /imu/data in a live recording: 1800 messages, 100.0 Hz, ...'
+    came = int(lines[1].split(': ')[2].split(' messages')[0])
+    assert 0 < came <= 1800, lines[1]
+    if came == 1800:   # the usual case (5 of 5 runs at load 4 to 9): the page, literally
         assert lines[:len(shown)] == shown
-    # (else a busy machine lost some on the way, as the page says: still the identity)
+    else:
+        # a busy machine lost some on the way (the node's output keeps the last 10 for a
+        # reader that falls behind), as the page says: the mount is still the identity
+        # within what it states (below), but the lines are not the page's; said, not quiet
+        warnings.warn(f"the page check of calibration.md: {came} of 1800 messages came, so "
+                      "its output was not compared with the page's, only the identity within "
+                      'the stated uncertainty')
     euler = next(x for x in lines if x.startswith('  euler xyz'))
     angles = [float(v) for v in euler.split(': ')[1].split()]
     stated = next(x for x in lines if x.startswith('  uncertainty'))
