@@ -269,7 +269,14 @@ def test_flood_topics_leave_pose_unchanged(node, harness, watch):
             'ep': n.create_publisher(EulerParameters, '/euler_parameters', 100),
             'ea': n.create_publisher(EulerAngles, '/euler_angles', 100)}
     assert harness.spin_until(lambda: all(p.get_subscription_count() for p in pubs.values()))
-    harness.spin_for(0.3)
+    # the node may still be working through what an earlier test of the module sent (its
+    # inputs are keep-all): counted from when no answer has come for a second
+    settled = len(watch.quaternions) + 1
+    deadline = time.monotonic() + 60.0
+    while len(watch.quaternions) != settled and time.monotonic() < deadline:
+        settled = len(watch.quaternions)
+        harness.spin_for(1.0)
+    assert len(watch.quaternions) == settled, 'the node kept answering earlier inputs'
     before_q = len(watch.quaternions)
     before_p = len(watch.poses)
     pose = watch.poses[-1].pose
